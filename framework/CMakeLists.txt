@@ -1,0 +1,55 @@
+# The bedload framework library (runtime, data, workflow, io) and the program.
+set(BEDLOAD_FRAMEWORK_ABI 1)
+execute_process(COMMAND git describe --always --dirty
+                WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE BEDLOAD_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT BEDLOAD_GIT_REVISION)
+  set(BEDLOAD_GIT_REVISION unknown)
+endif()
+configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/bedload/version.hpp @ONLY)
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+add_library(bedload_framework SHARED
+  src/core/diagnostics.cpp
+  src/core/params.cpp
+  src/core/component.cpp
+  src/core/registry.cpp
+  src/core/logging.cpp
+  src/core/plugin_loader.cpp
+  src/data/time_series.cpp
+  src/io/output_store.cpp
+  src/workflow/yaml_values.cpp
+  src/workflow/loader.cpp
+  src/workflow/parameters.cpp
+  src/workflow/components.cpp
+  src/workflow/graph.cpp
+  src/workflow/construct.cpp
+  src/workflow/resolved.cpp
+  src/runtime/simulation.cpp
+  src/builtin/series_writer.cpp
+  src/interfaces/drag_closure.cpp)
+add_library(bedload::framework ALIAS bedload_framework)
+set_target_properties(bedload_framework PROPERTIES OUTPUT_NAME bedload EXPORT_NAME framework)
+target_include_directories(bedload_framework PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_definitions(bedload_framework PUBLIC BOOST_DLL_USE_STD_FS)
+target_link_libraries(bedload_framework
+  PUBLIC Eigen3::Eigen yaml-cpp::yaml-cpp nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt Boost::headers
+         OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS}
+  PRIVATE HDF5::HDF5)
+bedload_set_warnings(bedload_framework)
+
+add_executable(bedload app/main.cpp app/commands.cpp app/schema.cpp)
+target_link_libraries(bedload PRIVATE bedload_framework CLI11::CLI11)
+set_target_properties(bedload PROPERTIES BUILD_RPATH "${CMAKE_BINARY_DIR}/lib")
+bedload_set_warnings(bedload)
+
+install(TARGETS bedload_framework EXPORT bedloadTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS bedload RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/bedload DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/bedload/version.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/bedload)

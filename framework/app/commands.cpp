@@ -1,0 +1,175 @@
+#include "commands.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <fstream>
+#include <iostream>
+
+#include "bedload/core/diagnostics.hpp"
+#include "bedload/core/logging.hpp"
+#include "bedload/core/plugin_loader.hpp"
+#include "bedload/runtime/simulation.hpp"
+#include "bedload/workflow/yaml_values.hpp"
+
+namespace bedload::app {
+
+namespace {
+
+Registry builtinRegistry() {
+  Registry registry;
+  registerBuiltinTypes(registry);
+  return registry;
+}
+
+// Runs `body`, mapping the framework's exceptions to exit codes and messages.
+template <class Body>
+int guarded(Body&& body) {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    std::cerr << e.what() << '\n'
+              << e.diagnostics().size() << (e.diagnostics().size() == 1 ? " problem" : " problems")
+              << " found; nothing was run.\n";
+    return kInvalidInput;
+  } catch (const SimulationError& e) {
+    std::cerr << "simulation failed: " << e.what() << '\n';
+    return kSimulationFailed;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return kOtherError;
+  }
+}
+
+Workflow load(const RunArguments& arguments, Registry& registry) {
+  Diagnostics diagnostics;
+  const auto overrides = parseOverrides(arguments.overrides, diagnostics);
+  diagnostics.throwIfAny();
+  return loadWorkflow(arguments.workflow, overrides, registry);
+}
+
+nlohmann::json describeParam(const ParamSpec& spec) {
+  nlohmann::json param = {{"name", spec.name}, {"type", toString(spec.type)}, {"unit", spec.unit},
+                          {"doc", spec.doc},   {"required", spec.required()}};
+  if (spec.default_value) param["default"] = toJson(*spec.default_value);
+  if (spec.min) param[spec.min_exclusive ? "exclusive_minimum" : "minimum"] = *spec.min;
+  if (spec.max) param[spec.max_exclusive ? "exclusive_maximum" : "maximum"] = *spec.max;
+  if (!spec.choices.empty()) param["choices"] = spec.choices;
+  if (spec.reference_kind) param["reference_kind"] = toString(*spec.reference_kind);
+  return param;
+}
+
+nlohmann::json describePorts(const std::vector<PortSpec>& ports) {
+  auto list = nlohmann::json::array();
+  for (const auto& port : ports) list.push_back({{"name", port.name}, {"type", port.data_type}, {"doc", port.doc}});
+  return list;
+}
+
+void printType(const TypeInfo& info) {
+  fmt::print("{} {}  [plugin {}, {}]\n  {}\n", toString(info.kind), info.name, info.plugin, info.origin,
+             info.params.doc());
+  for (const auto& port : info.ports.inputs) fmt::print("  input  {} ({}): {}\n", port.name, port.data_type, port.doc);
+  for (const auto& port : info.ports.outputs) fmt::print("  output {} ({}): {}\n", port.name, port.data_type, port.doc);
+  for (const auto& spec : info.params.specs()) {
+    std::string facts = toString(spec.type);
+    if (!spec.unit.empty()) facts += ", " + spec.unit;
+    facts += spec.default_value ? ", default " + formatValue(*spec.default_value) : ", required";
+    if (const std::string range = spec.rangeText(); !range.empty()) facts += ", " + range;
+    fmt::print("    {} ({}): {}\n", spec.name, facts, spec.doc);
+  }
+}
+
+}  // namespace
+
+Registry fullRegistry() {
+  Registry registry = builtinRegistry();
+  PluginLoader(std::filesystem::path()).loadAll(registry);
+  return registry;
+}
+
+nlohmann::json describeTypes(const Registry& registry) {
+  auto types = nlohmann::json::array();
+  for (const auto* info : registry.all()) {
+    auto params = nlohmann::json::array();
+    for (const auto& spec : info->params.specs()) params.push_back(describeParam(spec));
+    types.push_back({{"kind", toString(info->kind)},
+                     {"type", info->name},
+                     {"plugin", info->plugin},
+                     {"library", info->origin},
+                     {"doc", info->params.doc()},
+                     {"params", params},
+                     {"inputs", describePorts(info->ports.inputs)},
+                     {"outputs", describePorts(info->ports.outputs)}});
+  }
+  return types;
+}
+
+int runCommand(const RunArguments& arguments) {
+  return guarded([&] {
+    Registry registry = builtinRegistry();
+    Workflow workflow = load(arguments, registry);
+    RunOptions options;
+    options.out_dir = arguments.out_dir.empty() ? std::filesystem::path("runs") / workflow.name : arguments.out_dir;
+    options.threads = arguments.threads;
+    options.until = arguments.until;
+    const RunResult result = runWorkflow(workflow, options);
+    auto log = componentLogger("bedload");
+    if (result.status == RunStatus::Failed) {
+      std::cerr << "simulation failed: " << result.message << "\noutputs so far are in " << options.out_dir.string()
+                << '\n';
+      return static_cast<int>(kSimulationFailed);
+    }
+    if (result.status == RunStatus::Interrupted) {
+      std::cerr << result.message << "; outputs so far are in " << options.out_dir.string() << '\n';
+      return static_cast<int>(kOtherError);
+    }
+    log->info("done: {} steps in {:.3g} s wall; results in {}", result.summary["steps"].get<std::int64_t>(),
+              result.summary["wall_seconds"].get<double>(), options.out_dir.string());
+    return static_cast<int>(kSuccess);
+  });
+}
+
+int checkCommand(const RunArguments& arguments) {
+  return guarded([&] {
+    Registry registry = builtinRegistry();
+    const Workflow workflow = load(arguments, registry);
+    fmt::print("{}: valid: {} components, time step {:.4g} s{} , {} steps to t = {:.4g} s\n",
+               arguments.workflow.string(), workflow.components.size(), workflow.run.time_step,
+               workflow.run.auto_time_step ? " (auto, " + workflow.run.time_step_reason + ")" : "",
+               stepCount(workflow.run.end_time, workflow.run.time_step), workflow.run.end_time);
+    return static_cast<int>(kSuccess);
+  });
+}
+
+int pluginsCommand(bool as_json) {
+  return guarded([&] {
+    const Registry registry = fullRegistry();
+    if (as_json) {
+      nlohmann::json plugins = nlohmann::json::array();
+      for (const auto& plugin : registry.plugins())
+        plugins.push_back({{"name", plugin.name}, {"version", plugin.version}, {"file", plugin.file.string()}});
+      std::cout << nlohmann::json{{"plugins", plugins}, {"types", describeTypes(registry)}}.dump(2) << '\n';
+      return static_cast<int>(kSuccess);
+    }
+    for (const auto& plugin : registry.plugins())
+      fmt::print("plugin {} {} ({})\n", plugin.name, plugin.version, plugin.file.string());
+    fmt::print("\n");
+    for (const auto* info : registry.all()) printType(*info);
+    return static_cast<int>(kSuccess);
+  });
+}
+
+int schemaCommand(const std::filesystem::path& out_dir) {
+  return guarded([&] {
+    const Registry registry = fullRegistry();
+    for (const auto& [name, schema] : generateSchemas(registry)) {
+      const auto file = out_dir / name;
+      std::filesystem::create_directories(file.parent_path());
+      std::ofstream(file) << schema.dump(2) << '\n';
+    }
+    fmt::print("wrote schemas to {}\n", out_dir.string());
+    return static_cast<int>(kSuccess);
+  });
+}
+
+}  // namespace bedload::app

@@ -1,0 +1,37 @@
+// The `bedload` program's commands (see ../shared/INTERFACE.md).
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bedload/core/registry.hpp"
+
+namespace bedload::app {
+
+enum ExitCode { kSuccess = 0, kOtherError = 1, kInvalidInput = 2, kSimulationFailed = 3 };
+
+struct RunArguments {
+  std::filesystem::path workflow;
+  std::vector<std::string> overrides;
+  std::filesystem::path out_dir;  // empty: runs/<workflow name>/
+  int threads = 1;
+  std::optional<double> until;
+};
+
+int runCommand(const RunArguments& arguments);
+int checkCommand(const RunArguments& arguments);
+int pluginsCommand(bool as_json);
+int schemaCommand(const std::filesystem::path& out_dir);
+
+// Registry with the built-in types and every plugin library in the search path.
+Registry fullRegistry();
+// JSON description of every registered type (`bedload plugins --json`).
+nlohmann::json describeTypes(const Registry& registry);
+// The generated schemas: file name (relative to the schema folder) -> schema.
+std::vector<std::pair<std::string, nlohmann::json>> generateSchemas(const Registry& registry);
+
+}  // namespace bedload::app

@@ -1,0 +1,51 @@
+// bedload: declare a coupled fluid-DEM experiment in YAML and run it.
+#include <CLI/CLI.hpp>
+
+#include "bedload/version.hpp"
+#include "commands.hpp"
+
+namespace {
+
+void addRunOptions(CLI::App& command, bedload::app::RunArguments& arguments) {
+  command.add_option("workflow", arguments.workflow, "workflow YAML file")->required()->check(CLI::ExistingFile);
+  command.add_option("--set", arguments.overrides,
+                     "override a workflow parameter (NAME=VALUE) or a component parameter (COMPONENT.PARAM=VALUE)");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"bedload: coupled fluid-DEM simulation of bedload transport"};
+  cli.set_version_flag("--version", std::string("bedload ") + bedload::kVersion + " (" + bedload::kGitRevision + ")");
+  cli.require_subcommand(1);
+
+  bedload::app::RunArguments run_arguments;
+  auto* run = cli.add_subcommand("run", "run a workflow");
+  addRunOptions(*run, run_arguments);
+  run->add_option("--out", run_arguments.out_dir, "run folder (default runs/<workflow name>/)");
+  run->add_option("--threads", run_arguments.threads, "threads to use")->check(CLI::Range(1, 1024));
+  run->add_option("--until", run_arguments.until, "stop at this simulated time (s)")->check(CLI::PositiveNumber);
+
+  bedload::app::RunArguments check_arguments;
+  auto* check = cli.add_subcommand("check", "validate a workflow without running it (exit 0 valid, 2 invalid)");
+  addRunOptions(*check, check_arguments);
+
+  bool as_json = false;
+  auto* plugins = cli.add_subcommand("plugins", "list the component types of every plugin found");
+  plugins->add_flag("--json", as_json, "print JSON");
+
+  std::filesystem::path schema_dir;
+  auto* schema = cli.add_subcommand("schema", "write the JSON Schemas of the workflow format and every type");
+  schema->add_option("--out", schema_dir, "folder to write to")->required();
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = cli.exit(e);
+    return code == 0 ? 0 : bedload::app::kInvalidInput;
+  }
+  if (*run) return bedload::app::runCommand(run_arguments);
+  if (*check) return bedload::app::checkCommand(check_arguments);
+  if (*plugins) return bedload::app::pluginsCommand(as_json);
+  return bedload::app::schemaCommand(schema_dir);
+}

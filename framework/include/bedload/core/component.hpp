@@ -1,0 +1,131 @@
+// Components: the two roles of a workflow's building blocks.
+//  - Closures (contact_law, drag_closure, turbulence_model) are models called
+//    from inner loops; a node holds one through a reference parameter.
+//  - Nodes (stage, averager, post_processor) are scheduled in the workflow
+//    graph and exchange data through typed ports.
+#pragma once
+
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "bedload/core/export.hpp"
+
+namespace spdlog {
+class logger;
+}
+
+namespace bedload {
+
+enum class Kind { ContactLaw, DragClosure, TurbulenceModel, Stage, Averager, PostProcessor };
+
+BEDLOAD_API std::string toString(Kind kind);
+BEDLOAD_API std::optional<Kind> kindFromString(const std::string& text);
+BEDLOAD_API std::vector<std::string> kindNames();
+BEDLOAD_API bool isNodeKind(Kind kind);
+
+class BEDLOAD_API Component {
+ public:
+  virtual ~Component();
+  Component() = default;
+  Component(const Component&) = delete;
+  Component& operator=(const Component&) = delete;
+
+  const std::string& name() const { return name_; }
+  void setName(std::string name);
+  // The component's named logger ("bedload.<name>"), writing to the terminal and run.log.
+  spdlog::logger& log() const;
+
+ private:
+  std::string name_;
+  std::shared_ptr<spdlog::logger> logger_;
+};
+
+class BEDLOAD_API Closure : public Component {};
+
+// Data exchanged through ports. Each concrete type names itself with a static
+// `type_name`, which is the port type checked by the graph.
+class BEDLOAD_API PortData {
+ public:
+  virtual ~PortData();
+  virtual std::string_view typeName() const = 0;
+};
+
+struct BEDLOAD_API PortSpec {
+  std::string name;
+  std::string data_type;
+  std::string doc;
+};
+
+struct BEDLOAD_API Ports {
+  std::vector<PortSpec> inputs;
+  std::vector<PortSpec> outputs;
+
+  template <class T>
+  Ports& input(std::string name, std::string doc) {
+    inputs.push_back({std::move(name), std::string(T::type_name), std::move(doc)});
+    return *this;
+  }
+  template <class T>
+  Ports& output(std::string name, std::string doc) {
+    outputs.push_back({std::move(name), std::string(T::type_name), std::move(doc)});
+    return *this;
+  }
+  const PortSpec* findInput(const std::string& name) const;
+  const PortSpec* findOutput(const std::string& name) const;
+};
+
+class RunContext;
+
+// Stability of an explicit integration inside a node, for the node's own step.
+struct BEDLOAD_API TimeStepLimit {
+  double stable = std::numeric_limits<double>::infinity();       // refuse steps above this
+  double recommended = std::numeric_limits<double>::infinity();  // used by `time_step: auto`
+  std::string reason;                                            // what sets the limit
+};
+
+class BEDLOAD_API Node : public Component {
+ public:
+  // Called once, in graph order, before the first step; inputs are connected.
+  virtual void initialize(RunContext&) {}
+  // One scheduled call. `RunContext::nodeTimeStep()` is the time since the last call.
+  virtual void execute(RunContext& context) = 0;
+  // Called once after the last step (also when the run stops early).
+  virtual void finalize(RunContext&) {}
+  virtual TimeStepLimit timeStepLimit() const { return {}; }
+  // Number of particles the node moves (for particle-steps per second).
+  virtual std::size_t particleCount() const { return 0; }
+
+  std::shared_ptr<PortData> output(const std::string& port) const;
+  void connectInput(const std::string& port, std::shared_ptr<PortData> data);
+  bool hasInput(const std::string& port) const { return inputs_.count(port) != 0; }
+  std::vector<std::string> outputNames() const;
+
+ protected:
+  template <class T, class... Args>
+  std::shared_ptr<T> provide(const std::string& port, Args&&... args) {
+    auto data = std::make_shared<T>(std::forward<Args>(args)...);
+    outputs_[port] = data;
+    return data;
+  }
+  template <class T>
+  T& input(const std::string& port) const {
+    PortData& data = connectedInput(port);
+    if (data.typeName() != T::type_name) throwPortTypeError(port, T::type_name, data.typeName());
+    return static_cast<T&>(data);
+  }
+
+ private:
+  PortData& connectedInput(const std::string& port) const;
+  [[noreturn]] void throwPortTypeError(const std::string& port, std::string_view expected,
+                                       std::string_view actual) const;
+
+  std::map<std::string, std::shared_ptr<PortData>> outputs_;
+  std::map<std::string, std::shared_ptr<PortData>> inputs_;
+};
+
+}  // namespace bedload

@@ -1,0 +1,41 @@
+// The run's HDF5 file (profiles.h5): `/meta/` (resolved workflow, versions,
+// seed, threads), `/series/` time series that grow as the run goes, and
+// `/profiles/` datasets. Every write is flushed so that the file stays valid
+// and readable when the run stops early.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "bedload/core/export.hpp"
+
+namespace bedload {
+
+class BEDLOAD_API OutputStore {
+ public:
+  explicit OutputStore(const std::filesystem::path& file);  // creates or truncates
+  ~OutputStore();
+  OutputStore(const OutputStore&) = delete;
+  OutputStore& operator=(const OutputStore&) = delete;
+
+  const std::filesystem::path& file() const { return file_; }
+  void writeString(const std::string& path, const std::string& text);
+  void writeInt(const std::string& path, std::int64_t value);
+  void writeDoubles(const std::string& path, const std::vector<double>& values, const std::string& unit = "");
+  // Appends to a growing 1-D dataset, creating it on first use.
+  void appendDoubles(const std::string& path, const std::vector<double>& values, const std::string& unit = "");
+  void flush();
+
+ private:
+  void createParentGroups(const std::string& path);
+  void setUnit(std::int64_t dataset, const std::string& unit);
+
+  std::filesystem::path file_;
+  std::int64_t handle_ = -1;
+  std::map<std::string, std::int64_t> growing_;  // open appendable datasets
+};
+
+}  // namespace bedload

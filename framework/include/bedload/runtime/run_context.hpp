@@ -1,0 +1,52 @@
+// What a scheduled node sees of the run: clock, steps, seed, threads, the
+// summary of scalar results, and the output files.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "bedload/core/export.hpp"
+#include "bedload/io/output_store.hpp"
+
+namespace bedload {
+
+class BEDLOAD_API RunContext {
+ public:
+  RunContext(double time_step, std::uint64_t seed, int threads, std::filesystem::path run_directory,
+             OutputStore& output)
+      : time_step_(time_step), seed_(seed), threads_(threads), run_directory_(std::move(run_directory)),
+        output_(output) {}
+
+  double time() const { return time_; }
+  std::int64_t step() const { return step_; }
+  double timeStep() const { return time_step_; }
+  // Simulated time the current call covers (every * time step; 0 at start and end).
+  double nodeTimeStep() const { return node_time_step_; }
+  std::uint64_t seed() const { return seed_; }
+  int threads() const { return threads_; }
+  const std::filesystem::path& runDirectory() const { return run_directory_; }
+  OutputStore& output() { return output_; }
+  // Scalar results for summary.json (SI units).
+  nlohmann::json& summary() { return summary_; }
+  const nlohmann::json& summary() const { return summary_; }
+
+  void advanceTo(std::int64_t step) {
+    step_ = step;
+    time_ = static_cast<double>(step) * time_step_;
+  }
+  void setNodeTimeStep(double seconds) { node_time_step_ = seconds; }
+
+ private:
+  double time_ = 0.0;
+  std::int64_t step_ = 0;
+  double time_step_;
+  double node_time_step_ = 0.0;
+  std::uint64_t seed_;
+  int threads_;
+  std::filesystem::path run_directory_;
+  OutputStore& output_;
+  nlohmann::json summary_ = nlohmann::json::object();
+};
+
+}  // namespace bedload

@@ -1,0 +1,141 @@
+#include "bedload/io/output_store.hpp"
+
+#include <hdf5.h>
+
+#include <stdexcept>
+
+namespace bedload {
+
+namespace {
+
+void check(herr_t status, const std::string& what) {
+  if (status < 0) throw std::runtime_error("HDF5: cannot " + what);
+}
+
+hid_t checkId(hid_t id, const std::string& what) {
+  if (id < 0) throw std::runtime_error("HDF5: cannot " + what);
+  return id;
+}
+
+std::string parentOf(const std::string& path) {
+  const auto slash = path.rfind('/');
+  return slash == std::string::npos || slash == 0 ? "/" : path.substr(0, slash);
+}
+
+bool exists(hid_t file, const std::string& path) {
+  return H5Lexists(file, path.c_str(), H5P_DEFAULT) > 0;
+}
+
+}  // namespace
+
+OutputStore::OutputStore(const std::filesystem::path& file) : file_(file) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  handle_ = checkId(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "create " + file.string());
+}
+
+OutputStore::~OutputStore() {
+  for (auto& [path, dataset] : growing_) H5Dclose(dataset);
+  if (handle_ >= 0) H5Fclose(handle_);
+}
+
+void OutputStore::createParentGroups(const std::string& path) {
+  std::string partial;
+  const std::string parent = parentOf(path);
+  std::size_t start = 1;
+  while (start <= parent.size()) {
+    const std::size_t end = std::min(parent.find('/', start), parent.size());
+    partial += "/" + parent.substr(start, end - start);
+    if (partial != "/" && !exists(handle_, partial))
+      check(H5Gclose(checkId(H5Gcreate2(handle_, partial.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                             "create group " + partial)),
+            "close group");
+    start = end + 1;
+  }
+}
+
+void OutputStore::setUnit(std::int64_t dataset, const std::string& unit) {
+  if (unit.empty()) return;
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, unit.size());
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t attribute = H5Acreate2(dataset, "unit", type, space, H5P_DEFAULT, H5P_DEFAULT);
+  check(H5Awrite(attribute, type, unit.data()), "write unit");
+  H5Aclose(attribute);
+  H5Sclose(space);
+  H5Tclose(type);
+}
+
+void OutputStore::writeString(const std::string& path, const std::string& text) {
+  createParentGroups(path);
+  if (exists(handle_, path)) H5Ldelete(handle_, path.c_str(), H5P_DEFAULT);
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, H5T_VARIABLE);
+  H5Tset_cset(type, H5T_CSET_UTF8);
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t dataset =
+      checkId(H5Dcreate2(handle_, path.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create " + path);
+  const char* data = text.c_str();
+  check(H5Dwrite(dataset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, &data), "write " + path);
+  H5Dclose(dataset);
+  H5Sclose(space);
+  H5Tclose(type);
+}
+
+void OutputStore::writeInt(const std::string& path, std::int64_t value) {
+  createParentGroups(path);
+  if (exists(handle_, path)) H5Ldelete(handle_, path.c_str(), H5P_DEFAULT);
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t dataset = checkId(
+      H5Dcreate2(handle_, path.c_str(), H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create " + path);
+  check(H5Dwrite(dataset, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value), "write " + path);
+  H5Dclose(dataset);
+  H5Sclose(space);
+}
+
+void OutputStore::writeDoubles(const std::string& path, const std::vector<double>& values, const std::string& unit) {
+  createParentGroups(path);
+  if (exists(handle_, path)) H5Ldelete(handle_, path.c_str(), H5P_DEFAULT);
+  const hsize_t size = values.size();
+  const hid_t space = H5Screate_simple(1, &size, nullptr);
+  const hid_t dataset = checkId(
+      H5Dcreate2(handle_, path.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create " + path);
+  check(H5Dwrite(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "write " + path);
+  setUnit(dataset, unit);
+  H5Dclose(dataset);
+  H5Sclose(space);
+}
+
+void OutputStore::appendDoubles(const std::string& path, const std::vector<double>& values, const std::string& unit) {
+  auto it = growing_.find(path);
+  if (it == growing_.end()) {
+    createParentGroups(path);
+    const hsize_t initial = 0, unlimited = H5S_UNLIMITED, chunk = 1024;
+    const hid_t space = H5Screate_simple(1, &initial, &unlimited);
+    const hid_t properties = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(properties, 1, &chunk);
+    const hid_t dataset = checkId(
+        H5Dcreate2(handle_, path.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, properties, H5P_DEFAULT), "create " + path);
+    H5Pclose(properties);
+    H5Sclose(space);
+    setUnit(dataset, unit);
+    it = growing_.emplace(path, dataset).first;
+  }
+  if (values.empty()) return;
+  const hid_t dataset = it->second;
+  const hid_t old_space = H5Dget_space(dataset);
+  hsize_t old_size = 0;
+  H5Sget_simple_extent_dims(old_space, &old_size, nullptr);
+  H5Sclose(old_space);
+  const hsize_t count = values.size(), new_size = old_size + count;
+  check(H5Dset_extent(dataset, &new_size), "extend " + path);
+  const hid_t file_space = H5Dget_space(dataset);
+  H5Sselect_hyperslab(file_space, H5S_SELECT_SET, &old_size, nullptr, &count, nullptr);
+  const hid_t memory_space = H5Screate_simple(1, &count, nullptr);
+  check(H5Dwrite(dataset, H5T_NATIVE_DOUBLE, memory_space, file_space, H5P_DEFAULT, values.data()), "append " + path);
+  H5Sclose(memory_space);
+  H5Sclose(file_space);
+}
+
+void OutputStore::flush() { check(H5Fflush(handle_, H5F_SCOPE_GLOBAL), "flush " + file_.string()); }
+
+}  // namespace bedload

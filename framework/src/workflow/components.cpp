@@ -1,0 +1,205 @@
+// Components: kind, type and validated parameters; construction and wiring.
+#include <set>
+
+#include "loader_context.hpp"
+
+namespace bedload::detail {
+
+namespace {
+
+const std::vector<std::string> kComponentKeys = {"kind", "type", "params"};
+
+std::string unknownTypeMessage(LoaderContext& context, Kind kind, const std::string& type) {
+  const auto names = context.registry().typeNames(kind);
+  const std::string suggestion = closestMatch(type, names);
+  std::string message = "unknown " + toString(kind) + " type '" + type + "'";
+  if (!suggestion.empty()) message += "; did you mean '" + suggestion + "'?";
+  message += " Registered " + toString(kind) + " types: " + joinNames(names);
+  for (const auto* info : context.registry().all())
+    if (info->name == type) message += " ('" + type + "' is a " + toString(info->kind) + ")";
+  if (context.workflow().plugins.empty()) message += ". Is the plugin that provides it listed under plugins:?";
+  return message;
+}
+
+// Reads name, kind and type of every component; parameters come in a second pass.
+void readComponentHeaders(LoaderContext& context, const YAML::Node& components) {
+  for (const auto& item : components) {
+    const std::string name = item.first.Scalar();
+    const std::string path = joinPath("components", name);
+    const YAML::Node body = item.second;
+    if (!body.IsMap()) {
+      context.error(body, path, "expected {kind: KIND, type: TYPE, params: {...}}");
+      continue;
+    }
+    context.checkKeys(body, path, kComponentKeys, {"kind", "type"});
+    if (!body["kind"] || !body["type"]) continue;
+    const std::string kind_text = body["kind"].Scalar();
+    const auto kind = kindFromString(kind_text);
+    if (!kind) {
+      const std::string suggestion = closestMatch(kind_text, kindNames());
+      context.error(body["kind"], path + ".kind",
+                    "unknown kind '" + kind_text + "'" +
+                        (suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?") +
+                        " Valid kinds: " + joinNames(kindNames()));
+      continue;
+    }
+    const TypeInfo* type = context.registry().find(*kind, body["type"].Scalar());
+    if (type == nullptr) {
+      context.error(body["type"], path + ".type", unknownTypeMessage(context, *kind, body["type"].Scalar()));
+      continue;
+    }
+    ComponentInstance instance;
+    instance.name = name;
+    instance.kind = *kind;
+    instance.type = type;
+    instance.where = context.at(item.first);
+    context.workflow().components.push_back(std::move(instance));
+  }
+}
+
+class ParamValidator {
+ public:
+  ParamValidator(LoaderContext& context, ComponentInstance& instance, const YAML::Node& body)
+      : context_(context), instance_(instance), body_(body), path_(joinPath("components", instance.name)) {}
+
+  void run() {
+    const YAML::Node params = body_["params"];
+    if (params && !params.IsMap()) {
+      context_.error(params, path_ + ".params", "expected a mapping of parameter names to values");
+      return;
+    }
+    const ParamDecl& decl = instance_.type->params;
+    if (params) reportUnknownKeys(params, decl);
+    const auto& overrides = context_.component_overrides[instance_.name];
+    for (const auto& [key, value] : overrides)
+      if (decl.find(key) == nullptr) reportUnknownOverride(key, decl);
+    bool all_valid = true;
+    for (const auto& spec : decl.specs()) {
+      const auto override_it = overrides.find(spec.name);
+      const bool is_written = params && params[spec.name];
+      if (override_it != overrides.end())
+        all_valid &= validate(spec, override_it->second, is_written ? params[spec.name] : body_,
+                              " (set on the command line)");
+      else if (is_written)
+        all_valid &= validateWritten(spec, params[spec.name]);
+      else if (spec.default_value)
+        instance_.params.set(spec.name, *spec.default_value);
+      else
+        all_valid &= reportMissing(spec);
+    }
+    if (all_valid) runCrossChecks(decl, params);
+  }
+
+ private:
+  std::string paramPath(const std::string& name) const { return path_ + ".params." + name; }
+
+  void reportUnknownKeys(const YAML::Node& params, const ParamDecl& decl) {
+    for (const auto& item : params) {
+      const std::string key = item.first.Scalar();
+      if (decl.find(key) != nullptr) continue;
+      const std::string suggestion = closestMatch(key, decl.names());
+      context_.error(item.first, paramPath(key),
+                     "unknown parameter '" + key + "' of " + toString(instance_.kind) + " type '" +
+                         instance_.type->name + "'" + (suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?") +
+                         " Valid parameters: " + joinNames(decl.names()));
+    }
+  }
+
+  void reportUnknownOverride(const std::string& key, const ParamDecl& decl) {
+    const std::string suggestion = closestMatch(key, decl.names());
+    context_.diagnostics().add({"<command line>", 1, 1}, "--set " + instance_.name + "." + key,
+                               "unknown parameter '" + key + "' of " + instance_.type->name +
+                                   (suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?") +
+                                   " Valid parameters: " + joinNames(decl.names()));
+  }
+
+  bool validateWritten(const ParamSpec& spec, const YAML::Node& written) {
+    const ResolvedNode resolved = context_.substitute(written, paramPath(spec.name));
+    if (!resolved.node.IsDefined()) return false;
+    return validate(spec, resolved.node, written, resolved.origin);
+  }
+
+  // Converts and range-checks `value`; problems are reported at `where`.
+  bool validate(const ParamSpec& spec, const YAML::Node& value, const YAML::Node& where, const std::string& origin) {
+    std::string error;
+    const auto converted = convertValue(spec, value, error);
+    if (!converted) {
+      context_.error(where, paramPath(spec.name), error + origin);
+      return false;
+    }
+    if (const std::string violation = spec.rangeViolation(*converted); !violation.empty()) {
+      context_.error(where, paramPath(spec.name), violation + (spec.unit.empty() ? "" : " " + spec.unit) + origin);
+      return false;
+    }
+    instance_.params.set(spec.name, *converted);
+    return true;
+  }
+
+  bool reportMissing(const ParamSpec& spec) {
+    context_.error(body_["params"] ? body_["params"] : body_, path_ + ".params",
+                   "missing required parameter '" + spec.name + "' (" + toString(spec.type) +
+                       (spec.unit.empty() ? "" : ", " + spec.unit) + "): " + spec.doc);
+    return false;
+  }
+
+  void runCrossChecks(const ParamDecl& decl, const YAML::Node& params) {
+    std::vector<ParamIssue> issues;
+    for (const auto check : decl.crossChecks()) check(instance_.params, issues);
+    for (const auto& issue : issues) {
+      const YAML::Node where = params && params[issue.param] ? params[issue.param] : body_;
+      context_.error(where, paramPath(issue.param), issue.message);
+    }
+  }
+
+  LoaderContext& context_;
+  ComponentInstance& instance_;
+  const YAML::Node body_;
+  const std::string path_;
+};
+
+void checkReferences(LoaderContext& context, const YAML::Node& components) {
+  auto& workflow = context.workflow();
+  for (auto& instance : workflow.components) {
+    for (const auto& spec : instance.type->params.specs()) {
+      if (spec.type != ParamType::Reference || !instance.params.has(spec.name)) continue;
+      const std::string& target = instance.params.getString(spec.name);
+      const ComponentInstance* referenced = workflow.find(target);
+      const YAML::Node body = components[instance.name];
+      const YAML::Node where = body["params"] && body["params"][spec.name] ? body["params"][spec.name] : body;
+      const std::string path = "components." + instance.name + ".params." + spec.name;
+      if (referenced == nullptr) {
+        std::vector<std::string> candidates;
+        for (const auto& other : workflow.components)
+          if (other.kind == *spec.reference_kind) candidates.push_back(other.name);
+        context.error(where, path,
+                      "no component named '" + target + "'; components of kind " + toString(*spec.reference_kind) +
+                          ": " + joinNames(candidates));
+      } else if (referenced->kind != *spec.reference_kind) {
+        context.error(where, path,
+                      "'" + target + "' is a " + toString(referenced->kind) + ", expected a " +
+                          toString(*spec.reference_kind));
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void readComponents(LoaderContext& context, const YAML::Node& root) {
+  const YAML::Node components = root["components"];
+  if (!components) return;
+  if (!components.IsMap()) {
+    context.error(components, "components", "expected a mapping of component names to {kind, type, params}");
+    return;
+  }
+  readComponentHeaders(context, components);
+  for (const auto& [name, overrides] : context.component_overrides)
+    if (context.workflow().find(name) == nullptr && !components[name])
+      context.diagnostics().add({"<command line>", 1, 1}, "--set " + name + "." + overrides.begin()->first,
+                                "no component named '" + name + "'");
+  for (auto& instance : context.workflow().components)
+    ParamValidator(context, instance, components[instance.name]).run();
+  checkReferences(context, components);
+}
+
+}  // namespace bedload::detail

@@ -1,0 +1,133 @@
+// Construction after validation: components in reference order, port wiring,
+// and the base time step from the nodes' stability limits.
+#include <cmath>
+#include <functional>
+#include <sstream>
+
+#include "loader_context.hpp"
+
+namespace bedload::detail {
+
+namespace {
+
+// Creates the object; the deleter holds the plugin library so its code outlives the object.
+std::shared_ptr<Component> createObject(const ComponentInstance& instance) {
+  std::unique_ptr<Component> object = instance.type->factory(instance.params);
+  std::shared_ptr<void> library = instance.type->library;
+  std::shared_ptr<Component> shared(object.release(), [library](Component* component) { delete component; });
+  shared->setName(instance.name);
+  return shared;
+}
+
+std::vector<std::string> referencedNames(const ComponentInstance& instance) {
+  std::vector<std::string> names;
+  for (const auto& spec : instance.type->params.specs())
+    if (spec.type == ParamType::Reference) names.push_back(instance.params.getString(spec.name));
+  return names;
+}
+
+// Orders components so that every referenced component is built before its users.
+std::vector<std::size_t> constructionOrder(LoaderContext& context) {
+  auto& components = context.workflow().components;
+  std::vector<std::size_t> order;
+  std::vector<int> state(components.size(), 0);
+  std::function<bool(std::size_t)> visit = [&](std::size_t i) {
+    if (state[i] == 2) return true;
+    if (state[i] == 1) {
+      context.diagnostics().add(components[i].where, "components." + components[i].name,
+                                "components reference each other in a cycle");
+      return false;
+    }
+    state[i] = 1;
+    for (const auto& target : referencedNames(components[i])) {
+      for (std::size_t j = 0; j < components.size(); ++j)
+        if (components[j].name == target && !visit(j)) return false;
+    }
+    state[i] = 2;
+    order.push_back(i);
+    return true;
+  };
+  for (std::size_t i = 0; i < components.size(); ++i)
+    if (!visit(i)) return {};
+  return order;
+}
+
+void construct(LoaderContext& context, ComponentInstance& instance) {
+  for (const auto& spec : instance.type->params.specs()) {
+    if (spec.type != ParamType::Reference) continue;
+    const std::string target = instance.params.getString(spec.name);
+    instance.params.setReference(spec.name, target, context.workflow().find(target)->object);
+  }
+  try {
+    instance.object = createObject(instance);
+  } catch (const std::exception& e) {
+    context.diagnostics().add(instance.where, "components." + instance.name, e.what());
+  }
+}
+
+void wire(LoaderContext& context) {
+  auto& workflow = context.workflow();
+  for (const auto& edge : workflow.edges) {
+    auto* from = dynamic_cast<Node*>(workflow.find(edge.from_component)->object.get());
+    auto* to = dynamic_cast<Node*>(workflow.find(edge.to_component)->object.get());
+    auto data = from->output(edge.from_port);
+    if (!data)
+      throw PluginError("component '" + edge.from_component + "' (" + workflow.find(edge.from_component)->type->name +
+                        ") declares output '" + edge.from_port + "' but does not provide it");
+    to->connectInput(edge.to_port, std::move(data));
+  }
+}
+
+std::string formatSeconds(double seconds) {
+  std::ostringstream out;
+  out.precision(4);
+  out << seconds << " s";
+  return out.str();
+}
+
+void resolveTimeStep(LoaderContext& context, const YAML::Node& root) {
+  auto& workflow = context.workflow();
+  RunSettings& run = workflow.run;
+  double recommended = std::numeric_limits<double>::infinity();
+  for (const auto& entry : workflow.schedule) {
+    if (entry.when != ScheduleEntry::When::Every) continue;
+    const double every = static_cast<double>(entry.every);
+    for (const auto& name : entry.run) {
+      const auto* node = dynamic_cast<const Node*>(workflow.find(name)->object.get());
+      const TimeStepLimit limit = node->timeStepLimit();
+      if (limit.recommended / every < recommended) {
+        recommended = limit.recommended / every;
+        run.time_step_reason = name + ": " + limit.reason;
+      }
+      if (!run.auto_time_step && run.time_step * every > limit.stable * (1.0 + 1e-12))
+        context.error(root["run"]["time_step"], "run.time_step",
+                      "time step " + formatSeconds(run.time_step) + " is above the stable limit of '" + name + "' (" +
+                          formatSeconds(limit.stable / every) + " per base step: " + limit.reason +
+                          "); use at most that, or `auto` (" + formatSeconds(recommended) + ")");
+    }
+  }
+  if (!run.auto_time_step) return;
+  if (!std::isfinite(recommended)) {
+    context.error(root["run"], "run.time_step",
+                  "`auto` needs a scheduled node with a time-step limit, and none has one; give the step in seconds");
+    return;
+  }
+  run.time_step = recommended;
+}
+
+}  // namespace
+
+void constructComponents(LoaderContext& context, const YAML::Node& root) {
+  const auto order = constructionOrder(context);
+  if (!context.diagnostics().empty()) return;
+  auto& components = context.workflow().components;
+  for (const std::size_t i : order) construct(context, components[i]);
+  if (!context.diagnostics().empty()) return;
+  std::vector<ComponentInstance> ordered;
+  for (const std::size_t i : order) ordered.push_back(std::move(components[i]));
+  components = std::move(ordered);
+  wire(context);
+  resolveTimeStep(context, root);
+}
+
+}  // namespace bedload::detail

@@ -1,0 +1,145 @@
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "loader_context.hpp"
+
+namespace bedload {
+
+namespace detail {
+
+std::string joinPath(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+std::string indexPath(const std::string& parent, std::size_t index) {
+  return parent + "[" + std::to_string(index) + "]";
+}
+
+void LoaderContext::checkKeys(const YAML::Node& map, const std::string& path, const std::vector<std::string>& allowed,
+                              const std::vector<std::string>& required) {
+  for (const auto& item : map) {
+    const std::string key = item.first.Scalar();
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+    const std::string suggestion = closestMatch(key, allowed);
+    error(item.first, joinPath(path, key),
+          "unknown key '" + key + "'" + (suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?") +
+              " Valid keys: " + joinNames(allowed));
+  }
+  for (const auto& key : required)
+    if (!map[key]) error(map, path.empty() ? key : path, "missing required key '" + key + "'");
+}
+
+ResolvedNode LoaderContext::substitute(const YAML::Node& node, const std::string& path) {
+  static const std::regex whole(R"(^\$\{([A-Za-z_][A-Za-z0-9_]*)\}$)");
+  std::smatch match;
+  if (!node.IsScalar() || !std::regex_match(node.Scalar(), match, whole)) return {node, ""};
+  const std::string name = match[1];
+  for (const auto& parameter : workflow_.parameters) {
+    if (parameter.name != name) continue;
+    const std::string value_text = parameter.value.IsScalar() ? parameter.value.Scalar() : describeNode(parameter.value);
+    return {parameter.value, " (from parameter '" + name + "' = " + value_text +
+                                 (parameter.overridden ? ", set on the command line)" : ")")};
+  }
+  std::vector<std::string> names;
+  for (const auto& parameter : workflow_.parameters) names.push_back(parameter.name);
+  const std::string suggestion = closestMatch(name, names);
+  error(node, path,
+        "unknown workflow parameter '" + name + "'" + (suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?") +
+            " Declared parameters: " + joinNames(names));
+  return {YAML::Node(YAML::NodeType::Undefined), ""};
+}
+
+namespace {
+
+const std::vector<std::string> kTopLevelKeys = {"format", "name",     "description", "parameters", "plugins",
+                                                "components", "graph", "schedule",   "run"};
+
+std::optional<YAML::Node> parseDocument(LoaderContext& context) {
+  std::ifstream in(context.file());
+  if (!in) {
+    context.diagnostics().add({context.fileName(), 0, 0}, "", "cannot read the workflow file");
+    return std::nullopt;
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    return YAML::Load(text.str());
+  } catch (const YAML::ParserException& e) {
+    context.diagnostics().add({context.fileName(), e.mark.line + 1, e.mark.column + 1}, "",
+                              "YAML syntax error: " + e.msg);
+    return std::nullopt;
+  }
+}
+
+void readEnvelope(LoaderContext& context, const YAML::Node& root) {
+  context.checkKeys(root, "", kTopLevelKeys, {"format", "components", "schedule", "run"});
+  if (const auto format = root["format"]; format && (!format.IsScalar() || format.Scalar() != kWorkflowFormat))
+    context.error(format, "format", "unsupported format " + describeNode(format) + "; expected " + kWorkflowFormat);
+  Workflow& workflow = context.workflow();
+  workflow.name = context.file().stem().string();
+  if (const auto name = root["name"]) {
+    if (name.IsScalar()) workflow.name = name.Scalar();
+    else context.error(name, "name", "expected a string, got " + describeNode(name));
+  }
+  if (const auto description = root["description"]; description && description.IsScalar())
+    workflow.description = description.Scalar();
+}
+
+}  // namespace
+}  // namespace detail
+
+std::vector<Override> parseOverrides(const std::vector<std::string>& arguments, Diagnostics& diagnostics) {
+  static const std::regex form(R"(^([A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)?)=(.*)$)");
+  std::vector<Override> overrides;
+  for (std::size_t i = 0; i < arguments.size(); ++i) {
+    std::smatch match;
+    if (!std::regex_match(arguments[i], match, form) || match[3].length() == 0) {
+      diagnostics.add({"<command line>", 1, static_cast<int>(i + 1)}, "--set " + arguments[i],
+                      "expected NAME=VALUE or COMPONENT.PARAM=VALUE");
+      continue;
+    }
+    overrides.push_back({match[1], match[3]});
+  }
+  return overrides;
+}
+
+const ComponentInstance* Workflow::find(const std::string& component) const {
+  for (const auto& instance : components)
+    if (instance.name == component) return &instance;
+  return nullptr;
+}
+
+std::vector<std::string> Workflow::nodesInGraphOrder() const {
+  std::vector<std::string> order;
+  for (const auto when : {ScheduleEntry::When::Start, ScheduleEntry::When::Every, ScheduleEntry::When::End})
+    for (const auto& entry : schedule)
+      if (entry.when == when) order.insert(order.end(), entry.run.begin(), entry.run.end());
+  return order;
+}
+
+Workflow loadWorkflow(const std::filesystem::path& file, const std::vector<Override>& overrides, Registry& registry) {
+  detail::LoaderContext context(file, registry);
+  context.setFileName(file.string());
+  auto root = detail::parseDocument(context);
+  if (root && !root->IsMap()) {
+    context.error(*root, "", "a workflow must be a mapping with keys " + joinNames(detail::kTopLevelKeys));
+    root.reset();
+  }
+  if (!root) throw InputError(context.diagnostics().items());
+
+  context.workflow().file = file;
+  detail::readEnvelope(context, *root);
+  detail::readParameters(context, *root, overrides);
+  detail::loadPlugins(context, *root);
+  detail::readComponents(context, *root);
+  detail::readGraph(context, *root);
+  detail::readSchedule(context, *root);
+  detail::readRunSettings(context, *root);
+  context.diagnostics().throwIfAny();
+  detail::constructComponents(context, *root);
+  context.diagnostics().throwIfAny();
+  return std::move(context.workflow());
+}
+
+}  // namespace bedload

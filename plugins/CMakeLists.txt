@@ -1,0 +1,6 @@
+# One folder per plugin: <kind>_<model>/, each built by bedload_add_plugin().
+set(BEDLOAD_PLUGINS drag_dallavalle drag_stokes stage_settling_sphere)
+foreach(plugin ${BEDLOAD_PLUGINS})
+  add_subdirectory(${plugin})
+  install(TARGETS bedload_${plugin} LIBRARY DESTINATION ${BEDLOAD_PLUGIN_INSTALL_DIR})
+endforeach()
