@@ -1,1 +1,52 @@
+# Test suite. Labels: unit, plugins, verification, workflows, install (default CI);
+# long checks get the label `slow` and run with `ctest -L slow`.
 find_package(GTest REQUIRED)
+include(GoogleTest)
+set(BEDLOAD_PYTHON /usr/bin/python3)
+
+add_executable(bedload_tests
+  unit/test_params.cpp
+  unit/test_workflow.cpp
+  unit/test_registry.cpp
+  plugins/test_drag_closures.cpp
+  plugins/test_plugin_loader.cpp
+  verification/test_settling_sphere.cpp
+  support/test_types.cpp
+  support/temp_files.cpp)
+target_include_directories(bedload_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/plugins)
+target_link_libraries(bedload_tests PRIVATE bedload::framework GTest::gtest_main
+  drag_dallavalle_objects drag_stokes_objects stage_settling_sphere_objects)
+target_compile_definitions(bedload_tests PRIVATE
+  BEDLOAD_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_plugins"
+  BEDLOAD_BUILD_PLUGIN_DIR="${BEDLOAD_PLUGIN_OUTPUT_DIRECTORY}")
+bedload_set_warnings(bedload_tests)
+add_dependencies(bedload_tests bedload_abi_mismatch bedload_duplicate_stokes bedload_drag_stokes)
+gtest_discover_tests(bedload_tests PROPERTIES LABELS unit)
+
+# Plugins built only for the loader tests.
+bedload_add_plugin(abi_mismatch SOURCES plugins/test_plugin_types.cpp ENTRY plugins/abi_mismatch_entry.cpp
+                   OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/test_plugins)
+bedload_add_plugin(duplicate_stokes SOURCES plugins/duplicate_stokes.cpp ENTRY plugins/duplicate_stokes_entry.cpp
+                   OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/test_plugins)
+target_include_directories(duplicate_stokes_objects PRIVATE ${PROJECT_SOURCE_DIR}/plugins)
+target_link_libraries(bedload_duplicate_stokes PRIVATE drag_stokes_objects)
+
+set(BEDLOAD_EXE $<TARGET_FILE:bedload>)
+add_test(NAME workflows.invalid_corpus
+         COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_invalid.py ${BEDLOAD_EXE}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/workflows/invalid)
+add_test(NAME workflows.swap_closure
+         COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/swap_closure.py ${BEDLOAD_EXE}
+                 ${PROJECT_SOURCE_DIR}/workflows/settling_sphere.yaml)
+add_test(NAME workflows.shipped_run_check
+         COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_shipped.py ${BEDLOAD_EXE}
+                 ${PROJECT_SOURCE_DIR}/workflows)
+add_test(NAME schemas.up_to_date
+         COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_schemas.py ${BEDLOAD_EXE}
+                 ${PROJECT_SOURCE_DIR}/schemas ${PROJECT_SOURCE_DIR}/workflows)
+set_tests_properties(workflows.invalid_corpus workflows.swap_closure workflows.shipped_run_check schemas.up_to_date
+                     PROPERTIES LABELS workflows)
+add_test(NAME install.out_of_tree_plugin
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/out_of_tree_plugin.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_test)
+set_tests_properties(install.out_of_tree_plugin PROPERTIES LABELS install TIMEOUT 900)

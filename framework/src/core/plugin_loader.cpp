@@ -4,6 +4,7 @@
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 #include <cstdlib>
+#include <dlfcn.h>
 #include <set>
 
 #include "bedload/core/diagnostics.hpp"
@@ -36,6 +37,17 @@ std::string searchedText(const std::vector<fs::path>& folders) {
   std::vector<std::string> names;
   for (const auto& folder : folders) names.push_back(folder.string());
   return joinNames(names);
+}
+
+// The dynamic loader's own explanation (missing symbol, wrong architecture, ...).
+std::string dynamicLoaderError(const fs::path& file) {
+  void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (handle != nullptr) {
+    dlclose(handle);
+    return "unknown error";
+  }
+  const char* reason = dlerror();
+  return reason != nullptr ? reason : "unknown error";
 }
 
 std::string pluginNameFromFile(const fs::path& file) {
@@ -113,7 +125,7 @@ LoadedPlugin PluginLoader::loadFile(const fs::path& file, Registry& registry) {
   std::error_code error;
   library->load(canonical.string(), boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local, error);
   if (error)
-    throw PluginError("cannot load plugin library " + canonical.string() + ": " + error.message() +
+    throw PluginError("cannot load plugin library " + canonical.string() + ": " + dynamicLoaderError(canonical) +
                       " (searched " + searchedText(search_path_) + ")");
   if (!library->has("bedload_plugin_manifest"))
     throw PluginError(canonical.string() + " is not a bedload plugin: it exports no bedload_plugin_manifest");

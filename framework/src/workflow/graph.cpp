@@ -216,14 +216,14 @@ void checkScheduleOrder(LoaderContext& context, const YAML::Node& schedule) {
 void readGraph(LoaderContext& context, const YAML::Node& root) {
   const YAML::Node graph = root["graph"];
   std::map<std::string, const YAML::Node> connected;
-  if (graph && !graph.IsSequence()) {
+  if (graph && !graph.IsSequence() && !graph.IsNull()) {
     context.error(graph, "graph", "expected a list of edges {from: COMPONENT.PORT, to: COMPONENT.PORT}");
     return;
   }
-  if (graph)
+  if (graph && graph.IsSequence())
     for (std::size_t i = 0; i < graph.size(); ++i) readEdge(context, graph[i], indexPath("graph", i), connected);
   reportUnconnectedInputs(context, connected);
-  if (graph) checkCycles(context, graph);
+  if (graph && graph.IsSequence()) checkCycles(context, graph);
 }
 
 void readSchedule(LoaderContext& context, const YAML::Node& root) {

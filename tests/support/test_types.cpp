@@ -1,0 +1,83 @@
+#include "support/test_types.hpp"
+
+#include "bedload/data/time_series.hpp"
+#include "bedload/runtime/run_context.hpp"
+
+namespace bedload::test {
+
+namespace {
+
+class OtherData : public PortData {
+ public:
+  static constexpr std::string_view type_name = "other_data";
+  std::string_view typeName() const override { return type_name; }
+};
+
+// Appends (t, calls) at each call; `limit` tests a stable-step check.
+class Counter : public Node {
+ public:
+  static constexpr Kind kind = Kind::Stage;
+  static constexpr const char* type_name = "counter";
+  static ParamDecl validParams() {
+    ParamDecl decl("counts its calls");
+    decl.addDouble("stable_step", "largest stable base step").unit("s").defaultValue(1.0).greaterThan(0.0);
+    decl.addInt("start", "first value").defaultValue(std::int64_t{0});
+    decl.addChoice("mode", {"up", "down"}, "direction").defaultValue(std::string("up"));
+    decl.addVector3("direction", "a vector").unit("1").defaultValue(Eigen::Vector3d(1, 0, 0));
+    decl.addDoubleList("levels", "a list").unit("m").defaultValue(std::vector<double>{}).atLeast(0.0);
+    decl.addBool("verbose", "a flag").defaultValue(false);
+    return decl;
+  }
+  static Ports ports() { return Ports().output<TimeSeries>("count", "calls so far"); }
+  explicit Counter(const ParamSet& params)
+      : stable_(params.getDouble("stable_step")), value_(static_cast<double>(params.getInt("start"))),
+        sign_(params.getString("mode") == "up" ? 1.0 : -1.0) {
+    series_ = provide<TimeSeries>("count");
+    series_->addColumn("t", "s");
+    series_->addColumn("count", "1");
+  }
+  void execute(RunContext& context) override {
+    value_ += sign_;
+    series_->appendRow({context.time(), value_});
+  }
+  TimeStepLimit timeStepLimit() const override { return {stable_, stable_ / 10.0, "test limit"}; }
+
+ private:
+  double stable_, value_, sign_;
+  std::shared_ptr<TimeSeries> series_;
+};
+
+class Relay : public Node {
+ public:
+  static constexpr Kind kind = Kind::Averager;
+  static constexpr const char* type_name = "relay";
+  static ParamDecl validParams() { return ParamDecl("passes a series on"); }
+  static Ports ports() {
+    return Ports().input<TimeSeries>("in", "series in").output<TimeSeries>("out", "series out");
+  }
+  explicit Relay(const ParamSet&) { provide<TimeSeries>("out"); }
+  void execute(RunContext&) override {}
+};
+
+class OtherSource : public Node {
+ public:
+  static constexpr Kind kind = Kind::Stage;
+  static constexpr const char* type_name = "other_source";
+  static ParamDecl validParams() { return ParamDecl("gives another port type"); }
+  static Ports ports() { return Ports().output<OtherData>("data", "not a series"); }
+  explicit OtherSource(const ParamSet&) { provide<OtherData>("data"); }
+  void execute(RunContext&) override {}
+};
+
+}  // namespace
+
+Registry testRegistry() {
+  Registry registry;
+  registerBuiltinTypes(registry);
+  registerType<Counter>(registry);
+  registerType<Relay>(registry);
+  registerType<OtherSource>(registry);
+  return registry;
+}
+
+}  // namespace bedload::test

@@ -1,0 +1,193 @@
+// Workflow loading: envelope, parameters and --set overrides, graph checks
+// (missing input, port type mismatch, unlagged cycle), schedule checks,
+// time-step limits, and sub-cycled execution.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "bedload/data/time_series.hpp"
+#include "bedload/runtime/simulation.hpp"
+#include "bedload/workflow/workflow.hpp"
+#include "support/temp_files.hpp"
+#include "support/test_types.hpp"
+
+namespace bedload {
+namespace {
+
+const std::string kHeader = "format: bedload-workflow/1\n";
+
+const std::string kValid = kHeader + R"(parameters:
+  start: {default: 5, doc: first value}
+components:
+  count: {kind: stage, type: counter, params: {start: "${start}", stable_step: 1.0e-3}}
+  writer: {kind: post_processor, type: series_writer}
+graph:
+  - {from: count.count, to: writer.series}
+schedule:
+  - {every: 3, run: [count]}
+  - {every: 1, run: [writer]}
+run: {time_step: auto, end_time: 1.0e-3}
+)";
+
+class WorkflowTest : public ::testing::Test {
+ protected:
+  Workflow load(const std::string& text, const std::vector<std::string>& sets = {}) {
+    Diagnostics diagnostics;
+    const auto overrides = parseOverrides(sets, diagnostics);
+    diagnostics.throwIfAny();
+    registry_ = test::testRegistry();
+    return loadWorkflow(dir_.write("w.yaml", text), overrides, registry_);
+  }
+  // The diagnostics that loading `text` must produce.
+  std::vector<Diagnostic> problems(const std::string& text, const std::vector<std::string>& sets = {}) {
+    try {
+      load(text, sets);
+    } catch (const InputError& e) {
+      return e.diagnostics();
+    }
+    ADD_FAILURE() << "the workflow was accepted:\n" << text;
+    return {};
+  }
+  static bool mentions(const std::vector<Diagnostic>& found, const std::string& text) {
+    for (const auto& d : found)
+      if (d.format().find(text) != std::string::npos) return true;
+    return false;
+  }
+  static std::string all(const std::vector<Diagnostic>& found) {
+    std::string text;
+    for (const auto& d : found) text += d.format() + "\n";
+    return text;
+  }
+  static std::string replace(std::string text, const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return text.replace(at, from.size(), to);
+  }
+
+  test::TempDir dir_;
+  Registry registry_;
+};
+
+TEST_F(WorkflowTest, ValidWorkflowResolvesParametersAndAutoStep) {
+  const Workflow workflow = load(kValid);
+  EXPECT_EQ(workflow.name, "w");
+  EXPECT_EQ(workflow.find("count")->params.getInt("start"), 5);
+  EXPECT_DOUBLE_EQ(workflow.run.time_step, 1.0e-3 / 10.0 / 3.0) << "recommended step / every";
+  EXPECT_EQ(workflow.resolved()["components"]["count"]["params"]["mode"], "up") << "defaults are resolved";
+}
+
+TEST_F(WorkflowTest, SetOverridesWorkflowAndComponentParameters) {
+  const Workflow workflow = load(kValid, {"start=7", "count.mode=down"});
+  EXPECT_EQ(workflow.find("count")->params.getInt("start"), 7);
+  EXPECT_EQ(workflow.find("count")->params.getString("mode"), "down");
+  EXPECT_TRUE(workflow.resolved()["parameters"]["start"]["overridden"].get<bool>());
+}
+
+TEST_F(WorkflowTest, BadSetValuesAreReported) {
+  EXPECT_TRUE(mentions(problems(kValid, {"start=abc"}), "expected a number like the default '5'"));
+  EXPECT_TRUE(mentions(problems(kValid, {"strat=3"}), "did you mean 'start'?"));
+  EXPECT_TRUE(mentions(problems(kValid, {"count.mode=sideways"}), "'sideways' is not a valid choice"));
+  EXPECT_TRUE(mentions(problems(kValid, {"count.stabel_step=1"}), "did you mean 'stable_step'?"));
+  EXPECT_TRUE(mentions(problems(kValid, {"start=2.5"}), "expected an integer, got '2.5' (from parameter 'start'"));
+  Diagnostics diagnostics;
+  parseOverrides({"novalue"}, diagnostics);
+  EXPECT_FALSE(diagnostics.empty());
+}
+
+TEST_F(WorkflowTest, UnknownKeyHasLocationAndSuggestion) {
+  const auto found = problems(replace(kValid, "params: {start", "parms: {start"));
+  ASSERT_FALSE(found.empty());
+  EXPECT_EQ(found.front().where.line, 5);
+  EXPECT_EQ(found.front().where.column, 39);
+  EXPECT_TRUE(mentions(found, "components.count.parms: unknown key 'parms'; did you mean 'params'?")) << all(found);
+}
+
+TEST_F(WorkflowTest, AllProblemsAreReportedTogether) {
+  std::string text = replace(kValid, "stable_step: 1.0e-3", "stable_step: -1");
+  text = replace(text, "type: series_writer", "type: series_writr");
+  const auto found = problems(text);
+  EXPECT_TRUE(mentions(found, "value -1 is out of range (0, +inf) s")) << all(found);
+  EXPECT_TRUE(mentions(found, "did you mean 'series_writer'?")) << all(found);
+}
+
+TEST_F(WorkflowTest, MissingInputIsReported) {
+  const auto found = problems(replace(kValid, "  - {from: count.count, to: writer.series}\n", ""));
+  EXPECT_TRUE(mentions(found, "input port 'series' (time_series) is not connected")) << all(found);
+}
+
+TEST_F(WorkflowTest, PortTypeMismatchIsReported) {
+  std::string text = replace(kValid, "  writer:", "  other: {kind: stage, type: other_source}\n  writer:");
+  text = replace(text, "from: count.count", "from: other.data");
+  text = replace(text, "run: [count]", "run: [count, other]");
+  const auto found = problems(text);
+  EXPECT_TRUE(mentions(found, "port type mismatch: other.data gives other_data but writer.series takes time_series"))
+      << all(found);
+}
+
+const std::string kCycle = kHeader + R"(components:
+  a: {kind: averager, type: relay}
+  b: {kind: averager, type: relay}
+graph:
+  - {from: a.out, to: b.in}
+  - {from: b.out, to: a.in LAG}
+schedule:
+  - {every: 1, run: [a, b]}
+run: {time_step: 1.0e-3, end_time: 1.0e-2}
+)";
+
+TEST_F(WorkflowTest, UnlaggedCycleIsRefusedAndLaggedAccepted) {
+  const auto found = problems(replace(kCycle, " LAG", ""));
+  EXPECT_TRUE(mentions(found, "cycle without a lagged edge: a -> b -> a")) << all(found);
+  EXPECT_NO_THROW(load(replace(kCycle, " LAG}", ", lag: 1}")));
+}
+
+TEST_F(WorkflowTest, ScheduleChecks) {
+  EXPECT_TRUE(mentions(problems(replace(kValid, "  - {every: 1, run: [writer]}\n", "")),
+                       "node 'writer' is never run"));
+  EXPECT_TRUE(mentions(problems(replace(kValid, "run: [writer]", "run: [writer, count]")), "is already scheduled"));
+  EXPECT_TRUE(mentions(problems(replace(kValid, "every: 3, run: [count]", "every: 0, run: [count]")),
+                       "expected a whole number of base steps >= 1"));
+  const std::string reversed = replace(replace(kValid, "run: [count]}", "run: [writer]}"), "1, run: [writer]}",
+                                       "1, run: [count]}");
+  EXPECT_TRUE(mentions(problems(reversed), "'writer' runs before 'count'")) << all(problems(reversed));
+  EXPECT_TRUE(mentions(problems(replace(kValid, "run: [count]}", "run: [count, cuont]}")),
+                       "no component named 'cuont'; did you mean 'count'?"));
+}
+
+TEST_F(WorkflowTest, TimeStepAboveStableLimitIsRefused) {
+  const auto found = problems(replace(kValid, "time_step: auto", "time_step: 1.0e-3"));
+  EXPECT_TRUE(mentions(found, "is above the stable limit of 'count'")) << all(found);
+  EXPECT_NO_THROW(load(replace(kValid, "time_step: auto", "time_step: 3.0e-4")));
+}
+
+TEST_F(WorkflowTest, SyntaxErrorHasLocation) {
+  const auto found = problems(kHeader + "components: {a: [1, 2}\n");
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_TRUE(mentions(found, "YAML syntax error")) << all(found);
+  EXPECT_EQ(found.front().where.line, 2);
+}
+
+TEST_F(WorkflowTest, SubCyclingRunsEachNodeAtItsRate) {
+  Workflow workflow = load(replace(kValid, "time_step: auto", "time_step: 1.0e-4"));
+  RunOptions options;
+  options.out_dir = dir_.path() / "run";
+  const RunResult result = runWorkflow(workflow, options);
+  ASSERT_EQ(result.status, RunStatus::Completed) << result.message;
+  EXPECT_EQ(result.summary["steps"], 10);
+  std::ifstream in(options.out_dir / "resolved_workflow.json");
+  const auto resolved = nlohmann::json::parse(in);
+  EXPECT_EQ(resolved["run"]["time_step"], 1.0e-4);
+  // Steps 0, 3, 6, 9 of 10: four calls of the every-3 counter.
+  EXPECT_EQ(result.summary["n_particles"], 0);
+  EXPECT_TRUE(std::filesystem::exists(options.out_dir / "profiles.h5"));
+  EXPECT_TRUE(std::filesystem::exists(options.out_dir / "run.log"));
+  auto* counter = dynamic_cast<Node*>(workflow.find("count")->object.get());
+  ASSERT_NE(counter, nullptr);
+  auto series = std::dynamic_pointer_cast<TimeSeries>(counter->output("count"));
+  ASSERT_NE(series, nullptr);
+  EXPECT_EQ(series->rows(), 4u);
+  EXPECT_EQ(series->columns()[1].values.back(), 9.0) << "start 5 plus four calls";
+}
+
+}  // namespace
+}  // namespace bedload
