@@ -11,19 +11,21 @@ add_executable(bedload_tests
   plugins/test_drag_closures.cpp
   plugins/test_plugin_loader.cpp
   verification/test_settling_sphere.cpp
-  support/test_types.cpp
   support/temp_files.cpp)
 target_include_directories(bedload_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/plugins)
 target_link_libraries(bedload_tests PRIVATE bedload::framework GTest::gtest_main
-  drag_dallavalle_objects drag_stokes_objects stage_settling_sphere_objects)
+  drag_dallavalle_objects drag_stokes_objects stage_settling_sphere_objects test_nodes_objects)
 target_compile_definitions(bedload_tests PRIVATE
   BEDLOAD_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_plugins"
   BEDLOAD_BUILD_PLUGIN_DIR="${BEDLOAD_PLUGIN_OUTPUT_DIRECTORY}")
 bedload_set_warnings(bedload_tests)
-add_dependencies(bedload_tests bedload_abi_mismatch bedload_duplicate_stokes bedload_drag_stokes)
+add_dependencies(bedload_tests bedload_test_nodes bedload_abi_mismatch bedload_duplicate_stokes bedload_drag_stokes)
 gtest_discover_tests(bedload_tests PROPERTIES LABELS unit)
 
-# Plugins built only for the loader tests.
+# Plugins built only for tests.
+bedload_add_plugin(test_nodes SOURCES support/test_types.cpp ENTRY support/test_nodes_entry.cpp
+                   OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/test_plugins)
+target_include_directories(test_nodes_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 bedload_add_plugin(abi_mismatch SOURCES plugins/test_plugin_types.cpp ENTRY plugins/abi_mismatch_entry.cpp
                    OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/test_plugins)
 bedload_add_plugin(duplicate_stokes SOURCES plugins/duplicate_stokes.cpp ENTRY plugins/duplicate_stokes_entry.cpp
@@ -34,7 +36,7 @@ target_link_libraries(bedload_duplicate_stokes PRIVATE drag_stokes_objects)
 set(BEDLOAD_EXE $<TARGET_FILE:bedload>)
 add_test(NAME workflows.invalid_corpus
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_invalid.py ${BEDLOAD_EXE}
-                 ${CMAKE_CURRENT_SOURCE_DIR}/workflows/invalid)
+                 ${CMAKE_CURRENT_SOURCE_DIR}/workflows/invalid ${CMAKE_CURRENT_BINARY_DIR}/test_plugins)
 add_test(NAME workflows.swap_closure
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/swap_closure.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows/settling_sphere.yaml)

@@ -71,12 +71,16 @@ class OtherSource : public Node {
 
 }  // namespace
 
+void registerTestNodes(Registrar& registrar) {
+  registerType<Counter>(registrar);
+  registerType<Relay>(registrar);
+  registerType<OtherSource>(registrar);
+}
+
 Registry testRegistry() {
   Registry registry;
   registerBuiltinTypes(registry);
-  registerType<Counter>(registry);
-  registerType<Relay>(registry);
-  registerType<OtherSource>(registry);
+  registerTestNodes(registry);
   return registry;
 }
 

@@ -6,6 +6,8 @@
 
 namespace bedload::test {
 
+// Registers the test types (also the test plugin `test_nodes`).
+void registerTestNodes(Registrar& registrar);
 // Registers the built-in types and the test types.
 Registry testRegistry();
 

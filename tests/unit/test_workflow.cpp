@@ -99,7 +99,7 @@ TEST_F(WorkflowTest, UnknownKeyHasLocationAndSuggestion) {
   ASSERT_FALSE(found.empty());
   EXPECT_EQ(found.front().where.line, 5);
   EXPECT_EQ(found.front().where.column, 39);
-  EXPECT_TRUE(mentions(found, "components.count.parms: unknown key 'parms'; did you mean 'params'?")) << all(found);
+  EXPECT_TRUE(mentions(found, "components.count.parms: unknown key 'parms' (did you mean 'params'?)")) << all(found);
 }
 
 TEST_F(WorkflowTest, AllProblemsAreReportedTogether) {
@@ -151,7 +151,7 @@ TEST_F(WorkflowTest, ScheduleChecks) {
                                        "1, run: [count]}");
   EXPECT_TRUE(mentions(problems(reversed), "'writer' runs before 'count'")) << all(problems(reversed));
   EXPECT_TRUE(mentions(problems(replace(kValid, "run: [count]}", "run: [count, cuont]}")),
-                       "no component named 'cuont'; did you mean 'count'?"));
+                       "no component named 'cuont' (did you mean 'count'?)"));
 }
 
 TEST_F(WorkflowTest, TimeStepAboveStableLimitIsRefused) {

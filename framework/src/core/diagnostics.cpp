@@ -71,6 +71,11 @@ std::string closestMatch(const std::string& word, const std::vector<std::string>
   return best;
 }
 
+std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates) {
+  const std::string suggestion = closestMatch(word, candidates);
+  return suggestion.empty() ? "" : " (did you mean '" + suggestion + "'?)";
+}
+
 std::string joinNames(const std::vector<std::string>& names) {
   std::string text;
   for (const auto& name : names) {

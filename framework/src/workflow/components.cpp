@@ -11,14 +11,11 @@ const std::vector<std::string> kComponentKeys = {"kind", "type", "params"};
 
 std::string unknownTypeMessage(LoaderContext& context, Kind kind, const std::string& type) {
   const auto names = context.registry().typeNames(kind);
-  const std::string suggestion = closestMatch(type, names);
-  std::string message = "unknown " + toString(kind) + " type '" + type + "'";
-  if (!suggestion.empty()) message += "; did you mean '" + suggestion + "'?";
-  message += " Registered " + toString(kind) + " types: " + joinNames(names);
+  std::string message = "unknown " + toString(kind) + " type '" + type + "'" + didYouMean(type, names) +
+                        "; registered " + toString(kind) + " types: " + joinNames(names);
   for (const auto* info : context.registry().all())
     if (info->name == type) message += " ('" + type + "' is a " + toString(info->kind) + ")";
-  if (context.workflow().plugins.empty()) message += ". Is the plugin that provides it listed under plugins:?";
-  return message;
+  return message + "; is the plugin that provides it listed under plugins:? (`bedload plugins` lists all)";
 }
 
 // Reads name, kind and type of every component; parameters come in a second pass.
@@ -36,11 +33,10 @@ void readComponentHeaders(LoaderContext& context, const YAML::Node& components) 
     const std::string kind_text = body["kind"].Scalar();
     const auto kind = kindFromString(kind_text);
     if (!kind) {
-      const std::string suggestion = closestMatch(kind_text, kindNames());
       context.error(body["kind"], path + ".kind",
                     "unknown kind '" + kind_text + "'" +
-                        (suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?") +
-                        " Valid kinds: " + joinNames(kindNames()));
+                        didYouMean(kind_text, kindNames()) +
+                        "; valid kinds: " + joinNames(kindNames()));
       continue;
     }
     const TypeInfo* type = context.registry().find(*kind, body["type"].Scalar());
@@ -97,20 +93,18 @@ class ParamValidator {
     for (const auto& item : params) {
       const std::string key = item.first.Scalar();
       if (decl.find(key) != nullptr) continue;
-      const std::string suggestion = closestMatch(key, decl.names());
       context_.error(item.first, paramPath(key),
                      "unknown parameter '" + key + "' of " + toString(instance_.kind) + " type '" +
-                         instance_.type->name + "'" + (suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?") +
-                         " Valid parameters: " + joinNames(decl.names()));
+                         instance_.type->name + "'" + didYouMean(key, decl.names()) +
+                         "; valid parameters: " + joinNames(decl.names()));
     }
   }
 
   void reportUnknownOverride(const std::string& key, const ParamDecl& decl) {
-    const std::string suggestion = closestMatch(key, decl.names());
     context_.diagnostics().add({"<command line>", 1, 1}, "--set " + instance_.name + "." + key,
                                "unknown parameter '" + key + "' of " + instance_.type->name +
-                                   (suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?") +
-                                   " Valid parameters: " + joinNames(decl.names()));
+                                   didYouMean(key, decl.names()) +
+                                   "; valid parameters: " + joinNames(decl.names()));
   }
 
   bool validateWritten(const ParamSpec& spec, const YAML::Node& written) {
@@ -128,7 +122,8 @@ class ParamValidator {
       return false;
     }
     if (const std::string violation = spec.rangeViolation(*converted); !violation.empty()) {
-      context_.error(where, paramPath(spec.name), violation + (spec.unit.empty() ? "" : " " + spec.unit) + origin);
+      const bool has_unit = !spec.unit.empty() && spec.unit != "1";
+      context_.error(where, paramPath(spec.name), violation + (has_unit ? " " + spec.unit : "") + origin);
       return false;
     }
     instance_.params.set(spec.name, *converted);

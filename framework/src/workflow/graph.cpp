@@ -178,10 +178,9 @@ void checkScheduledNames(LoaderContext& context, const YAML::Node& schedule) {
       if (instance == nullptr) {
         std::vector<std::string> names;
         for (const auto& c : workflow.components) names.push_back(c.name);
-        const std::string suggestion = closestMatch(run[i], names);
         context.error(run_node[i], path,
                       "no component named '" + run[i] + "'" +
-                          (suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?"));
+                          didYouMean(run[i], names));
       } else if (!isNodeKind(instance->kind)) {
         context.error(run_node[i], path,
                       "'" + run[i] + "' is a " + toString(instance->kind) + " (a closure): it is not scheduled");

@@ -21,10 +21,9 @@ void LoaderContext::checkKeys(const YAML::Node& map, const std::string& path, co
   for (const auto& item : map) {
     const std::string key = item.first.Scalar();
     if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-    const std::string suggestion = closestMatch(key, allowed);
     error(item.first, joinPath(path, key),
-          "unknown key '" + key + "'" + (suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?") +
-              " Valid keys: " + joinNames(allowed));
+          "unknown key '" + key + "'" + didYouMean(key, allowed) +
+              "; valid keys: " + joinNames(allowed));
   }
   for (const auto& key : required)
     if (!map[key]) error(map, path.empty() ? key : path, "missing required key '" + key + "'");
@@ -43,10 +42,9 @@ ResolvedNode LoaderContext::substitute(const YAML::Node& node, const std::string
   }
   std::vector<std::string> names;
   for (const auto& parameter : workflow_.parameters) names.push_back(parameter.name);
-  const std::string suggestion = closestMatch(name, names);
   error(node, path,
-        "unknown workflow parameter '" + name + "'" + (suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?") +
-            " Declared parameters: " + joinNames(names));
+        "unknown workflow parameter '" + name + "'" + didYouMean(name, names) +
+            "; declared parameters: " + joinNames(names));
   return {YAML::Node(YAML::NodeType::Undefined), ""};
 }
 
@@ -129,13 +127,19 @@ Workflow loadWorkflow(const std::filesystem::path& file, const std::vector<Overr
   if (!root) throw InputError(context.diagnostics().items());
 
   context.workflow().file = file;
-  detail::readEnvelope(context, *root);
-  detail::readParameters(context, *root, overrides);
-  detail::loadPlugins(context, *root);
-  detail::readComponents(context, *root);
-  detail::readGraph(context, *root);
-  detail::readSchedule(context, *root);
-  detail::readRunSettings(context, *root);
+  try {
+    detail::readEnvelope(context, *root);
+    detail::readParameters(context, *root, overrides);
+    detail::loadPlugins(context, *root);
+    detail::readComponents(context, *root);
+    detail::readGraph(context, *root);
+    detail::readSchedule(context, *root);
+    detail::readRunSettings(context, *root);
+  } catch (const YAML::Exception& e) {
+    // A structure the passes above did not expect (e.g. a list where a key was due).
+    context.diagnostics().add({context.fileName(), e.mark.line + 1, e.mark.column + 1}, "",
+                              "unexpected structure: " + e.msg);
+  }
   context.diagnostics().throwIfAny();
   detail::constructComponents(context, *root);
   context.diagnostics().throwIfAny();

@@ -44,11 +44,10 @@ void applyParameterOverride(LoaderContext& context, const Override& override_, c
   }
   std::vector<std::string> names;
   for (const auto& parameter : parameters) names.push_back(parameter.name);
-  const std::string suggestion = closestMatch(override_.key, names);
   context.diagnostics().add({"<command line>", 1, 1}, "--set " + override_.key,
                             "unknown workflow parameter '" + override_.key + "'" +
-                                (suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?") +
-                                " Declared parameters: " + joinNames(names) +
+                                didYouMean(override_.key, names) +
+                                "; declared parameters: " + joinNames(names) +
                                 " (or use COMPONENT.PARAM=VALUE for a component parameter)");
 }
 
@@ -67,6 +66,7 @@ void readParameters(LoaderContext& context, const YAML::Node& root, const std::v
         continue;
       }
       context.checkKeys(item.second, path, kParameterKeys, {"default"});
+      if (!item.second["default"]) continue;
       WorkflowParameter parameter;
       parameter.name = name;
       parameter.value = item.second["default"];

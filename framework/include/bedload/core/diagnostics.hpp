@@ -66,6 +66,8 @@ class BEDLOAD_API PluginError : public std::runtime_error {
 BEDLOAD_API std::size_t editDistance(const std::string& a, const std::string& b);
 // The closest candidate within a small distance, or an empty string.
 BEDLOAD_API std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates);
+// " (did you mean 'x'?)" for the closest candidate, or an empty string.
+BEDLOAD_API std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates);
 // "a, b, c" for messages.
 BEDLOAD_API std::string joinNames(const std::vector<std::string>& names);
 
