@@ -69,12 +69,6 @@ std::shared_ptr<PortData> Node::output(const std::string& port) const {
   return it == outputs_.end() ? nullptr : it->second;
 }
 
-std::vector<std::string> Node::outputNames() const {
-  std::vector<std::string> names;
-  for (const auto& [port, data] : outputs_) names.push_back(port);
-  return names;
-}
-
 void Node::connectInput(const std::string& port, std::shared_ptr<PortData> data) { inputs_[port] = std::move(data); }
 
 PortData& Node::connectedInput(const std::string& port) const {

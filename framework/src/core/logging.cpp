@@ -17,7 +17,10 @@ struct LogState {
   std::shared_ptr<spdlog::sinks::sink> file;
   std::map<std::string, std::shared_ptr<spdlog::logger>> loggers;
 
-  LogState() { terminal->set_pattern("[%^%l%$] %n: %v"); }
+  LogState() {
+    terminal->set_pattern("[%^%l%$] %n: %v");
+    terminal->set_level(spdlog::level::info);  // debug messages go to run.log only
+  }
 
   void applySinks(spdlog::logger& logger) const {
     auto& sinks = logger.sinks();
@@ -64,6 +67,5 @@ void closeLogFile() {
   for (auto& [name, logger] : s.loggers) s.applySinks(*logger);
 }
 
-void setTerminalLevel(const std::string& level) { state().terminal->set_level(spdlog::level::from_str(level)); }
 
 }  // namespace bedload

@@ -102,8 +102,6 @@ class BEDLOAD_API Node : public Component {
 
   std::shared_ptr<PortData> output(const std::string& port) const;
   void connectInput(const std::string& port, std::shared_ptr<PortData> data);
-  bool hasInput(const std::string& port) const { return inputs_.count(port) != 0; }
-  std::vector<std::string> outputNames() const;
 
  protected:
   template <class T, class... Args>

@@ -18,8 +18,6 @@ namespace bedload {
 BEDLOAD_API std::shared_ptr<spdlog::logger> componentLogger(const std::string& name);
 // Adds a file sink (run.log) to every logger, present and future.
 BEDLOAD_API void logToFile(const std::filesystem::path& file);
-// Sets the terminal verbosity: "debug", "info", "warn", "error".
-BEDLOAD_API void setTerminalLevel(const std::string& level);
 // Drops the file sink (end of a run).
 BEDLOAD_API void closeLogFile();
 
