@@ -67,5 +67,4 @@ void closeLogFile() {
   for (auto& [name, logger] : s.loggers) s.applySinks(*logger);
 }
 
-
 }  // namespace bedload

@@ -169,7 +169,7 @@ class Runner {
  private:
   void stepThrough(std::int64_t total_steps, double end_time) {
     for (const auto& name : workflow_.nodesInGraphOrder()) asNode(workflow_, name)->initialize(context_);
-    runAll(nodesAt(workflow_, ScheduleEntry::When::Start), 0.0);
+    runOnce(nodesAt(workflow_, ScheduleEntry::When::Start));
     const auto every = nodesAt(workflow_, ScheduleEntry::When::Every);
     Progress progress(total_steps, end_time);
     std::int64_t step = 0;
@@ -185,11 +185,12 @@ class Runner {
     progress.finish();
     context_.advanceTo(step);
     steps_done_ = step;
-    if (g_stop_signal == 0) runAll(nodesAt(workflow_, ScheduleEntry::When::End), 0.0);
+    if (g_stop_signal == 0) runOnce(nodesAt(workflow_, ScheduleEntry::When::End));
   }
 
-  void runAll(const std::vector<ScheduledNode>& nodes, double node_time_step) {
-    context_.setNodeTimeStep(node_time_step);
+  // `at: start` and `at: end` entries: one call, covering no simulated time.
+  void runOnce(const std::vector<ScheduledNode>& nodes) {
+    context_.setNodeTimeStep(0.0);
     for (const auto& scheduled : nodes) scheduled.node->execute(context_);
   }
 

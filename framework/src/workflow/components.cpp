@@ -163,12 +163,9 @@ void checkReferences(LoaderContext& context, const YAML::Node& components) {
       const YAML::Node where = body["params"] && body["params"][spec.name] ? body["params"][spec.name] : body;
       const std::string path = "components." + instance.name + ".params." + spec.name;
       if (referenced == nullptr) {
-        std::vector<std::string> candidates;
-        for (const auto& other : workflow.components)
-          if (other.kind == *spec.reference_kind) candidates.push_back(other.name);
         context.error(where, path,
                       "no component named '" + target + "'; components of kind " + toString(*spec.reference_kind) +
-                          ": " + joinNames(candidates));
+                          ": " + joinNames(workflow.componentNames(*spec.reference_kind)));
       } else if (referenced->kind != *spec.reference_kind) {
         context.error(where, path,
                       "'" + target + "' is a " + toString(referenced->kind) + ", expected a " +

@@ -59,7 +59,7 @@ const PortSpec* resolvePort(LoaderContext& context, const YAML::Node& node, cons
 }
 
 void readEdge(LoaderContext& context, const YAML::Node& item, const std::string& path,
-              std::map<std::string, const YAML::Node>& connected_inputs) {
+              std::set<std::string>& connected_inputs) {
   if (!item.IsMap()) {
     context.error(item, path, "expected {from: COMPONENT.PORT, to: COMPONENT.PORT, lag: N}");
     return;
@@ -87,11 +87,11 @@ void readEdge(LoaderContext& context, const YAML::Node& item, const std::string&
     context.error(item, path, "input " + input_key + " is already connected (an input takes one edge)");
     return;
   }
-  connected_inputs.emplace(input_key, item);
+  connected_inputs.insert(input_key);
   context.workflow().edges.push_back(edge);
 }
 
-void reportUnconnectedInputs(LoaderContext& context, const std::map<std::string, const YAML::Node>& connected) {
+void reportUnconnectedInputs(LoaderContext& context, const std::set<std::string>& connected) {
   for (const auto& instance : context.workflow().components)
     for (const auto& port : instance.type->ports.inputs)
       if (connected.count(instance.name + "." + port.name) == 0)
@@ -176,11 +176,8 @@ void checkScheduledNames(LoaderContext& context, const YAML::Node& schedule) {
       const std::string path = indexPath(indexPath("schedule", e) + ".run", i);
       const ComponentInstance* instance = workflow.find(run[i]);
       if (instance == nullptr) {
-        std::vector<std::string> names;
-        for (const auto& c : workflow.components) names.push_back(c.name);
         context.error(run_node[i], path,
-                      "no component named '" + run[i] + "'" +
-                          didYouMean(run[i], names));
+                      "no component named '" + run[i] + "'" + didYouMean(run[i], workflow.componentNames()));
       } else if (!isNodeKind(instance->kind)) {
         context.error(run_node[i], path,
                       "'" + run[i] + "' is a " + toString(instance->kind) + " (a closure): it is not scheduled");
@@ -214,15 +211,16 @@ void checkScheduleOrder(LoaderContext& context, const YAML::Node& schedule) {
 
 void readGraph(LoaderContext& context, const YAML::Node& root) {
   const YAML::Node graph = root["graph"];
-  std::map<std::string, const YAML::Node> connected;
   if (graph && !graph.IsSequence() && !graph.IsNull()) {
     context.error(graph, "graph", "expected a list of edges {from: COMPONENT.PORT, to: COMPONENT.PORT}");
     return;
   }
-  if (graph && graph.IsSequence())
+  const bool has_edges = graph && graph.IsSequence();
+  std::set<std::string> connected;
+  if (has_edges)
     for (std::size_t i = 0; i < graph.size(); ++i) readEdge(context, graph[i], indexPath("graph", i), connected);
   reportUnconnectedInputs(context, connected);
-  if (graph && graph.IsSequence()) checkCycles(context, graph);
+  if (has_edges) checkCycles(context, graph);
 }
 
 void readSchedule(LoaderContext& context, const YAML::Node& root) {

@@ -40,8 +40,7 @@ ResolvedNode LoaderContext::substitute(const YAML::Node& node, const std::string
     return {parameter.value, " (from parameter '" + name + "' = " + value_text +
                                  (parameter.overridden ? ", set on the command line)" : ")")};
   }
-  std::vector<std::string> names;
-  for (const auto& parameter : workflow_.parameters) names.push_back(parameter.name);
+  const auto names = workflow_.parameterNames();
   error(node, path,
         "unknown workflow parameter '" + name + "'" + didYouMean(name, names) +
             "; declared parameters: " + joinNames(names));
@@ -106,6 +105,19 @@ const ComponentInstance* Workflow::find(const std::string& component) const {
   for (const auto& instance : components)
     if (instance.name == component) return &instance;
   return nullptr;
+}
+
+std::vector<std::string> Workflow::parameterNames() const {
+  std::vector<std::string> names;
+  for (const auto& parameter : parameters) names.push_back(parameter.name);
+  return names;
+}
+
+std::vector<std::string> Workflow::componentNames(std::optional<Kind> kind) const {
+  std::vector<std::string> names;
+  for (const auto& instance : components)
+    if (!kind || instance.kind == *kind) names.push_back(instance.name);
+  return names;
 }
 
 std::vector<std::string> Workflow::nodesInGraphOrder() const {

@@ -42,8 +42,7 @@ void applyParameterOverride(LoaderContext& context, const Override& override_, c
     parameter.overridden = true;
     return;
   }
-  std::vector<std::string> names;
-  for (const auto& parameter : parameters) names.push_back(parameter.name);
+  const auto names = context.workflow().parameterNames();
   context.diagnostics().add({"<command line>", 1, 1}, "--set " + override_.key,
                             "unknown workflow parameter '" + override_.key + "'" +
                                 didYouMean(override_.key, names) +

@@ -85,6 +85,9 @@ class BEDLOAD_API Workflow {
   RunSettings run;
 
   const ComponentInstance* find(const std::string& component) const;
+  std::vector<std::string> parameterNames() const;
+  // Names of the components, or of those of one kind.
+  std::vector<std::string> componentNames(std::optional<Kind> kind = std::nullopt) const;
   // Scheduled nodes in execution order (start entries, then every, then end).
   std::vector<std::string> nodesInGraphOrder() const;
   // The workflow after defaults and overrides, typed, for the outputs.
