@@ -18,6 +18,9 @@ add_library(bedload_framework SHARED
   src/core/logging.cpp
   src/core/plugin_loader.cpp
   src/data/time_series.cpp
+  src/data/particles.cpp
+  src/dem/neighbour_list.cpp
+  src/dem/engine.cpp
   src/io/output_store.cpp
   src/workflow/yaml_values.cpp
   src/workflow/loader.cpp
@@ -28,7 +31,8 @@ add_library(bedload_framework SHARED
   src/workflow/resolved.cpp
   src/runtime/simulation.cpp
   src/builtin/series_writer.cpp
-  src/interfaces/drag_closure.cpp)
+  src/interfaces/drag_closure.cpp
+  src/interfaces/contact_law.cpp)
 add_library(bedload::framework ALIAS bedload_framework)
 set_target_properties(bedload_framework PROPERTIES OUTPUT_NAME bedload EXPORT_NAME framework)
 target_include_directories(bedload_framework PUBLIC

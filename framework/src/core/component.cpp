@@ -65,8 +65,11 @@ const PortSpec* Ports::findOutput(const std::string& name) const {
 }
 
 std::shared_ptr<PortData> Node::output(const std::string& port) const {
-  const auto it = outputs_.find(port);
-  return it == outputs_.end() ? nullptr : it->second;
+  if (const auto it = outputs_.find(port); it != outputs_.end()) return it->second;
+  const auto forwarded = forwards_.find(port);
+  if (forwarded == forwards_.end()) return nullptr;
+  const auto input = inputs_.find(forwarded->second);
+  return input == inputs_.end() ? nullptr : input->second;
 }
 
 void Node::connectInput(const std::string& port, std::shared_ptr<PortData> data) { inputs_[port] = std::move(data); }

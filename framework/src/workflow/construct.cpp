@@ -1,5 +1,6 @@
 // Construction after validation: components in reference order, port wiring,
 // and the base time step from the nodes' stability limits.
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <sstream>
@@ -65,9 +66,23 @@ void construct(LoaderContext& context, ComponentInstance& instance) {
   }
 }
 
+// Edges in the order their producers run, so that data a node forwards from
+// its input is connected before it is passed on.
+std::vector<const Edge*> edgesInProducerOrder(const Workflow& workflow) {
+  const auto order = workflow.nodesInGraphOrder();
+  const auto position = [&order](const std::string& name) { return std::find(order.begin(), order.end(), name) - order.begin(); };
+  std::vector<const Edge*> edges;
+  for (const auto& edge : workflow.edges) edges.push_back(&edge);
+  std::stable_sort(edges.begin(), edges.end(), [&](const Edge* a, const Edge* b) {
+    return position(a->from_component) < position(b->from_component);
+  });
+  return edges;
+}
+
 void wire(LoaderContext& context) {
   auto& workflow = context.workflow();
-  for (const auto& edge : workflow.edges) {
+  for (const Edge* edge_ptr : edgesInProducerOrder(workflow)) {
+    const Edge& edge = *edge_ptr;
     auto* from = dynamic_cast<Node*>(workflow.find(edge.from_component)->object.get());
     auto* to = dynamic_cast<Node*>(workflow.find(edge.to_component)->object.get());
     auto data = from->output(edge.from_port);
@@ -75,6 +90,18 @@ void wire(LoaderContext& context) {
       throw PluginError("component '" + edge.from_component + "' (" + workflow.find(edge.from_component)->type->name +
                         ") declares output '" + edge.from_port + "' but does not provide it");
     to->connectInput(edge.to_port, std::move(data));
+  }
+}
+
+void notifyConnected(LoaderContext& context) {
+  for (auto& instance : context.workflow().components) {
+    auto* node = dynamic_cast<Node*>(instance.object.get());
+    if (!node) continue;
+    try {
+      node->connected();
+    } catch (const std::invalid_argument& e) {
+      context.diagnostics().add(instance.where, "components." + instance.name, e.what());
+    }
   }
 }
 
@@ -127,6 +154,8 @@ void constructComponents(LoaderContext& context, const YAML::Node& root) {
   for (const std::size_t i : order) ordered.push_back(std::move(components[i]));
   components = std::move(ordered);
   wire(context);
+  notifyConnected(context);
+  if (!context.diagnostics().empty()) return;
   resolveTimeStep(context, root);
 }
 

@@ -92,6 +92,11 @@ class BEDLOAD_API Node : public Component {
  public:
   // Called once, in graph order, before the first step; inputs are connected.
   virtual void initialize(RunContext&) {}
+  // Called once after all inputs are wired, before the time step is resolved:
+  // the place to read the scene from inputs and check it. Throw
+  // std::invalid_argument with the reason to refuse the workflow (reported
+  // as invalid input at the component).
+  virtual void connected() {}
   // One scheduled call. `RunContext::nodeTimeStep()` is the time since the last call.
   virtual void execute(RunContext& context) = 0;
   // Called once after the last step (also when the run stops early).
@@ -110,6 +115,9 @@ class BEDLOAD_API Node : public Component {
     outputs_[port] = data;
     return data;
   }
+  // Passes the data connected to `input` on as `output` (a stage that updates
+  // its input in place, such as the DEM moving the particles it is given).
+  void forward(const std::string& input, const std::string& output) { forwards_[output] = input; }
   template <class T>
   T& input(const std::string& port) const {
     PortData& data = connectedInput(port);
@@ -124,6 +132,7 @@ class BEDLOAD_API Node : public Component {
 
   std::map<std::string, std::shared_ptr<PortData>> outputs_;
   std::map<std::string, std::shared_ptr<PortData>> inputs_;
+  std::map<std::string, std::string> forwards_;  // output port -> input port
 };
 
 }  // namespace bedload

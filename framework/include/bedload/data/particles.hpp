@@ -1,0 +1,84 @@
+// Particles: the DEM state as structure of arrays, with the scene it lives in.
+//
+// Vectors are columns of Eigen::Matrix3Xd (x, y, z contiguous per particle),
+// scalars are std::vectors, so that loops over particles stream through memory
+// and vectorise. Fixed particles (the rough bottom, `fixed = 1`) have zero
+// inverse mass and inertia: they never move but take part in contacts.
+//
+// Domain: periodic in x and y with lengths (L_x, L_y), open in z, with
+// optional flat walls. Positions are wrapped into [0, L) when the neighbour
+// list is rebuilt; between rebuilds a particle may sit up to half the Verlet
+// skin outside the box (see NeighbourList).
+//
+// The stage that produces the particles (a bed, a collision set-up) also
+// states the scene facts that the contact law's stiffness rule needs before
+// the run: the classes present and the largest static granular pressure.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "bedload/core/component.hpp"
+#include "bedload/core/export.hpp"
+
+namespace bedload {
+
+struct BEDLOAD_API ParticleClass {
+  std::string name;       // "small", "large", "bottom", ...
+  double diameter = 0.0;  // m
+  double density = 0.0;   // kg/m^3
+  bool fixed = false;     // members never move
+};
+
+// A flat wall: the plane through `point` with unit `normal` pointing into the grains.
+struct BEDLOAD_API Wall {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+};
+
+struct BEDLOAD_API PeriodicBox {
+  double length_x = 0.0;
+  double length_y = 0.0;
+  double area() const { return length_x * length_y; }
+};
+
+class BEDLOAD_API Particles : public PortData {
+ public:
+  static constexpr std::string_view type_name = "particles";
+  std::string_view typeName() const override { return type_name; }
+
+  // --- the scene, known at construction (before the run) ---
+  PeriodicBox box;
+  std::vector<Wall> walls;
+  std::vector<ParticleClass> classes;
+  // Largest static granular pressure the contacts carry (Pa), 0 when the scene has none.
+  double max_pressure = 0.0;
+
+  // --- per-particle state, filled when the producing stage initialises ---
+  Eigen::Matrix3Xd position, velocity, angular_velocity;
+  Eigen::Matrix3Xd force, torque;                    // total of the last force evaluation
+  Eigen::Matrix3Xd external_force, external_torque;  // filled by other stages (fluid) each step
+  std::vector<double> radius, mass, inverse_mass, inverse_inertia;
+  std::vector<int> class_index;
+  std::vector<std::uint8_t> fixed;
+  std::vector<std::int64_t> id;
+
+  std::size_t size() const { return radius.size(); }
+  std::size_t mobileCount() const;
+  int addClass(ParticleClass particle_class);
+  // Appends a sphere of class `class_index` without spin; returns its index. Ids are 0, 1, 2, ...
+  std::size_t add(int class_index, const Eigen::Vector3d& position,
+                  const Eigen::Vector3d& velocity = Eigen::Vector3d::Zero());
+  // Appends one sphere per column of `positions` (one resize for all of them).
+  void addMany(int class_index, const Eigen::Matrix3Xd& positions,
+               const Eigen::Vector3d& velocity = Eigen::Vector3d::Zero());
+  // Kinetic energy of translation and rotation of the mobile particles (J).
+  double kineticEnergy() const;
+  // Wraps x and y into [0, L).
+  void wrapIntoBox();
+};
+
+}  // namespace bedload

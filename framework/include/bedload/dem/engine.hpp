@@ -1,0 +1,82 @@
+// The DEM engine: velocity-Verlet integration of spheres in a periodic box.
+//
+// One step of length dt, with a = F / m and alpha = T / I from the previous
+// force evaluation:
+//     v_half = v + dt/2 a,            w_half = w + dt/2 alpha
+//     x     += dt v_half              (spheres: no orientation is tracked)
+//     F, T   = m g + F_ext + contacts(x, v_pred, w_pred; v_half, w_half),
+//              v_pred = v_half + dt/2 a  (= v + dt a, an O(dt^2) estimate of v(t + dt))
+//     v = v_half + dt/2 F / m,        w = w_half + dt/2 T / I
+// Second order for position-dependent and velocity-dependent (dashpot) forces
+// alike; symplectic when the forces depend on positions only. Gravity is
+// g = |g| (sin a, 0, -cos a) on a slope of angle a. F_ext and T_ext are the
+// arrays that other stages (fluid forces) fill before each step.
+//
+// Contacts are evaluated in parallel: each thread takes a contiguous block of
+// the pair list and adds into its own force buffer; the buffers are summed in
+// thread order, so a run is bit-identical for a given thread count.
+//
+// The run stops (SimulationError) on a non-finite state or an overlap above
+// `max_overlap_ratio` of the smaller diameter, naming the step and particle.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "bedload/core/export.hpp"
+#include "bedload/data/particles.hpp"
+#include "bedload/dem/neighbour_list.hpp"
+#include "bedload/interfaces/contact_law.hpp"
+
+namespace bedload {
+
+struct BEDLOAD_API DemSettings {
+  Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
+  double skin = 0.0;                // Verlet skin (m)
+  double max_overlap_ratio = 0.25;  // stop above this overlap / diameter
+};
+
+// g = magnitude (sin a, 0, -cos a), a = atan(slope).
+BEDLOAD_API Eigen::Vector3d slopeGravity(double magnitude, double slope);
+
+// Smallest binary contact time over all pairs of classes present (mobile-mobile,
+// mobile-fixed and, when there are walls, mobile-wall).
+BEDLOAD_API double smallestContactTime(const Particles& scene, const ContactLaw& law);
+
+class BEDLOAD_API DemEngine {
+ public:
+  DemEngine(Particles& particles, std::shared_ptr<const ContactLaw> law, DemSettings settings);
+
+  // Builds the neighbour list and evaluates the forces of the initial state.
+  void initialize();
+  // Advances by dt; `step_index` only labels failure messages.
+  void step(double dt, std::int64_t step_index);
+
+  Particles& particles() { return particles_; }
+  const Particles& particles() const { return particles_; }
+  const NeighbourList& neighbours() const { return neighbours_; }
+  const ContactStatistics& contacts() const { return statistics_; }
+  const DemSettings& settings() const { return settings_; }
+  // Energy of the mobile grains in gravity, relative to z = 0 (J).
+  double gravitationalEnergy() const;
+
+ private:
+  void startKick(double half_dt);
+  void drift(double dt);
+  void finishKick(double half_dt);
+  void evaluateForces(double dt);
+  void sumThreadForces();
+  void checkState(std::int64_t step_index) const;
+
+  Particles& particles_;
+  std::shared_ptr<const ContactLaw> law_;
+  DemSettings settings_;
+  NeighbourList neighbours_;
+  Eigen::Matrix3Xd half_velocity_, half_angular_velocity_;
+  std::vector<ContactAccumulator> thread_forces_;
+  ContactStatistics statistics_;
+};
+
+}  // namespace bedload

@@ -1,0 +1,68 @@
+// Verlet neighbour list on a cell list, O(N) per rebuild.
+//
+// A pair (i, j) is listed when |b| < r_i + r_j + skin (minimum image across
+// the periodic x and y boundaries). The list is rebuilt only when some mobile
+// particle has moved more than skin / 2 since the last build, so no contact
+// can be missed in between.
+//
+// Cells: edge h >= 2 r_min + skin, fitted to the box (L / floor(L / h), so any
+// box length works); in z the cells span the particles' current extent, so
+// grains leaving the bed in saltation are still found. Each pair is found
+// once, by its larger sphere (ties: the smaller id), which searches
+// ceil((2 r_i + skin) / h) cells around it: exact for any size ratio, and the
+// many small spheres only search their 27 nearest cells.
+//
+// History (the tangential spring of touching pairs) is carried across
+// rebuilds by the pair's stable ids; pairs that are not touching start at 0.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "bedload/core/export.hpp"
+#include "bedload/data/particles.hpp"
+#include "bedload/interfaces/contact_law.hpp"
+
+namespace bedload {
+
+class BEDLOAD_API NeighbourList {
+ public:
+  explicit NeighbourList(double skin) : skin_(skin) {}
+
+  // Throws std::invalid_argument when the box is too small for the minimum image.
+  void checkScene(const Particles& particles) const;
+  // Rebuilds if needed (or if `force`); wraps positions into the box when it does.
+  // Returns true when the list was rebuilt.
+  bool update(Particles& particles, bool force = false);
+
+  ContactPairs& pairs() { return pairs_; }
+  const ContactPairs& pairs() const { return pairs_; }
+  WallContacts& wallContacts() { return walls_; }
+  const WallContacts& wallContacts() const { return walls_; }
+  double skin() const { return skin_; }
+  std::int64_t rebuildCount() const { return rebuilds_; }
+
+ private:
+  bool needsRebuild(const Particles& particles) const;
+  void rebuild(Particles& particles);
+  void buildCells(const Particles& particles);
+  void findPairs(const Particles& particles, ContactPairs& out) const;
+  void findWallContacts(const Particles& particles, WallContacts& out) const;
+
+  struct CellGrid {
+    int nx = 1, ny = 1, nz = 1;
+    double hx = 1.0, hy = 1.0, hz = 1.0, z0 = 0.0;
+    std::vector<std::int32_t> start;    // first entry of each cell in `members`, size cells + 1
+    std::vector<std::int32_t> members;  // particle indices sorted by cell
+    std::vector<std::int32_t> cell_of;  // cell of each particle
+  };
+
+  double skin_;
+  CellGrid grid_;
+  ContactPairs pairs_;
+  WallContacts walls_;
+  Eigen::Matrix3Xd reference_position_;
+  std::int64_t rebuilds_ = 0;
+};
+
+}  // namespace bedload

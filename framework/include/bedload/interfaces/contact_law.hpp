@@ -1,0 +1,100 @@
+// Contact law interface (kind `contact_law`).
+//
+// A contact law turns the neighbour pairs of a DEM step into forces and
+// torques. Like a LAMMPS pair style it is called once per batch of pairs (one
+// virtual call per thread per step), never per contact, and loops inside.
+//
+// Geometry seen by the law, for a pair (i, j) with j's periodic image shifted
+// by (s_x L_x, s_y L_y, 0):
+//     b = x_j + shift - x_i,  n = b / |b|,  overlap delta = r_i + r_j - |b|,
+//     lever arms a_i = r_i - delta/2, a_j = r_j - delta/2,
+//     relative velocity at the contact point  v_c = v_i - v_j + (a_i w_i + a_j w_j) x n.
+// The law adds the force on i (and minus it on j), the torques a_i n x F and
+// a_j n x F, and keeps per-contact history (the tangential spring) in the
+// pair list, which the neighbour list carries across rebuilds.
+//
+// Velocities: `velocity` is the estimate of v(t + dt) used by velocity-
+// dependent forces (dashpots); `half_step_velocity` is (x(t + dt) - x(t)) / dt,
+// the displacement of the step, used by incremental springs.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "bedload/core/component.hpp"
+#include "bedload/core/export.hpp"
+#include "bedload/data/particles.hpp"
+
+namespace bedload {
+
+// Neighbour pairs (Verlet list) with their per-contact history.
+struct BEDLOAD_API ContactPairs {
+  std::vector<std::int32_t> first, second;
+  std::vector<std::int8_t> shift_x, shift_y;  // periodic image of `second`, in box lengths
+  Eigen::Matrix3Xd tangential;                // tangential spring elongation (m), 0 when open
+
+  std::size_t size() const { return first.size(); }
+  void clear();
+  void push(std::int32_t i, std::int32_t j, std::int8_t sx, std::int8_t sy);
+};
+
+// Sphere-wall candidates with their history.
+struct BEDLOAD_API WallContacts {
+  std::vector<std::int32_t> particle, wall;
+  Eigen::Matrix3Xd tangential;
+
+  std::size_t size() const { return particle.size(); }
+  void clear();
+  void push(std::int32_t i, std::int32_t w);
+};
+
+struct BEDLOAD_API ContactKinematics {
+  const Particles& particles;
+  const Eigen::Matrix3Xd& velocity;
+  const Eigen::Matrix3Xd& angular_velocity;
+  const Eigen::Matrix3Xd& half_step_velocity;
+  const Eigen::Matrix3Xd& half_step_angular_velocity;
+  double time_step;
+};
+
+// Summary of the contacts of one evaluation.
+struct BEDLOAD_API ContactStatistics {
+  std::size_t touching = 0;
+  double max_overlap_ratio = 0.0;  // largest delta / min(d_i, d_j)
+  std::int32_t max_overlap_particle = -1;
+  double max_overlap = 0.0;  // largest delta (m)
+  double elastic_energy = 0.0;  // energy stored in the springs (J)
+
+  void merge(const ContactStatistics& other);
+};
+
+// Where one thread's contacts put their forces (sized to the particle count).
+struct BEDLOAD_API ContactAccumulator {
+  Eigen::Matrix3Xd force, torque;
+  ContactStatistics statistics;
+};
+
+class BEDLOAD_API ContactLaw : public Closure {
+ public:
+  static constexpr Kind kind = Kind::ContactLaw;
+
+  // Before the run: checks that the scene allows the law (e.g. a stiffness rule
+  // needs the scene's pressure scale) and fixes scene-dependent constants.
+  // Throws std::invalid_argument with the reason when it cannot.
+  virtual void prepare(const Particles& scene) = 0;
+  // Duration of a binary collision between spheres of the given radii and
+  // masses (infinite mass: a fixed sphere; infinite radius: a wall).
+  virtual double binaryContactTime(double radius_i, double mass_i, double radius_j, double mass_j) const = 0;
+  // Adds the contact forces of pairs [begin, end) to `out`.
+  virtual void addPairForces(const ContactKinematics& state, ContactPairs& pairs, std::size_t begin, std::size_t end,
+                             ContactAccumulator& out) const = 0;
+  // Adds the forces of sphere-wall candidates [begin, end) to `out`.
+  virtual void addWallForces(const ContactKinematics& state, WallContacts& contacts, std::size_t begin,
+                             std::size_t end, ContactAccumulator& out) const = 0;
+};
+
+inline constexpr double kInfiniteMass = std::numeric_limits<double>::infinity();
+
+}  // namespace bedload

@@ -1,0 +1,76 @@
+#include "bedload/data/particles.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace bedload {
+
+namespace {
+
+double wrap(double x, double length) {
+  if (length <= 0.0) return x;
+  const double wrapped = x - length * std::floor(x / length);
+  return wrapped >= length ? 0.0 : wrapped;  // rounding of x slightly below 0
+}
+
+}  // namespace
+
+int Particles::addClass(ParticleClass particle_class) {
+  if (!(particle_class.diameter > 0.0) || !(particle_class.density > 0.0))
+    throw std::invalid_argument("particle class '" + particle_class.name + "' needs a positive diameter and density");
+  classes.push_back(std::move(particle_class));
+  return static_cast<int>(classes.size()) - 1;
+}
+
+std::size_t Particles::add(int class_id, const Eigen::Vector3d& at, const Eigen::Vector3d& initial_velocity) {
+  addMany(class_id, at, initial_velocity);
+  return size() - 1;
+}
+
+void Particles::addMany(int class_id, const Eigen::Matrix3Xd& at, const Eigen::Vector3d& initial_velocity) {
+  const ParticleClass& particle_class = classes.at(static_cast<std::size_t>(class_id));
+  const double r = 0.5 * particle_class.diameter;
+  const double m = particle_class.density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  const Eigen::Index old_count = position.cols(), added = at.cols();
+  for (auto* matrix : {&position, &velocity, &angular_velocity, &force, &torque, &external_force, &external_torque}) {
+    matrix->conservativeResize(3, old_count + added);
+    matrix->rightCols(added).setZero();
+  }
+  position.rightCols(added) = at;
+  if (!particle_class.fixed) velocity.rightCols(added).colwise() = initial_velocity;
+  const auto count = static_cast<std::size_t>(added);
+  radius.insert(radius.end(), count, r);
+  mass.insert(mass.end(), count, m);
+  inverse_mass.insert(inverse_mass.end(), count, particle_class.fixed ? 0.0 : 1.0 / m);
+  inverse_inertia.insert(inverse_inertia.end(), count, particle_class.fixed ? 0.0 : 1.0 / (0.4 * m * r * r));
+  class_index.insert(class_index.end(), count, class_id);
+  fixed.insert(fixed.end(), count, particle_class.fixed ? 1 : 0);
+  for (std::size_t k = 0; k < count; ++k) id.push_back(static_cast<std::int64_t>(id.size()));
+}
+
+std::size_t Particles::mobileCount() const {
+  std::size_t count = 0;
+  for (const auto flag : fixed) count += flag == 0 ? 1 : 0;
+  return count;
+}
+
+double Particles::kineticEnergy() const {
+  double energy = 0.0;
+  for (std::size_t i = 0; i < size(); ++i) {
+    if (fixed[i] != 0) continue;
+    const auto c = static_cast<Eigen::Index>(i);
+    energy += 0.5 * mass[i] * velocity.col(c).squaredNorm() +
+              0.5 / inverse_inertia[i] * angular_velocity.col(c).squaredNorm();
+  }
+  return energy;
+}
+
+void Particles::wrapIntoBox() {
+  for (Eigen::Index i = 0; i < position.cols(); ++i) {
+    position(0, i) = wrap(position(0, i), box.length_x);
+    position(1, i) = wrap(position(1, i), box.length_y);
+  }
+}
+
+}  // namespace bedload

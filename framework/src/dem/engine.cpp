@@ -1,0 +1,161 @@
+#include "bedload/dem/engine.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <string>
+
+#include "bedload/core/diagnostics.hpp"
+
+namespace bedload {
+
+namespace {
+
+std::size_t blockBegin(std::size_t count, int block, int blocks) {
+  return count * static_cast<std::size_t>(block) / static_cast<std::size_t>(blocks);
+}
+
+std::string describe(const Eigen::Vector3d& v) {
+  std::ostringstream out;
+  out.precision(6);
+  out << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
+  return out.str();
+}
+
+}  // namespace
+
+Eigen::Vector3d slopeGravity(double magnitude, double slope) {
+  const double angle = std::atan(slope);
+  return magnitude * Eigen::Vector3d(std::sin(angle), 0.0, -std::cos(angle));
+}
+
+double smallestContactTime(const Particles& scene, const ContactLaw& law) {
+  double smallest = std::numeric_limits<double>::infinity();
+  const auto massOf = [](const ParticleClass& c) {
+    return c.fixed ? kInfiniteMass : c.density * std::numbers::pi * c.diameter * c.diameter * c.diameter / 6.0;
+  };
+  for (const auto& a : scene.classes) {
+    if (a.fixed) continue;
+    for (const auto& b : scene.classes)
+      smallest = std::min(smallest, law.binaryContactTime(0.5 * a.diameter, massOf(a), 0.5 * b.diameter, massOf(b)));
+    if (!scene.walls.empty())
+      smallest = std::min(smallest, law.binaryContactTime(0.5 * a.diameter, massOf(a),
+                                                          std::numeric_limits<double>::infinity(), kInfiniteMass));
+  }
+  return smallest;
+}
+
+DemEngine::DemEngine(Particles& particles, std::shared_ptr<const ContactLaw> law, DemSettings settings)
+    : particles_(particles), law_(std::move(law)), settings_(settings), neighbours_(settings.skin) {}
+
+void DemEngine::initialize() {
+  neighbours_.checkScene(particles_);
+  neighbours_.update(particles_, true);
+  half_velocity_ = particles_.velocity;
+  half_angular_velocity_ = particles_.angular_velocity;
+  thread_forces_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+  evaluateForces(0.0);
+}
+
+void DemEngine::step(double dt, std::int64_t step_index) {
+  const double half_dt = 0.5 * dt;
+  startKick(half_dt);
+  drift(dt);
+  neighbours_.update(particles_);
+  finishKick(half_dt);  // with the old forces: the velocity estimate for the dashpots
+  evaluateForces(dt);
+  finishKick(half_dt);
+  checkState(step_index);
+}
+
+namespace {
+
+Eigen::Map<const Eigen::RowVectorXd> rowView(const std::vector<double>& values) {
+  return {values.data(), static_cast<Eigen::Index>(values.size())};
+}
+
+}  // namespace
+
+void DemEngine::startKick(double half_dt) {
+  Particles& p = particles_;
+  half_velocity_ = p.velocity + half_dt * (p.force.array().rowwise() * rowView(p.inverse_mass).array()).matrix();
+  half_angular_velocity_ =
+      p.angular_velocity + half_dt * (p.torque.array().rowwise() * rowView(p.inverse_inertia).array()).matrix();
+}
+
+void DemEngine::finishKick(double half_dt) {
+  Particles& p = particles_;
+  p.velocity = half_velocity_ + half_dt * (p.force.array().rowwise() * rowView(p.inverse_mass).array()).matrix();
+  p.angular_velocity =
+      half_angular_velocity_ + half_dt * (p.torque.array().rowwise() * rowView(p.inverse_inertia).array()).matrix();
+}
+
+void DemEngine::drift(double dt) { particles_.position += dt * half_velocity_; }
+
+void DemEngine::evaluateForces(double dt) {
+  Particles& p = particles_;
+  const ContactKinematics state{p, p.velocity, p.angular_velocity, half_velocity_, half_angular_velocity_, dt};
+  ContactPairs& pairs = neighbours_.pairs();
+  WallContacts& walls = neighbours_.wallContacts();
+  const auto n = static_cast<Eigen::Index>(p.size());
+  const int blocks = static_cast<int>(thread_forces_.size());
+#pragma omp parallel num_threads(blocks)
+  {
+    const int block = omp_get_thread_num();
+    const int active = omp_get_num_threads();
+    ContactAccumulator& out = thread_forces_[static_cast<std::size_t>(block)];
+    out.force.setZero(3, n);
+    out.torque.setZero(3, n);
+    out.statistics = {};
+    law_->addPairForces(state, pairs, blockBegin(pairs.size(), block, active), blockBegin(pairs.size(), block + 1, active), out);
+    law_->addWallForces(state, walls, blockBegin(walls.size(), block, active), blockBegin(walls.size(), block + 1, active), out);
+  }
+  sumThreadForces();
+}
+
+// F = m g + F_ext + sum of the thread buffers, in thread order (deterministic).
+void DemEngine::sumThreadForces() {
+  Particles& p = particles_;
+  p.force = p.external_force + settings_.gravity * rowView(p.mass);
+  p.torque = p.external_torque;
+  statistics_ = {};
+  for (const auto& block : thread_forces_) {
+    if (block.force.cols() != p.force.cols()) continue;  // a thread that did not run
+    p.force += block.force;
+    p.torque += block.torque;
+    statistics_.merge(block.statistics);
+  }
+}
+
+void DemEngine::checkState(std::int64_t step_index) const {
+  const Particles& p = particles_;
+  if (statistics_.max_overlap_ratio > settings_.max_overlap_ratio) {
+    const auto i = static_cast<Eigen::Index>(statistics_.max_overlap_particle);
+    throw SimulationError("DEM step " + std::to_string(step_index) + ": particle " + std::to_string(p.id[static_cast<std::size_t>(i)]) +
+                          " at " + describe(p.position.col(i)) + " overlaps a neighbour by " +
+                          std::to_string(statistics_.max_overlap_ratio) + " of the diameter (limit " +
+                          std::to_string(settings_.max_overlap_ratio) +
+                          "): the time step is too large for the stiffness, or the stiffness too low for the load");
+  }
+  if (p.velocity.allFinite() && p.position.allFinite() && p.angular_velocity.allFinite()) return;
+  for (Eigen::Index i = 0; i < p.position.cols(); ++i) {
+    if (p.velocity.col(i).allFinite() && p.position.col(i).allFinite() && p.angular_velocity.col(i).allFinite()) continue;
+    throw SimulationError("DEM step " + std::to_string(step_index) + ": particle " + std::to_string(p.id[static_cast<std::size_t>(i)]) +
+                          " has a non-finite state: position " + describe(p.position.col(i)) + ", velocity " +
+                          describe(p.velocity.col(i)) + ", force " + describe(p.force.col(i)));
+  }
+}
+
+double DemEngine::gravitationalEnergy() const {
+  const Particles& p = particles_;
+  double energy = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.fixed[i] == 0) energy -= p.mass[i] * settings_.gravity.dot(p.position.col(static_cast<Eigen::Index>(i)));
+  return energy;
+}
+
+}  // namespace bedload

@@ -1,0 +1,53 @@
+#include "bedload/interfaces/contact_law.hpp"
+
+#include <algorithm>
+
+namespace bedload {
+
+namespace {
+
+void appendZeroColumn(Eigen::Matrix3Xd& matrix, std::size_t count) {
+  const auto n = static_cast<Eigen::Index>(count);
+  if (matrix.cols() < n) matrix.conservativeResize(3, std::max<Eigen::Index>(n, 2 * matrix.cols()));
+  matrix.col(n - 1).setZero();
+}
+
+}  // namespace
+
+void ContactPairs::clear() {
+  first.clear();
+  second.clear();
+  shift_x.clear();
+  shift_y.clear();
+}
+
+void ContactPairs::push(std::int32_t i, std::int32_t j, std::int8_t sx, std::int8_t sy) {
+  first.push_back(i);
+  second.push_back(j);
+  shift_x.push_back(sx);
+  shift_y.push_back(sy);
+  appendZeroColumn(tangential, first.size());
+}
+
+void WallContacts::clear() {
+  particle.clear();
+  wall.clear();
+}
+
+void WallContacts::push(std::int32_t i, std::int32_t w) {
+  particle.push_back(i);
+  wall.push_back(w);
+  appendZeroColumn(tangential, particle.size());
+}
+
+void ContactStatistics::merge(const ContactStatistics& other) {
+  touching += other.touching;
+  elastic_energy += other.elastic_energy;
+  max_overlap = std::max(max_overlap, other.max_overlap);
+  if (other.max_overlap_ratio > max_overlap_ratio) {
+    max_overlap_ratio = other.max_overlap_ratio;
+    max_overlap_particle = other.max_overlap_particle;
+  }
+}
+
+}  // namespace bedload

@@ -1,0 +1,1 @@
+bedload_add_plugin(contact_spring_dashpot SOURCES linear_spring_dashpot.cpp restitution.cpp ENTRY entry.cpp)

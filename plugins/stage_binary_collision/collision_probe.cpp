@@ -1,0 +1,82 @@
+#include "collision_probe.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+
+#include "bedload/runtime/run_context.hpp"
+
+namespace bedload::plugins {
+
+ParamDecl CollisionProbe::validParams() {
+  return ParamDecl("Measures restitution, contact duration, overlap and spin of a binary collision (no gravity)");
+}
+
+Ports CollisionProbe::ports() { return Ports().input<Particles>("particles", "sphere 0 and its partner"); }
+
+CollisionProbe::Geometry CollisionProbe::measure() const {
+  const Particles& p = *particles_;
+  const Eigen::Vector3d x0 = p.position.col(0);
+  if (p.size() >= 2) {
+    const Eigen::Vector3d branch = p.position.col(1) - x0;
+    const double distance = branch.norm();
+    return {branch / distance, p.radius[0] + p.radius[1] - distance, p.velocity.col(0) - p.velocity.col(1)};
+  }
+  const Wall& wall = p.walls.at(0);
+  return {-wall.normal, p.radius[0] - (x0 - wall.point).dot(wall.normal), p.velocity.col(0)};
+}
+
+void CollisionProbe::initialize(RunContext& context) {
+  particles_ = &input<Particles>("particles");
+  const Geometry geometry = measure();
+  contact_normal_ = geometry.normal;
+  approach_speed_ = geometry.relative_velocity.dot(geometry.normal);
+  previous_overlap_ = geometry.overlap;
+  previous_time_ = context.time();
+  if (geometry.overlap >= 0.0 && approach_speed_ > 0.0) start_time_ = context.time();
+}
+
+void CollisionProbe::execute(RunContext& context) {
+  const double time = context.time() + context.nodeTimeStep();
+  const Geometry geometry = measure();
+  max_overlap_ = std::max(max_overlap_, geometry.overlap);
+  if (!start_time_ && geometry.overlap > 0.0)
+    start_time_ = previous_time_ + (time - previous_time_) * (-previous_overlap_) / (geometry.overlap - previous_overlap_);
+  previous_overlap_ = geometry.overlap;
+  previous_time_ = time;
+  if (!start_time_ || end_time_) return;
+  const double normal_force = -particles_->force.col(0).dot(geometry.normal);
+  if (normal_force > 0.0) {
+    before_last_force_ = last_force_;
+    last_force_ = normal_force;
+    last_force_time_ = time;
+    contact_normal_ = geometry.normal;
+    return;
+  }
+  if (last_force_ <= 0.0) return;
+  const double step = context.nodeTimeStep();
+  const double slope = (last_force_ - before_last_force_) / step;
+  const double extrapolated = slope < 0.0 ? last_force_time_ - last_force_ / slope : time;
+  end_time_ = std::clamp(extrapolated, last_force_time_, time);
+}
+
+void CollisionProbe::finalize(RunContext& context) {
+  auto& summary = context.summary();
+  const Geometry geometry = measure();
+  const Eigen::Vector3d tangential =
+      geometry.relative_velocity - geometry.relative_velocity.dot(contact_normal_) * contact_normal_;
+  summary["impact_normal_velocity"] = approach_speed_;
+  summary["max_overlap"] = max_overlap_;
+  summary["rebound_angular_velocity"] = particles_->angular_velocity.col(0).norm();
+  summary["rebound_tangential_velocity"] = tangential.norm();
+  if (!end_time_) {
+    log().warn("the collision did not end within the run: no restitution or duration measured");
+    return;
+  }
+  summary["measured_restitution"] = -geometry.relative_velocity.dot(contact_normal_) / approach_speed_;
+  summary["contact_duration"] = *end_time_ - *start_time_;
+}
+
+void registerCollisionProbe(Registrar& registrar) { registerType<CollisionProbe>(registrar); }
+
+}  // namespace bedload::plugins

@@ -1,0 +1,100 @@
+#include "dem_stage.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "bedload/runtime/run_context.hpp"
+
+namespace bedload::plugins {
+
+ParamDecl DemStage::validParams() {
+  ParamDecl decl("Discrete-element integrator: spheres in a periodic box under gravity on a slope");
+  decl.addReference("contact_law", Kind::ContactLaw, "contact law of the grains");
+  decl.addDouble("gravity", "magnitude of gravity |g|").unit("m/s^2").defaultValue(9.81).atLeast(0.0);
+  decl.addDouble("slope", "bed slope tan(a); g = |g| (sin a, 0, -cos a)").unit("1").defaultValue(0.0).atLeast(0.0);
+  decl.addDouble("skin_ratio", "Verlet skin as a fraction of the smallest diameter").unit("1").defaultValue(0.3)
+      .greaterThan(0.0).atMost(2.0);
+  decl.addDouble("time_step_fraction", "`time_step: auto` = this fraction of the smallest binary contact time")
+      .unit("1").defaultValue(0.1).greaterThan(0.0).atMost(kStableContactTimeFraction);
+  decl.addDouble("max_overlap_ratio", "stop the run when an overlap exceeds this fraction of the diameter")
+      .unit("1").defaultValue(0.25).greaterThan(0.0).atMost(1.0);
+  decl.addDouble("sample_interval", "time between rows of the series").unit("s").defaultValue(1.0e-2).greaterThan(0.0);
+  return decl;
+}
+
+Ports DemStage::ports() {
+  return Ports()
+      .input<Particles>("particles", "the spheres to move, with their scene")
+      .output<Particles>("particles", "the same spheres, moved")
+      .output<TimeSeries>("series", "t, kinetic_energy, max_overlap, max_overlap_ratio, contacts");
+}
+
+DemStage::DemStage(const ParamSet& params)
+    : law_(params.reference<ContactLaw>("contact_law")),
+      skin_ratio_(params.getDouble("skin_ratio")),
+      time_step_fraction_(params.getDouble("time_step_fraction")),
+      sample_interval_(params.getDouble("sample_interval")) {
+  settings_.gravity = slopeGravity(params.getDouble("gravity"), params.getDouble("slope"));
+  settings_.max_overlap_ratio = params.getDouble("max_overlap_ratio");
+  forward("particles", "particles");
+  series_ = provide<TimeSeries>("series");
+  for (const auto& [column, unit] : {std::pair{"t", "s"}, std::pair{"kinetic_energy", "J"}, std::pair{"max_overlap", "m"},
+                                     std::pair{"max_overlap_ratio", "1"}, std::pair{"contacts", "1"}})
+    series_->addColumn(column, unit);
+}
+
+void DemStage::connected() {
+  particles_ = &input<Particles>("particles");
+  if (particles_->classes.empty()) throw std::invalid_argument("the particle source states no particle classes");
+  double smallest_diameter = std::numeric_limits<double>::infinity();
+  for (const auto& particle_class : particles_->classes)
+    smallest_diameter = std::min(smallest_diameter, particle_class.diameter);
+  settings_.skin = skin_ratio_ * smallest_diameter;
+  law_->prepare(*particles_);
+  NeighbourList(settings_.skin).checkScene(*particles_);
+  contact_time_ = smallestContactTime(*particles_, *law_);
+}
+
+TimeStepLimit DemStage::timeStepLimit() const {
+  return {kStableContactTimeFraction * contact_time_, time_step_fraction_ * contact_time_,
+          "DEM contacts, smallest binary contact time t_c = " + std::to_string(contact_time_) + " s"};
+}
+
+std::size_t DemStage::particleCount() const { return particles_ ? particles_->mobileCount() : 0; }
+
+void DemStage::initialize(RunContext& context) {
+  engine_.emplace(*particles_, law_, settings_);
+  engine_->initialize();
+  log().info("{} spheres ({} fixed), t_c = {:.4g} s, {:.3g} steps per contact, skin {:.3g} m", particles_->size(),
+             particles_->size() - particles_->mobileCount(), contact_time_, contact_time_ / context.timeStep(),
+             settings_.skin);
+  sample(context.time());
+}
+
+void DemStage::execute(RunContext& context) {
+  engine_->step(context.nodeTimeStep(), context.step());
+  largest_overlap_ratio_ = std::max(largest_overlap_ratio_, engine_->contacts().max_overlap_ratio);
+  const double time = context.time() + context.nodeTimeStep();
+  if (time + 1e-9 * context.nodeTimeStep() >= next_sample_) sample(time);
+}
+
+void DemStage::sample(double time) {
+  const ContactStatistics& contacts = engine_->contacts();
+  series_->appendRow({time, particles_->kineticEnergy(), contacts.max_overlap, contacts.max_overlap_ratio,
+                      static_cast<double>(contacts.touching)});
+  next_sample_ = time + sample_interval_;
+}
+
+void DemStage::finalize(RunContext& context) {
+  auto& summary = context.summary();
+  summary["contact_time"] = contact_time_;
+  summary["steps_per_contact"] = contact_time_ / context.timeStep();
+  summary["max_overlap_ratio"] = largest_overlap_ratio_;
+  if (engine_) summary["neighbour_rebuilds"] = engine_->neighbours().rebuildCount();
+}
+
+void registerStageDem(Registrar& registrar) { registerType<DemStage>(registrar); }
+
+}  // namespace bedload::plugins
