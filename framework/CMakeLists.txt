@@ -21,6 +21,7 @@ add_library(bedload_framework SHARED
   src/data/particles.cpp
   src/dem/neighbour_list.cpp
   src/dem/engine.cpp
+  src/dem/packing.cpp
   src/io/output_store.cpp
   src/workflow/yaml_values.cpp
   src/workflow/loader.cpp

@@ -1,0 +1,78 @@
+#include "bedload/dem/packing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace bedload {
+
+namespace {
+
+int sitesAlong(double length, double pitch) { return std::max(1, static_cast<int>(std::floor(length / pitch))); }
+
+// Fisher-Yates with the project's own transform of the generator.
+template <class T>
+void shuffle(std::vector<T>& values, std::mt19937_64& generator) {
+  for (std::size_t i = values.size(); i > 1; --i) {
+    const auto j = static_cast<std::size_t>(uniform01(generator) * static_cast<double>(i));
+    std::swap(values[i - 1], values[std::min(j, i - 1)]);
+  }
+}
+
+}  // namespace
+
+double uniform01(std::mt19937_64& generator) { return static_cast<double>(generator() >> 11) * 0x1.0p-53; }
+
+std::size_t layerCount(double packing_fraction, const PeriodicBox& box, double layers, double diameter) {
+  const double volume = std::numbers::pi * diameter * diameter * diameter / 6.0;
+  return static_cast<std::size_t>(std::llround(packing_fraction * box.area() * layers * diameter / volume));
+}
+
+double addRoughBottom(Particles& particles, int class_index, double z_base, std::mt19937_64& generator) {
+  const double d = particles.classes.at(static_cast<std::size_t>(class_index)).diameter;
+  const int nx = sitesAlong(particles.box.length_x, d), ny = sitesAlong(particles.box.length_y, d);
+  const double hx = particles.box.length_x / nx, hy = particles.box.length_y / ny;
+  Eigen::Matrix3Xd centres(3, nx * ny);
+  double top = z_base;
+  for (int iy = 0; iy < ny; ++iy) {
+    for (int ix = 0; ix < nx; ++ix) {
+      const double z = z_base + d * uniform01(generator);
+      centres.col(iy * nx + ix) = Eigen::Vector3d((ix + 0.5) * hx, (iy + 0.5) * hy, z);
+      top = std::max(top, z);
+    }
+  }
+  particles.addMany(class_index, centres);
+  return top + 0.5 * d;
+}
+
+double addLooseLattice(Particles& particles, int class_index, std::size_t count, double z_start, double spacing,
+                       std::mt19937_64& generator) {
+  if (!(spacing > 1.0)) throw std::invalid_argument("lattice spacing must exceed one diameter");
+  const double d = particles.classes.at(static_cast<std::size_t>(class_index)).diameter;
+  const int nx = sitesAlong(particles.box.length_x, spacing * d), ny = sitesAlong(particles.box.length_y, spacing * d);
+  const double hx = particles.box.length_x / nx, hy = particles.box.length_y / ny, hz = spacing * d;
+  const std::size_t per_layer = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
+  const std::size_t layers = (count + per_layer - 1) / per_layer;
+  std::vector<std::size_t> sites(layers * per_layer);
+  for (std::size_t s = 0; s < sites.size(); ++s) sites[s] = s;
+  shuffle(sites, generator);
+  sites.resize(count);
+  std::sort(sites.begin(), sites.end());  // the empty sites are spread at random over the layers
+  const double jitter = 0.5 * (std::min({hx, hy, hz}) - d);
+  Eigen::Matrix3Xd centres(3, static_cast<Eigen::Index>(count));
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t s = sites[k];
+    const auto ix = static_cast<double>(s % static_cast<std::size_t>(nx));
+    const auto iy = static_cast<double>((s / static_cast<std::size_t>(nx)) % static_cast<std::size_t>(ny));
+    const auto iz = static_cast<double>(s / per_layer);
+    Eigen::Vector3d offset;
+    for (int a = 0; a < 3; ++a) offset[a] = jitter * (2.0 * uniform01(generator) - 1.0);
+    centres.col(static_cast<Eigen::Index>(k)) =
+        Eigen::Vector3d((ix + 0.5) * hx, (iy + 0.5) * hy, z_start + (iz + 0.5) * hz) + offset;
+  }
+  particles.addMany(class_index, centres);
+  return z_start + static_cast<double>(layers) * hz;
+}
+
+}  // namespace bedload

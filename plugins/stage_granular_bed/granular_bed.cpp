@@ -1,0 +1,89 @@
+#include "granular_bed.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <random>
+
+#include "bedload/dem/packing.hpp"
+#include "bedload/runtime/run_context.hpp"
+
+namespace bedload::plugins {
+
+namespace {
+
+void checkBed(const ParamSet& params, std::vector<ParamIssue>& issues) {
+  if (params.getDouble("d_small") > params.getDouble("d_large"))
+    issues.push_back({"d_small", "d_small must not exceed d_large (the large grains lie over the small ones)"});
+  if (params.getDouble("n_small_layers") + params.getDouble("n_large_layers") <= 0.0)
+    issues.push_back({"n_large_layers", "the bed needs at least some mobile grains (n_small_layers + n_large_layers > 0)"});
+  if (params.getDouble("fluid_density") >= params.getDouble("density"))
+    issues.push_back({"fluid_density", "the grains must be denser than the fluid (fluid_density < density)"});
+  const double range = 2.0 * (2.0 * params.getDouble("d_large"));
+  for (const char* side : {"domain_length_x", "domain_length_y"})
+    if (params.getDouble(side) <= range)
+      issues.push_back({side, "the periodic box must be longer than 4 d_large (here " + std::to_string(range) + " m)"});
+}
+
+}  // namespace
+
+ParamDecl GranularBed::validParams() {
+  ParamDecl decl("Bed of small and large spheres over a rough fixed bottom, placed loose for the DEM to rain");
+  decl.addDouble("d_small", "diameter of the small grains (and of the fixed bottom)").unit("m").defaultValue(3.0e-3)
+      .greaterThan(0.0);
+  decl.addDouble("d_large", "diameter of the large grains").unit("m").defaultValue(6.0e-3).greaterThan(0.0);
+  decl.addDouble("n_small_layers", "N_s, layers of small grains").unit("1").defaultValue(4.5).atLeast(0.0);
+  decl.addDouble("n_large_layers", "N_l, layers of large grains over them").unit("1").defaultValue(2.0).atLeast(0.0);
+  decl.addDouble("domain_length_x", "periodic box length streamwise").unit("m").defaultValue(0.09).greaterThan(0.0);
+  decl.addDouble("domain_length_y", "periodic box length spanwise").unit("m").defaultValue(0.09).greaterThan(0.0);
+  decl.addDouble("density", "grain density rho_p").unit("kg/m^3").defaultValue(2500.0).greaterThan(0.0);
+  decl.addDouble("fluid_density", "fluid density rho_f for P_max (0: dry)").unit("kg/m^3").defaultValue(1000.0)
+      .atLeast(0.0);
+  decl.addDouble("packing_fraction", "phi_max of the layer rule and of P_max").unit("1").defaultValue(0.61)
+      .greaterThan(0.0).lessThan(0.75);
+  decl.addDouble("gravity", "|g| for P_max").unit("m/s^2").defaultValue(9.81).greaterThan(0.0);
+  decl.addDouble("slope", "tan(a) for P_max").unit("1").defaultValue(0.1).atLeast(0.0);
+  decl.addDouble("lattice_spacing", "pitch of the loose lattice, in diameters").unit("1").defaultValue(1.2)
+      .greaterThan(1.0);
+  decl.addCrossCheck(checkBed);
+  return decl;
+}
+
+Ports GranularBed::ports() { return Ports().output<Particles>("particles", "the fixed bottom and the mobile grains"); }
+
+GranularBed::GranularBed(const ParamSet& params)
+    : d_small_(params.getDouble("d_small")),
+      d_large_(params.getDouble("d_large")),
+      n_small_layers_(params.getDouble("n_small_layers")),
+      n_large_layers_(params.getDouble("n_large_layers")),
+      packing_fraction_(params.getDouble("packing_fraction")),
+      lattice_spacing_(params.getDouble("lattice_spacing")) {
+  particles_ = provide<Particles>("particles");
+  particles_->box = {params.getDouble("domain_length_x"), params.getDouble("domain_length_y")};
+  const double density = params.getDouble("density");
+  bottom_class_ = particles_->addClass({"bottom", d_small_, density, true});
+  if (n_small_layers_ > 0.0) small_class_ = particles_->addClass({"small", d_small_, density, false});
+  if (n_large_layers_ > 0.0) large_class_ = particles_->addClass({"large", d_large_, density, false});
+  const double height = n_small_layers_ * d_small_ + n_large_layers_ * d_large_;
+  const double cos_slope = std::cos(std::atan(params.getDouble("slope")));
+  particles_->max_pressure = (density - params.getDouble("fluid_density")) * packing_fraction_ *
+                             params.getDouble("gravity") * cos_slope * height;
+}
+
+void GranularBed::initialize(RunContext& context) {
+  std::mt19937_64 generator(context.seed());
+  double top = addRoughBottom(*particles_, bottom_class_, 0.0, generator);
+  const auto place = [&](int class_index, double layers, double diameter) {
+    if (class_index < 0) return;
+    const std::size_t count = layerCount(packing_fraction_, particles_->box, layers, diameter);
+    top = addLooseLattice(*particles_, class_index, count, top, lattice_spacing_, generator);
+    log().info("{} {} grains ({} layers of {:.3g} mm)", count, particles_->classes[static_cast<std::size_t>(class_index)].name,
+               layers, 1e3 * diameter);
+  };
+  place(small_class_, n_small_layers_, d_small_);
+  place(large_class_, n_large_layers_, d_large_);
+}
+
+void registerGranularBed(Registrar& registrar) { registerType<GranularBed>(registrar); }
+
+}  // namespace bedload::plugins

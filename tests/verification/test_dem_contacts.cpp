@@ -1,0 +1,242 @@
+// The contact law and the DEM integrator against closed forms.
+//  - Restitution of the clipped spring-dashpot: the closed form (restitution.hpp)
+//    against an RK4 integration of the contact ODE at 1e5 steps per contact
+//    (to 1e-8), and the naive closed form's 0.55 for 0.5.
+//  - Binary collisions through the shipped stages (sphere_pair, dem,
+//    collision_probe): measured e_n within 0.1 % (the issue asks 0.5 %; a 2 %
+//    change of c_n moves e_n by 0.2 % at e = 0.9 and 0.7 % at e = 0.5) and the
+//    contact duration within 0.1 % of the ODE's, for a mobile and a fixed partner.
+//  - Second order: the restitution error drops 4x (3.3 to 4.7) as dt halves.
+//  - Sliding on a wall: deceleration mu g and final rolling speed 5/7 v0
+//    (within 0.3 %: a 2 % change of mu or of the inertia 2/5 m r^2 fails), and
+//    |F_t| <= mu F_n at every step.
+//  - Oblique impact in full sliding: spin 5 mu (1 + e) v_n / (2 r) within 1 % (a 2 % change of mu fails).
+//  - Periodicity: a contact across each periodic boundary gives the force of
+//    the same contact inside the box, to rounding.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+
+#include "bedload/runtime/simulation.hpp"
+#include "contact_spring_dashpot/restitution.hpp"
+#include "stage_binary_collision/collision_probe.hpp"
+#include "stage_binary_collision/sphere_pair.hpp"
+#include "stage_dem/dem_stage.hpp"
+#include "support/dem_scenes.hpp"
+#include "support/temp_files.hpp"
+
+namespace bedload {
+namespace {
+
+using plugins::clippedCollision;
+using plugins::dampingRatioForRestitution;
+
+// Restitution and w0 t_c of the clipped oscillator by RK4 (the independent reference).
+plugins::ClippedCollision integrateContactOde(double zeta) {
+  const int steps_per_unit = 100000;
+  const double h = 1.0 / steps_per_unit;
+  double x = 0.0, v = 1.0, t = 0.0;  // units: w0 = 1, v0 = 1
+  const auto acceleration = [zeta](double position, double velocity) { return -position - 2.0 * zeta * velocity; };
+  while (true) {
+    const double k1x = v, k1v = acceleration(x, v);
+    const double k2x = v + 0.5 * h * k1v, k2v = acceleration(x + 0.5 * h * k1x, v + 0.5 * h * k1v);
+    const double k3x = v + 0.5 * h * k2v, k3v = acceleration(x + 0.5 * h * k2x, v + 0.5 * h * k2v);
+    const double k4x = v + h * k3v, k4v = acceleration(x + h * k3x, v + h * k3v);
+    const double nx = x + h / 6.0 * (k1x + 2 * k2x + 2 * k3x + k4x);
+    const double nv = v + h / 6.0 * (k1v + 2 * k2v + 2 * k3v + k4v);
+    const double force = x + 2.0 * zeta * v, next_force = nx + 2.0 * zeta * nv;
+    if (next_force <= 0.0) {  // the force reaches zero within this step: interpolate
+      const double s = force / (force - next_force);
+      return {-(v + s * (nv - v)), t + s * h};
+    }
+    x = nx, v = nv, t += h;
+  }
+}
+
+TEST(ClippedRestitution, ClosedFormMatchesTheContactOde) {
+  for (const double e : {0.1, 0.3, 0.5, 0.7, 0.9}) {
+    const double zeta = dampingRatioForRestitution(e);
+    const auto exact = clippedCollision(zeta);
+    const auto ode = integrateContactOde(zeta);
+    EXPECT_NEAR(exact.restitution, e, 1e-12);
+    EXPECT_NEAR(ode.restitution, e, 1e-8) << "e = " << e;
+    EXPECT_NEAR(ode.duration_times_w0, exact.duration_times_w0, 1e-8) << "e = " << e;
+  }
+}
+
+TEST(ClippedRestitution, NaiveDampingMeasuresAboutFiftyFivePercent) {
+  // zeta from e = exp(-pi zeta / sqrt(1 - zeta^2)) ignores the clipping.
+  const double log_e = std::log(0.5);
+  const double naive_zeta = -log_e / std::sqrt(std::numbers::pi * std::numbers::pi + log_e * log_e);
+  EXPECT_NEAR(clippedCollision(naive_zeta).restitution, 0.55, 0.01);
+  EXPECT_NEAR(integrateContactOde(naive_zeta).restitution, 0.55, 0.01);
+}
+
+struct Collision {
+  double restitution, duration, contact_time, angular_velocity, max_overlap;
+};
+
+std::string collisionWorkflow(double e, const std::string& partner, double angle_deg, double fraction) {
+  return "format: bedload-workflow/1\ncomponents:\n"
+         "  contacts: {kind: contact_law, type: linear_spring_dashpot, params: {restitution: " + std::to_string(e) +
+         ", friction: 0.4, max_pressure: 460.0}}\n"
+         "  pair: {kind: stage, type: sphere_pair, params: {partner: " + partner +
+         ", impact_velocity: 0.5, impact_angle_deg: " + std::to_string(angle_deg) + "}}\n"
+         "  dem: {kind: stage, type: dem, params: {contact_law: contacts, gravity: 0.0, time_step_fraction: " +
+         std::to_string(fraction) + "}}\n"
+         "  probe: {kind: post_processor, type: collision_probe}\n"
+         "graph:\n  - {from: pair.particles, to: dem.particles}\n  - {from: dem.particles, to: probe.particles}\n"
+         "schedule:\n  - {at: start, run: [pair]}\n  - {every: 1, run: [dem, probe]}\n"
+         "run: {time_step: auto, end_time: 1.0e-3}\n";
+}
+
+Collision collide(double e, const std::string& partner, double angle_deg = 0.0, double fraction = 0.01) {
+  Registry registry;
+  registerBuiltinTypes(registry);
+  plugins::registerContactSpringDashpot(registry);
+  plugins::registerStageDem(registry);
+  plugins::registerSpherePair(registry);
+  plugins::registerCollisionProbe(registry);
+  test::TempDir dir;
+  Workflow workflow = loadWorkflow(dir.write("collision.yaml", collisionWorkflow(e, partner, angle_deg, fraction)), {},
+                                   registry);
+  RunOptions options;
+  options.out_dir = dir.path() / "run";
+  const RunResult result = runWorkflow(workflow, options);
+  EXPECT_EQ(result.status, RunStatus::Completed) << result.message;
+  const auto& s = result.summary;
+  return {s.at("measured_restitution").get<double>(), s.at("contact_duration").get<double>(),
+          s.at("contact_time").get<double>(), s.at("rebound_angular_velocity").get<double>(),
+          s.at("max_overlap").get<double>()};
+}
+
+TEST(BinaryCollision, RestitutionAndDurationForMobileAndFixedPartners) {
+  for (const std::string partner : {"sphere", "fixed_sphere"}) {
+    for (const double e : {0.3, 0.5, 0.7, 0.9}) {
+      const Collision run = collide(e, partner);
+      EXPECT_NEAR(run.restitution, e, 1e-3 * e) << partner << ", e = " << e;
+      // The fixed partner doubles the reduced mass: the contact lasts sqrt(2) t_c.
+      const double expected_duration = (partner == "sphere" ? 1.0 : std::sqrt(2.0)) * run.contact_time;
+      EXPECT_NEAR(run.duration, expected_duration, 1e-3 * expected_duration) << partner << ", e = " << e;
+    }
+  }
+}
+
+TEST(BinaryCollision, ContactTimeIsTheOdesForTheRigidGrainStiffness) {
+  // k_n = 1e4 P_max d with P_max = 460 Pa, m_eff = m / 2.
+  const double k = 1.0e4 * 460.0 * test::kDiameter;
+  const double m = test::kDensity * std::numbers::pi * std::pow(test::kDiameter, 3) / 6.0;
+  const double w0 = std::sqrt(k / (0.5 * m));
+  const Collision run = collide(0.5, "sphere");
+  const double expected = integrateContactOde(dampingRatioForRestitution(0.5)).duration_times_w0 / w0;
+  EXPECT_NEAR(run.contact_time, expected, 1e-7 * expected);
+  EXPECT_NEAR(run.duration, expected, 1e-3 * expected);
+}
+
+TEST(BinaryCollision, SecondOrderInTheTimeStep) {
+  for (const std::string partner : {"sphere", "wall"}) {
+    const double coarse = std::abs(collide(0.3, partner, 0.0, 0.04).restitution - 0.3);
+    const double medium = std::abs(collide(0.3, partner, 0.0, 0.02).restitution - 0.3);
+    const double fine = std::abs(collide(0.3, partner, 0.0, 0.01).restitution - 0.3);
+    EXPECT_GT(coarse / medium, 3.3) << partner;
+    EXPECT_LT(coarse / medium, 4.7) << partner;
+    EXPECT_GT(medium / fine, 3.3) << partner;
+    EXPECT_LT(medium / fine, 4.7) << partner;
+  }
+}
+
+TEST(BinaryCollision, ObliqueImpactOnAWallSpinsAtTheSlidingValue) {
+  // Full sliding through the contact (tan(angle) > 7/2 mu (1 + e)): the tangential
+  // impulse is mu (1 + e) m v_n, so w = 5 mu (1 + e) v_n / (2 r). Two small
+  // departures of the model remain: the tangential spring sticks briefly after
+  // the dashpot's first push (negligible at e = 0.9, 1 % at e = 0.5) and the
+  // lever arm is r - delta (-0.3 %).
+  const double e = 0.9, angle = 80.0;
+  const double v_n = 0.5 * std::cos(angle * std::numbers::pi / 180.0);
+  const Collision run = collide(e, "wall", angle);
+  const double expected = 5.0 * 0.4 * (1.0 + e) * v_n / test::kDiameter;
+  EXPECT_NEAR(run.angular_velocity, expected, 0.01 * expected);
+  EXPECT_NEAR(run.restitution, e, 1e-3 * e);
+}
+
+// A sphere resting on a wall (at its static overlap), launched sliding without spin.
+struct SlidingRun {
+  double velocity_at_quarter, final_velocity, worst_coulomb_ratio;
+};
+
+SlidingRun slide(double v0, double friction) {
+  const double g = 9.81, k = 2.0e4;
+  Particles particles;
+  particles.box = {0.05, 0.05};
+  particles.walls.push_back({Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()});
+  particles.addClass({"sphere", test::kDiameter, test::kDensity, false});
+  const double m = test::kDensity * std::numbers::pi * std::pow(test::kDiameter, 3) / 6.0;
+  particles.add(0, Eigen::Vector3d(0.01, 0.01, 0.5 * test::kDiameter - m * g / k), Eigen::Vector3d(v0, 0.0, 0.0));
+  auto law = test::springDashpot(0.5, friction, k);
+  law->prepare(particles);
+  DemEngine engine(particles, law, test::settingsWithGravity(Eigen::Vector3d(0.0, 0.0, -g)));
+  engine.initialize();
+  const double dt = 0.02 * law->binaryContactTime(0.5 * test::kDiameter, m, INFINITY, INFINITY);
+  const double sliding_time = 2.0 * v0 / (7.0 * friction * g);
+  SlidingRun run{0.0, 0.0, 0.0};
+  const auto steps = static_cast<std::int64_t>(3.0 * sliding_time / dt);
+  const std::int64_t quarter = static_cast<std::int64_t>(0.25 * sliding_time / dt);
+  double rolling_sum = 0.0;
+  std::int64_t rolling_samples = 0;
+  for (std::int64_t step = 1; step <= steps; ++step) {
+    engine.step(dt, step);
+    const Eigen::Vector3d contact = particles.force.col(0) - m * Eigen::Vector3d(0.0, 0.0, -g);
+    if (contact.z() > 0.0)
+      run.worst_coulomb_ratio = std::max(run.worst_coulomb_ratio, contact.head<2>().norm() / (friction * contact.z()));
+    if (step == quarter) run.velocity_at_quarter = particles.velocity(0, 0);
+    if (static_cast<double>(step) * dt > 2.0 * sliding_time) {
+      rolling_sum += particles.velocity(0, 0);
+      ++rolling_samples;
+    }
+  }
+  run.final_velocity = rolling_sum / static_cast<double>(rolling_samples);
+  return run;
+}
+
+TEST(Sliding, DeceleratesAtMuGAndEndsRollingAtFiveSevenths) {
+  const double v0 = 0.5, mu = 0.4, g = 9.81;
+  const SlidingRun run = slide(v0, mu);
+  const double sliding_time = 2.0 * v0 / (7.0 * mu * g);
+  const double expected_quarter = v0 - mu * g * 0.25 * sliding_time;
+  EXPECT_NEAR(v0 - run.velocity_at_quarter, v0 - expected_quarter, 3e-3 * (v0 - expected_quarter));
+  EXPECT_NEAR(run.final_velocity, 5.0 / 7.0 * v0, 3e-3 * 5.0 / 7.0 * v0);
+  EXPECT_LE(run.worst_coulomb_ratio, 1.0 + 1e-12);
+  EXPECT_GT(run.worst_coulomb_ratio, 0.999);  // it did slide at the limit
+}
+
+// The force on sphere 0 from one overlapping pair, sphere 1 displaced by `offset`.
+Eigen::Vector3d pairForce(const Eigen::Vector3d& x0, const Eigen::Vector3d& offset) {
+  Particles particles;
+  particles.box = {0.03, 0.024};
+  particles.addClass({"sphere", test::kDiameter, test::kDensity, false});
+  particles.add(0, x0, Eigen::Vector3d(0.1, -0.05, 0.02));
+  particles.add(0, x0 + offset, Eigen::Vector3d(-0.02, 0.03, 0.0));
+  particles.angular_velocity.col(0) = Eigen::Vector3d(3.0, -1.0, 2.0);
+  auto law = test::springDashpot(0.5, 0.4, 2.0e4);
+  law->prepare(particles);
+  DemEngine engine(particles, law, test::settingsWithGravity(Eigen::Vector3d::Zero()));
+  engine.initialize();
+  for (int step = 1; step <= 5; ++step) engine.step(1.0e-6, step);
+  return particles.force.col(0);
+}
+
+TEST(Periodicity, AContactAcrossEachBoundaryGivesTheInsideForce) {
+  const Eigen::Vector3d offset(0.0029, 0.0004, -0.0003);
+  const Eigen::Vector3d inside = pairForce(Eigen::Vector3d(0.015, 0.012, 0.01), offset);
+  ASSERT_GT(inside.norm(), 0.0);
+  for (const Eigen::Vector3d& x0 : {Eigen::Vector3d(0.0295, 0.012, 0.01), Eigen::Vector3d(0.015, 0.0238, 0.01),
+                                    Eigen::Vector3d(0.0295, 0.0238, 0.01)}) {
+    const Eigen::Vector3d across = pairForce(x0, offset);
+    EXPECT_LT((across - inside).norm(), 1e-9 * inside.norm()) << "at " << x0.transpose();
+  }
+}
+
+}  // namespace
+}  // namespace bedload
