@@ -45,6 +45,7 @@ include(BedloadPlugin)
 
 add_subdirectory(framework)
 add_subdirectory(plugins)
+add_subdirectory(tools/benchmarks)
 
 if(BEDLOAD_BUILD_TESTS)
   enable_testing()

@@ -19,6 +19,7 @@ add_library(bedload_framework SHARED
   src/core/plugin_loader.cpp
   src/data/time_series.cpp
   src/data/particles.cpp
+  src/data/profiles.cpp
   src/dem/neighbour_list.cpp
   src/dem/engine.cpp
   src/dem/packing.cpp

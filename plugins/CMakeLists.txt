@@ -1,5 +1,5 @@
 # One folder per plugin: <kind>_<model>/, each built by bedload_add_plugin().
-set(BEDLOAD_PLUGINS contact_spring_dashpot drag_dallavalle drag_stokes stage_binary_collision stage_dem
+set(BEDLOAD_PLUGINS averager_slices contact_spring_dashpot drag_dallavalle drag_stokes stage_binary_collision stage_dem
                     stage_granular_bed
                     stage_settling_sphere)
 foreach(plugin ${BEDLOAD_PLUGINS})

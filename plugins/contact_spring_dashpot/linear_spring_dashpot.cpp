@@ -126,6 +126,7 @@ void LinearSpringDashpot::addPairForces(const ContactKinematics& state, ContactP
     const double distance_squared = branch.squaredNorm();
     if (distance_squared > reach * reach) {  // touching (delta = 0) counts: a dashpot acts from first contact
       pairs.tangential.col(col).setZero();
+      pairs.force.col(col).setZero();
       continue;
     }
     const double distance = std::sqrt(distance_squared);
@@ -143,6 +144,7 @@ void LinearSpringDashpot::addPairForces(const ContactKinematics& state, ContactP
         1.0 / (p.inverse_mass[static_cast<std::size_t>(i)] + p.inverse_mass[static_cast<std::size_t>(j)]);
     const Vec3 force = contactForce(contact, damping_ratio_, tangential_ratio_, friction_, state.time_step,
                                     pairs.tangential.col(col), out.statistics);
+    pairs.force.col(col) = force;
     const Vec3 lever = contact.normal.cross(force);
     out.force.col(i) += force;
     out.force.col(j) -= force;
@@ -163,6 +165,7 @@ void LinearSpringDashpot::addWallForces(const ContactKinematics& state, WallCont
     const double distance = (p.position.col(i) - wall.point).dot(wall.normal);
     if (distance > ri) {
       contacts.tangential.col(col).setZero();
+      contacts.force.col(col).setZero();
       continue;
     }
     ContactPoint contact;
@@ -176,6 +179,7 @@ void LinearSpringDashpot::addWallForces(const ContactKinematics& state, WallCont
     contact.effective_mass = 1.0 / p.inverse_mass[static_cast<std::size_t>(i)];
     const Vec3 force = contactForce(contact, damping_ratio_, tangential_ratio_, friction_, state.time_step,
                                     contacts.tangential.col(col), out.statistics);
+    contacts.force.col(col) = force;
     out.force.col(i) += force;
     out.torque.col(i) += arm * contact.normal.cross(force);
     recordOverlap(out.statistics, contact.overlap, 2.0 * ri, contacts.particle[c]);

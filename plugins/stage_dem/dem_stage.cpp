@@ -28,6 +28,7 @@ Ports DemStage::ports() {
   return Ports()
       .input<Particles>("particles", "the spheres to move, with their scene")
       .output<Particles>("particles", "the same spheres, moved")
+      .output<ContactNetwork>("contacts", "the contact pairs with their forces, for stress averages")
       .output<TimeSeries>("series", "t, kinetic_energy, max_overlap, max_overlap_ratio, contacts");
 }
 
@@ -39,6 +40,7 @@ DemStage::DemStage(const ParamSet& params)
   settings_.gravity = slopeGravity(params.getDouble("gravity"), params.getDouble("slope"));
   settings_.max_overlap_ratio = params.getDouble("max_overlap_ratio");
   forward("particles", "particles");
+  contacts_ = provide<ContactNetwork>("contacts");
   series_ = provide<TimeSeries>("series");
   for (const auto& [column, unit] : {std::pair{"t", "s"}, std::pair{"kinetic_energy", "J"}, std::pair{"max_overlap", "m"},
                                      std::pair{"max_overlap_ratio", "1"}, std::pair{"contacts", "1"}})
@@ -67,6 +69,8 @@ std::size_t DemStage::particleCount() const { return particles_ ? particles_->mo
 void DemStage::initialize(RunContext& context) {
   engine_.emplace(*particles_, law_, settings_);
   engine_->initialize();
+  contacts_->pairs = &engine_->neighbours().pairs();
+  contacts_->walls = &engine_->neighbours().wallContacts();
   log().info("{} spheres ({} fixed), t_c = {:.4g} s, {:.3g} steps per contact, skin {:.3g} m", particles_->size(),
              particles_->size() - particles_->mobileCount(), contact_time_, contact_time_ / context.timeStep(),
              settings_.skin);

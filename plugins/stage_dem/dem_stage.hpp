@@ -52,6 +52,7 @@ class DemStage : public Node {
   double next_sample_ = 0.0, contact_time_ = 0.0, largest_overlap_ratio_ = 0.0;
   Particles* particles_ = nullptr;
   std::optional<DemEngine> engine_;
+  std::shared_ptr<ContactNetwork> contacts_;
   std::shared_ptr<TimeSeries> series_;
 };
 

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <random>
 
-#include "bedload/dem/packing.hpp"
 #include "bedload/runtime/run_context.hpp"
 
 namespace bedload::plugins {
@@ -51,37 +50,28 @@ ParamDecl GranularBed::validParams() {
 
 Ports GranularBed::ports() { return Ports().output<Particles>("particles", "the fixed bottom and the mobile grains"); }
 
-GranularBed::GranularBed(const ParamSet& params)
-    : d_small_(params.getDouble("d_small")),
-      d_large_(params.getDouble("d_large")),
-      n_small_layers_(params.getDouble("n_small_layers")),
-      n_large_layers_(params.getDouble("n_large_layers")),
-      packing_fraction_(params.getDouble("packing_fraction")),
-      lattice_spacing_(params.getDouble("lattice_spacing")) {
+GranularBed::GranularBed(const ParamSet& params) {
+  bed_.d_small = params.getDouble("d_small");
+  bed_.d_large = params.getDouble("d_large");
+  bed_.n_small_layers = params.getDouble("n_small_layers");
+  bed_.n_large_layers = params.getDouble("n_large_layers");
+  bed_.density = params.getDouble("density");
+  bed_.packing_fraction = params.getDouble("packing_fraction");
+  bed_.lattice_spacing = params.getDouble("lattice_spacing");
   particles_ = provide<Particles>("particles");
   particles_->box = {params.getDouble("domain_length_x"), params.getDouble("domain_length_y")};
-  const double density = params.getDouble("density");
-  bottom_class_ = particles_->addClass({"bottom", d_small_, density, true});
-  if (n_small_layers_ > 0.0) small_class_ = particles_->addClass({"small", d_small_, density, false});
-  if (n_large_layers_ > 0.0) large_class_ = particles_->addClass({"large", d_large_, density, false});
-  const double height = n_small_layers_ * d_small_ + n_large_layers_ * d_large_;
+  classes_ = addBedClasses(*particles_, bed_);
   const double cos_slope = std::cos(std::atan(params.getDouble("slope")));
-  particles_->max_pressure = (density - params.getDouble("fluid_density")) * packing_fraction_ *
-                             params.getDouble("gravity") * cos_slope * height;
+  particles_->max_pressure = (bed_.density - params.getDouble("fluid_density")) * bed_.packing_fraction *
+                             params.getDouble("gravity") * cos_slope * bed_.height();
 }
 
 void GranularBed::initialize(RunContext& context) {
   std::mt19937_64 generator(context.seed());
-  double top = addRoughBottom(*particles_, bottom_class_, 0.0, generator);
-  const auto place = [&](int class_index, double layers, double diameter) {
-    if (class_index < 0) return;
-    const std::size_t count = layerCount(packing_fraction_, particles_->box, layers, diameter);
-    top = addLooseLattice(*particles_, class_index, count, top, lattice_spacing_, generator);
-    log().info("{} {} grains ({} layers of {:.3g} mm)", count, particles_->classes[static_cast<std::size_t>(class_index)].name,
-               layers, 1e3 * diameter);
-  };
-  place(small_class_, n_small_layers_, d_small_);
-  place(large_class_, n_large_layers_, d_large_);
+  const auto [small, large] = placeLooseBed(*particles_, bed_, classes_, generator);
+  log().info("{} small ({:.3g} mm, {} layers) and {} large grains ({:.3g} mm, {} layers) over {} fixed", small,
+             1e3 * bed_.d_small, bed_.n_small_layers, large, 1e3 * bed_.d_large, bed_.n_large_layers,
+             particles_->size() - small - large);
 }
 
 void registerGranularBed(Registrar& registrar) { registerType<GranularBed>(registrar); }

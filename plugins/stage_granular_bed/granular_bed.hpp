@@ -18,6 +18,7 @@
 
 #include "bedload/core/registry.hpp"
 #include "bedload/data/particles.hpp"
+#include "bedload/dem/packing.hpp"
 
 namespace bedload::plugins {
 
@@ -34,8 +35,8 @@ class GranularBed : public Node {
 
  private:
   std::shared_ptr<Particles> particles_;
-  double d_small_, d_large_, n_small_layers_, n_large_layers_, packing_fraction_, lattice_spacing_;
-  int bottom_class_ = -1, small_class_ = -1, large_class_ = -1;
+  BedLayers bed_;
+  BedClasses classes_;
 };
 
 void registerGranularBed(Registrar& registrar);

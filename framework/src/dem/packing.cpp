@@ -75,4 +75,26 @@ double addLooseLattice(Particles& particles, int class_index, std::size_t count,
   return z_start + static_cast<double>(layers) * hz;
 }
 
+BedClasses addBedClasses(Particles& particles, const BedLayers& bed) {
+  BedClasses classes;
+  classes.bottom = particles.addClass({"bottom", bed.d_small, bed.density, true});
+  if (bed.n_small_layers > 0.0) classes.small = particles.addClass({"small", bed.d_small, bed.density, false});
+  if (bed.n_large_layers > 0.0) classes.large = particles.addClass({"large", bed.d_large, bed.density, false});
+  return classes;
+}
+
+std::pair<std::size_t, std::size_t> placeLooseBed(Particles& particles, const BedLayers& bed,
+                                                  const BedClasses& classes, std::mt19937_64& generator) {
+  double top = addRoughBottom(particles, classes.bottom, 0.0, generator);
+  const auto place = [&](int class_index, double layers, double diameter) -> std::size_t {
+    if (class_index < 0) return 0;
+    const std::size_t count = layerCount(bed.packing_fraction, particles.box, layers, diameter);
+    top = addLooseLattice(particles, class_index, count, top, bed.lattice_spacing, generator);
+    return count;
+  };
+  const std::size_t small = place(classes.small, bed.n_small_layers, bed.d_small);
+  const std::size_t large = place(classes.large, bed.n_large_layers, bed.d_large);
+  return {small, large};
+}
+
 }  // namespace bedload

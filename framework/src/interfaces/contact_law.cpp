@@ -27,6 +27,7 @@ void ContactPairs::push(std::int32_t i, std::int32_t j, std::int8_t sx, std::int
   shift_x.push_back(sx);
   shift_y.push_back(sy);
   appendZeroColumn(tangential, first.size());
+  appendZeroColumn(force, first.size());
 }
 
 void WallContacts::clear() {
@@ -38,6 +39,7 @@ void WallContacts::push(std::int32_t i, std::int32_t w) {
   particle.push_back(i);
   wall.push_back(w);
   appendZeroColumn(tangential, particle.size());
+  appendZeroColumn(force, particle.size());
 }
 
 void ContactStatistics::merge(const ContactStatistics& other) {

@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <random>
+#include <utility>
 
 #include "bedload/core/export.hpp"
 #include "bedload/data/particles.hpp"
@@ -36,5 +37,29 @@ BEDLOAD_API double addRoughBottom(Particles& particles, int class_index, double 
 // layers. Returns the height of the top of the lattice.
 BEDLOAD_API double addLooseLattice(Particles& particles, int class_index, std::size_t count, double z_start,
                                    double spacing, std::mt19937_64& generator);
+
+// A bed of N_s layers of small over N_l layers of large spheres on a rough
+// bottom of fixed small spheres (the paper's bed before it is rained).
+struct BEDLOAD_API BedLayers {
+  double d_small = 3.0e-3, d_large = 6.0e-3;
+  double n_small_layers = 0.0, n_large_layers = 0.0;
+  double density = 2500.0;
+  double packing_fraction = 0.61;  // phi_max of the layer rule
+  double lattice_spacing = 1.2;
+
+  double height() const { return n_small_layers * d_small + n_large_layers * d_large; }
+};
+
+// Class indices of a bed's classes in a Particles (-1: class absent).
+struct BEDLOAD_API BedClasses {
+  int bottom = -1, small = -1, large = -1;
+};
+
+// Declares the classes "bottom" (fixed), "small" and "large" (those with layers).
+BEDLOAD_API BedClasses addBedClasses(Particles& particles, const BedLayers& bed);
+// Places the rough bottom from z = 0 and the loose lattices of small, then large,
+// spheres above it; returns the number of mobile spheres of each class.
+BEDLOAD_API std::pair<std::size_t, std::size_t> placeLooseBed(Particles& particles, const BedLayers& bed,
+                                                              const BedClasses& classes, std::mt19937_64& generator);
 
 }  // namespace bedload

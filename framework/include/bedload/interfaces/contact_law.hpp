@@ -10,8 +10,9 @@
 //     lever arms a_i = r_i - delta/2, a_j = r_j - delta/2,
 //     relative velocity at the contact point  v_c = v_i - v_j + (a_i w_i + a_j w_j) x n.
 // The law adds the force on i (and minus it on j), the torques a_i n x F and
-// a_j n x F, and keeps per-contact history (the tangential spring) in the
-// pair list, which the neighbour list carries across rebuilds.
+// a_j n x F, records F per pair (for stress averages), and keeps per-contact
+// history (the tangential spring) in the pair list, which the neighbour list
+// carries across rebuilds.
 //
 // Velocities: `velocity` is the estimate of v(t + dt) used by velocity-
 // dependent forces (dashpots); `half_step_velocity` is (x(t + dt) - x(t)) / dt,
@@ -21,6 +22,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <limits>
+#include <string_view>
 #include <vector>
 
 #include "bedload/core/component.hpp"
@@ -29,11 +31,13 @@
 
 namespace bedload {
 
-// Neighbour pairs (Verlet list) with their per-contact history.
+// Neighbour pairs (Verlet list) with their per-contact history and the force
+// of the last evaluation. Matrices may hold spare columns beyond size().
 struct BEDLOAD_API ContactPairs {
   std::vector<std::int32_t> first, second;
   std::vector<std::int8_t> shift_x, shift_y;  // periodic image of `second`, in box lengths
   Eigen::Matrix3Xd tangential;                // tangential spring elongation (m), 0 when open
+  Eigen::Matrix3Xd force;                     // force on `first` (N), 0 when open
 
   std::size_t size() const { return first.size(); }
   void clear();
@@ -44,10 +48,20 @@ struct BEDLOAD_API ContactPairs {
 struct BEDLOAD_API WallContacts {
   std::vector<std::int32_t> particle, wall;
   Eigen::Matrix3Xd tangential;
+  Eigen::Matrix3Xd force;  // force on the particle (N)
 
   std::size_t size() const { return particle.size(); }
   void clear();
   void push(std::int32_t i, std::int32_t w);
+};
+
+// The contact network of a DEM stage, for averagers (port type "contacts").
+class BEDLOAD_API ContactNetwork : public PortData {
+ public:
+  static constexpr std::string_view type_name = "contacts";
+  std::string_view typeName() const override { return type_name; }
+  const ContactPairs* pairs = nullptr;  // set when the DEM initialises
+  const WallContacts* walls = nullptr;
 };
 
 struct BEDLOAD_API ContactKinematics {

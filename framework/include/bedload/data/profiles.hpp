@@ -1,0 +1,63 @@
+// Vertical profiles on horizontal slices: a common axis of slice centres and
+// named columns with units (phi, vx, pressure_p, ...). Averagers provide them
+// through a port (instantaneous values, for the fluid) and write their time
+// averages under /profiles/ in profiles.h5.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "bedload/core/component.hpp"
+#include "bedload/core/export.hpp"
+
+namespace bedload {
+
+// Slices [bottom + k h, bottom + (k + 1) h), k = 0 .. count - 1.
+struct BEDLOAD_API SliceGrid {
+  double bottom = 0.0;
+  double thickness = 1.0;
+  std::size_t count = 0;
+
+  double centre(std::size_t k) const { return bottom + (static_cast<double>(k) + 0.5) * thickness; }
+  double top() const { return bottom + static_cast<double>(count) * thickness; }
+  double volume(double area) const { return area * thickness; }
+};
+
+class BEDLOAD_API Profiles : public PortData {
+ public:
+  static constexpr std::string_view type_name = "profiles";
+  std::string_view typeName() const override { return type_name; }
+
+  struct Column {
+    std::string name;
+    std::string unit;
+    std::vector<double> values;
+  };
+
+  SliceGrid grid;
+  // Declares a column of `grid.count` zeros; returns its index.
+  std::size_t addColumn(std::string name, std::string unit);
+  std::vector<double>& values(std::size_t column) { return columns_[column].values; }
+  const std::vector<Column>& columns() const { return columns_; }
+  // The column of that name, or nullptr.
+  const Column* find(std::string_view name) const;
+
+ private:
+  std::vector<Column> columns_;
+};
+
+// Running time average of every column of a Profiles (equal weight per sample).
+class BEDLOAD_API ProfileAverage {
+ public:
+  void add(const Profiles& sample);
+  std::size_t samples() const { return samples_; }
+  // Mean of column `column` over the samples added.
+  std::vector<double> mean(std::size_t column) const;
+
+ private:
+  std::vector<std::vector<double>> sums_;
+  std::size_t samples_ = 0;
+};
+
+}  // namespace bedload

@@ -1,0 +1,238 @@
+#include "slice_averager.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <limits>
+
+#include "bedload/dem/slice_volumes.hpp"
+#include "bedload/runtime/run_context.hpp"
+
+namespace bedload::plugins {
+
+namespace {
+
+void checkRange(const ParamSet& params, std::vector<ParamIssue>& issues) {
+  if (params.getDouble("z_top") <= params.getDouble("z_bottom"))
+    issues.push_back({"z_top", "z_top must be above z_bottom"});
+}
+
+constexpr std::size_t kNoColumn = std::numeric_limits<std::size_t>::max();
+
+SliceGrid gridFrom(const ParamSet& params) {
+  SliceGrid grid;
+  grid.bottom = params.getDouble("z_bottom");
+  grid.thickness = params.getDouble("slice_thickness");
+  grid.count = static_cast<std::size_t>(std::ceil((params.getDouble("z_top") - grid.bottom) / grid.thickness));
+  return grid;
+}
+
+// Per slice: the volume of spheres inside it and their volume-weighted velocity sum.
+struct SliceSums {
+  std::vector<double> volume;
+  std::vector<Eigen::Vector3d> momentum;  // sum V_p^k v_p
+};
+
+SliceSums sliceSums(const Particles& p, const SliceGrid& grid) {
+  SliceSums sums{std::vector<double>(grid.count, 0.0), std::vector<Eigen::Vector3d>(grid.count, Eigen::Vector3d::Zero())};
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto c = static_cast<Eigen::Index>(i);
+    forEachSliceOfSphere(grid, p.position(2, c), p.radius[i], [&](std::size_t k, double volume) {
+      sums.volume[k] += volume;
+      sums.momentum[k] += volume * p.velocity.col(c);
+    });
+  }
+  return sums;
+}
+
+Eigen::Vector3d meanVelocity(const SliceSums& sums, std::size_t k) {
+  return sums.volume[k] > 0.0 ? Eigen::Vector3d(sums.momentum[k] / sums.volume[k]) : Eigen::Vector3d::Zero();
+}
+
+std::vector<double> ratio(const std::vector<double>& numerator, const std::vector<double>& denominator) {
+  std::vector<double> result(numerator.size(), 0.0);
+  for (std::size_t k = 0; k < result.size(); ++k)
+    result[k] = denominator[k] != 0.0 ? numerator[k] / denominator[k] : 0.0;
+  return result;
+}
+
+}  // namespace
+
+void SliceAverager::declareSlices(ParamDecl& decl) {
+  decl.addDouble("slice_thickness", "thickness h of the slices").unit("m").greaterThan(0.0);
+  decl.addDouble("z_bottom", "bottom of the lowest slice").unit("m").defaultValue(0.0);
+  decl.addDouble("z_top", "top of the profiles").unit("m");
+  decl.addDouble("average_start", "samples from this time on enter the time average").unit("s").defaultValue(0.0)
+      .atLeast(0.0);
+  decl.addString("group", "HDF5 group of the time-averaged profiles").defaultValue(std::string("/profiles"));
+  decl.addCrossCheck(checkRange);
+}
+
+SliceAverager::SliceAverager(const ParamSet& params)
+    : average_start_(params.getDouble("average_start")), group_(params.getString("group")) {
+  profiles_ = provide<Profiles>("profiles");
+  profiles_->grid = gridFrom(params);
+}
+
+double SliceAverager::sliceVolume() const { return profiles_->grid.volume(particles_->box.area()); }
+
+void SliceAverager::initialize(RunContext&) { particles_ = &input<Particles>("particles"); }
+
+void SliceAverager::execute(RunContext& context) {
+  for (std::size_t c = 0; c < profiles_->columns().size(); ++c) std::fill(profiles_->values(c).begin(), profiles_->values(c).end(), 0.0);
+  sample();
+  if (context.time() + 1e-12 >= average_start_) average_.add(*profiles_);
+}
+
+void SliceAverager::finalize(RunContext& context) {
+  context.summary()[name() + "_samples"] = average_.samples();
+  if (average_.samples() == 0) return;
+  const SliceGrid& grid = profiles_->grid;
+  std::vector<double> z(grid.count);
+  for (std::size_t k = 0; k < grid.count; ++k) z[k] = grid.centre(k);
+  OutputStore& output = context.output();
+  output.writeDoubles(group_ + "/z", z, "m");
+  const auto& columns = profiles_->columns();
+  for (std::size_t c = 0; c < columns.size(); ++c)
+    if (columns[c].name.rfind('_', 0) != 0) output.writeDoubles(group_ + "/" + columns[c].name, averaged(c), columns[c].unit);
+  output.flush();
+}
+
+// --- volume_slices ---
+
+ParamDecl VolumeSlices::validParams() {
+  ParamDecl decl("Solid fraction (total and per class) and mean velocity of horizontal slices");
+  declareSlices(decl);
+  return decl;
+}
+
+Ports VolumeSlices::ports() {
+  return Ports()
+      .input<Particles>("particles", "the spheres")
+      .output<Profiles>("profiles", "phi, phi_<class>, vx, vz per slice");
+}
+
+void VolumeSlices::initialize(RunContext& context) {
+  SliceAverager::initialize(context);
+  Profiles& out = profiles();
+  phi_ = out.addColumn("phi", "1");
+  for (const auto& particle_class : particles().classes)
+    class_phi_.push_back(particle_class.fixed ? kNoColumn : out.addColumn("phi_" + particle_class.name, "1"));
+  vx_ = out.addColumn("vx", "m/s");
+  vz_ = out.addColumn("vz", "m/s");
+  flux_x_ = out.addColumn("_phi_vx", "m/s");  // '_': averaged helpers, not written
+  flux_z_ = out.addColumn("_phi_vz", "m/s");
+}
+
+void VolumeSlices::sample() {
+  const Particles& p = particles();
+  Profiles& out = profiles();
+  const SliceGrid& grid = out.grid;
+  const double inverse_volume = 1.0 / sliceVolume();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto c = static_cast<Eigen::Index>(i);
+    const std::size_t class_column = class_phi_[static_cast<std::size_t>(p.class_index[i])];
+    forEachSliceOfSphere(grid, p.position(2, c), p.radius[i], [&](std::size_t k, double volume) {
+      const double fraction = volume * inverse_volume;
+      out.values(phi_)[k] += fraction;
+      if (class_column != kNoColumn) out.values(class_column)[k] += fraction;
+      out.values(flux_x_)[k] += fraction * p.velocity(0, c);
+      out.values(flux_z_)[k] += fraction * p.velocity(2, c);
+    });
+  }
+  out.values(vx_) = ratio(out.values(flux_x_), out.values(phi_));
+  out.values(vz_) = ratio(out.values(flux_z_), out.values(phi_));
+}
+
+std::vector<double> VolumeSlices::averaged(std::size_t column) const {
+  if (column == vx_) return ratio(average().mean(flux_x_), average().mean(phi_));
+  if (column == vz_) return ratio(average().mean(flux_z_), average().mean(phi_));
+  return average().mean(column);
+}
+
+// --- granular_stress ---
+
+ParamDecl GranularStress::validParams() {
+  ParamDecl decl("Granular pressure and shear stress of horizontal slices, kinetic and contact parts");
+  declareSlices(decl);
+  return decl;
+}
+
+Ports GranularStress::ports() {
+  return Ports()
+      .input<Particles>("particles", "the spheres")
+      .input<ContactNetwork>("contacts", "the contact forces of the DEM")
+      .output<Profiles>("profiles", "pressure_p, tau_p (with _kinetic and _contact parts), mu_p per slice");
+}
+
+void GranularStress::initialize(RunContext& context) {
+  SliceAverager::initialize(context);
+  contacts_ = &input<ContactNetwork>("contacts");
+  Profiles& out = profiles();
+  pressure_ = out.addColumn("pressure_p", "Pa");
+  pressure_kinetic_ = out.addColumn("pressure_p_kinetic", "Pa");
+  pressure_contact_ = out.addColumn("pressure_p_contact", "Pa");
+  tau_ = out.addColumn("tau_p", "Pa");
+  tau_kinetic_ = out.addColumn("tau_p_kinetic", "Pa");
+  tau_contact_ = out.addColumn("tau_p_contact", "Pa");
+  mu_ = out.addColumn("mu_p", "1");
+}
+
+void GranularStress::sample() {
+  addKinetic();
+  addContacts();
+  Profiles& out = profiles();
+  for (std::size_t k = 0; k < out.grid.count; ++k) {
+    out.values(pressure_)[k] = out.values(pressure_kinetic_)[k] + out.values(pressure_contact_)[k];
+    out.values(tau_)[k] = out.values(tau_kinetic_)[k] + out.values(tau_contact_)[k];
+  }
+  out.values(mu_) = ratio(out.values(tau_), out.values(pressure_));
+}
+
+void GranularStress::addKinetic() {
+  const Particles& p = particles();
+  Profiles& out = profiles();
+  const SliceSums sums = sliceSums(p, out.grid);
+  const double inverse_volume = 1.0 / sliceVolume();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.fixed[i] != 0) continue;
+    const auto c = static_cast<Eigen::Index>(i);
+    const double density = p.mass[i] / (4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[i], 3));
+    forEachSliceOfSphere(out.grid, p.position(2, c), p.radius[i], [&](std::size_t k, double volume) {
+      const Eigen::Vector3d fluctuation = p.velocity.col(c) - meanVelocity(sums, k);
+      const double weight = density * volume * inverse_volume;
+      out.values(pressure_kinetic_)[k] += weight * fluctuation.z() * fluctuation.z();
+      out.values(tau_kinetic_)[k] -= weight * fluctuation.x() * fluctuation.z();
+    });
+  }
+}
+
+void GranularStress::addContacts() {
+  const Particles& p = particles();
+  const ContactPairs& pairs = *contacts_->pairs;
+  Profiles& out = profiles();
+  const double inverse_volume = 1.0 / sliceVolume();
+  for (std::size_t c = 0; c < pairs.size(); ++c) {
+    const auto col = static_cast<Eigen::Index>(c);
+    const Eigen::Vector3d force = pairs.force.col(col);
+    if (force.squaredNorm() == 0.0) continue;
+    const auto i = static_cast<Eigen::Index>(pairs.first[c]), j = static_cast<Eigen::Index>(pairs.second[c]);
+    const double z_i = p.position(2, i), b_z = p.position(2, j) - z_i;
+    forEachSliceOfSegment(out.grid, z_i, z_i + b_z, [&](std::size_t k, double fraction) {
+      out.values(pressure_contact_)[k] -= fraction * force.z() * b_z * inverse_volume;
+      out.values(tau_contact_)[k] += fraction * force.x() * b_z * inverse_volume;
+    });
+  }
+}
+
+std::vector<double> GranularStress::averaged(std::size_t column) const {
+  if (column == mu_) return ratio(average().mean(tau_), average().mean(pressure_));
+  return average().mean(column);
+}
+
+void registerSliceAveragers(Registrar& registrar) {
+  registerType<VolumeSlices>(registrar);
+  registerType<GranularStress>(registrar);
+}
+
+}  // namespace bedload::plugins

@@ -1,0 +1,103 @@
+// Horizontal-slice averagers (kind `averager`) over the whole periodic box.
+//
+// volume_slices: per slice of thickness h and volume V = L_x L_y h, with V_p^k
+// the exact part of sphere p inside slice k (spherical caps),
+//     phi_k   = sum_p V_p^k / V,   phi_c,k for each mobile class c,
+//     <v>_k   = sum_p V_p^k v_p / sum_p V_p^k          (vx, vz).
+// granular_stress: the granular stress of the slice (Chassagne et al. 2020, sec. II),
+//     kinetic:  P = sum_p rho_p V_p^k (v'_z)^2 / V,  tau = -sum_p rho_p V_p^k v'_x v'_z / V,
+//               v' = v_p - <v>_k (fluctuation about the slice mean);
+//     contact:  P = -sum_c w_c^k F_z b_z / V,  tau = sum_c w_c^k F_x b_z / V,
+//               F the force on the first sphere, b the branch vector to the second,
+//               w_c^k the fraction of the branch's height inside slice k;
+// P^p is the normal load per area across a horizontal plane and tau^p the
+// downstream force per area that the grains above exert on those below; both
+// are positive in a sheared bed. mu_p = tau_p / P_p.
+// Fixed spheres count in the contact part and the volume, not in velocities.
+// Sphere-wall contacts are not included.
+//
+// Each execute() takes one sample (schedule it `every: N` steps); samples at
+// t >= average_start enter the time average, written at the end under
+// `group` (default /profiles): z (slice centres) and the type's columns;
+// velocities are averaged as <phi v> / <phi>.
+#pragma once
+
+#include <memory>
+
+#include "bedload/core/registry.hpp"
+#include "bedload/data/particles.hpp"
+#include "bedload/data/profiles.hpp"
+#include "bedload/interfaces/contact_law.hpp"
+
+namespace bedload::plugins {
+
+// The slicing, sampling and writing shared by the slice averagers.
+class SliceAverager : public Node {
+ public:
+  static void declareSlices(ParamDecl& decl);
+  explicit SliceAverager(const ParamSet& params);
+
+  void initialize(RunContext& context) override;
+  void execute(RunContext& context) override;
+  void finalize(RunContext& context) override;
+
+ protected:
+  // Fills profiles() for the current state.
+  virtual void sample() = 0;
+  // The time-averaged column to write, by index in profiles().
+  virtual std::vector<double> averaged(std::size_t column) const { return average_.mean(column); }
+  Profiles& profiles() { return *profiles_; }
+  const ProfileAverage& average() const { return average_; }
+  const Particles& particles() const { return *particles_; }
+  double sliceVolume() const;
+
+ private:
+  std::shared_ptr<Profiles> profiles_;
+  const Particles* particles_ = nullptr;
+  ProfileAverage average_;
+  double average_start_;
+  std::string group_;
+};
+
+class VolumeSlices : public SliceAverager {
+ public:
+  static constexpr Kind kind = Kind::Averager;
+  static constexpr const char* type_name = "volume_slices";
+  static ParamDecl validParams();
+  static Ports ports();
+  explicit VolumeSlices(const ParamSet& params) : SliceAverager(params) {}
+  void initialize(RunContext& context) override;
+
+ protected:
+  void sample() override;
+  std::vector<double> averaged(std::size_t column) const override;
+
+ private:
+  std::size_t phi_ = 0, vx_ = 0, vz_ = 0, flux_x_ = 0, flux_z_ = 0;
+  std::vector<std::size_t> class_phi_;  // column per class (mobile classes only)
+};
+
+class GranularStress : public SliceAverager {
+ public:
+  static constexpr Kind kind = Kind::Averager;
+  static constexpr const char* type_name = "granular_stress";
+  static ParamDecl validParams();
+  static Ports ports();
+  explicit GranularStress(const ParamSet& params) : SliceAverager(params) {}
+  void initialize(RunContext& context) override;
+
+ protected:
+  void sample() override;
+  std::vector<double> averaged(std::size_t column) const override;
+
+ private:
+  void addKinetic();
+  void addContacts();
+  const ContactNetwork* contacts_ = nullptr;
+  std::size_t pressure_ = 0, pressure_kinetic_ = 0, pressure_contact_ = 0;
+  std::size_t tau_ = 0, tau_kinetic_ = 0, tau_contact_ = 0, mu_ = 0;
+};
+
+void registerSliceAveragers(Registrar& registrar);
+
+}  // namespace bedload::plugins
