@@ -50,8 +50,16 @@ add_test(NAME workflows.shipped_run_check
 add_test(NAME schemas.up_to_date
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_schemas.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/schemas ${PROJECT_SOURCE_DIR}/workflows)
+add_test(NAME workflows.binary_collision
+         COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_binary_collision.py ${BEDLOAD_EXE}
+                 ${PROJECT_SOURCE_DIR}/workflows/binary_collision.yaml)
 set_tests_properties(workflows.invalid_corpus workflows.swap_closure workflows.shipped_run_check schemas.up_to_date
-                     PROPERTIES LABELS workflows)
+                     workflows.binary_collision PROPERTIES LABELS workflows)
+# Slow checks: ctest --test-dir build -L slow
+add_test(NAME slow.dry_incline
+         COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_dry_incline.py ${BEDLOAD_EXE}
+                 ${PROJECT_SOURCE_DIR}/workflows/dry_incline.yaml)
+set_tests_properties(slow.dry_incline PROPERTIES LABELS slow TIMEOUT 1800)
 add_test(NAME install.out_of_tree_plugin
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/out_of_tree_plugin.sh ${PROJECT_SOURCE_DIR}
                  ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_test)

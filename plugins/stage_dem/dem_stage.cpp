@@ -61,7 +61,7 @@ void DemStage::connected() {
 
 TimeStepLimit DemStage::timeStepLimit() const {
   return {kStableContactTimeFraction * contact_time_, time_step_fraction_ * contact_time_,
-          "DEM contacts, smallest binary contact time t_c = " + std::to_string(contact_time_) + " s"};
+          fmt::format("DEM contacts, smallest binary contact time t_c = {:.4g} s", contact_time_)};
 }
 
 std::size_t DemStage::particleCount() const { return particles_ ? particles_->mobileCount() : 0; }

@@ -21,7 +21,7 @@ void checkBed(const ParamSet& params, std::vector<ParamIssue>& issues) {
   const double range = 2.0 * (2.0 * params.getDouble("d_large"));
   for (const char* side : {"domain_length_x", "domain_length_y"})
     if (params.getDouble(side) <= range)
-      issues.push_back({side, "the periodic box must be longer than 4 d_large (here " + std::to_string(range) + " m)"});
+      issues.push_back({side, fmt::format("the periodic box must be longer than 4 d_large = {:.4g} m", range)});
 }
 
 }  // namespace

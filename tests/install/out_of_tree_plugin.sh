@@ -30,3 +30,29 @@ print(f"out-of-tree drag_newton: settling velocity {measured:.9g} m/s, closed fo
 print(f"out of tree plugin: {int(ok)} passed, {int(not ok)} failed")
 sys.exit(0 if ok else 1)
 PY
+
+# A contact law the same way: a frictionless Hooke spring in the binary collision,
+# elastic (restitution 1) with the contact time pi sqrt(m_eff / k_n) to 1e-3.
+"$source_dir/tools/new_plugin" contact_law contact_hooke --dir "$work/contact_hooke"
+cmake -S "$work/contact_hooke" -B "$work/contact_hooke/build" -DCMAKE_PREFIX_PATH="$work/prefix" > "$work/configure_hooke.log"
+cmake --build "$work/contact_hooke/build" -j 2 > "$work/build_hooke.log"
+ctest --test-dir "$work/contact_hooke/build" --output-on-failure
+/usr/bin/python3 - "$source_dir/workflows/binary_collision.yaml" "$work/hooke.yaml" <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+text = text.replace("plugins: [contact_spring_dashpot,", "plugins: [contact_hooke,")
+text = re.sub(r"  contacts:\n(    .*\n)+", "  contacts: {kind: contact_law, type: contact_hooke, params: {normal_stiffness: 2.0e4}}\n", text, count=1)
+open(sys.argv[2], "w").write(text)
+PY
+BEDLOAD_PLUGIN_PATH="$work/contact_hooke/build" "$work/prefix/bin/bedload" run "$work/hooke.yaml" --out "$work/run_hooke"
+/usr/bin/python3 - "$work/run_hooke/summary.json" <<'PY'
+import json, math, sys
+summary = json.load(open(sys.argv[1]))
+mass = 2500.0 * math.pi * 3e-3**3 / 6.0
+expected = math.pi * math.sqrt(0.5 * mass / 2.0e4)
+ok = abs(summary["measured_restitution"] - 1.0) < 1e-3 and abs(summary["contact_duration"] - expected) < 1e-3 * expected
+print(f"out-of-tree contact_hooke: restitution {summary['measured_restitution']:.6f}, "
+      f"duration {summary['contact_duration']:.6g} s, closed form {expected:.6g} s")
+print(f"out of tree contact law: {int(ok)} passed, {int(not ok)} failed")
+sys.exit(0 if ok else 1)
+PY
