@@ -197,7 +197,7 @@ void GranularStress::addKinetic() {
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.fixed[i] != 0) continue;
     const auto c = static_cast<Eigen::Index>(i);
-    const double density = p.mass[i] / (4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[i], 3));
+    const double density = p.classes[static_cast<std::size_t>(p.class_index[i])].density;
     forEachSliceOfSphere(out.grid, p.position(2, c), p.radius[i], [&](std::size_t k, double volume) {
       const Eigen::Vector3d fluctuation = p.velocity.col(c) - meanVelocity(sums, k);
       const double weight = density * volume * inverse_volume;

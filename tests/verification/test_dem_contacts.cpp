@@ -127,7 +127,7 @@ TEST(BinaryCollision, RestitutionAndDurationForMobileAndFixedPartners) {
 TEST(BinaryCollision, ContactTimeIsTheOdesForTheRigidGrainStiffness) {
   // k_n = 1e4 P_max d with P_max = 460 Pa, m_eff = m / 2.
   const double k = 1.0e4 * 460.0 * test::kDiameter;
-  const double m = test::kDensity * std::numbers::pi * std::pow(test::kDiameter, 3) / 6.0;
+  const double m = ParticleClass{"sphere", test::kDiameter, test::kDensity, false}.mass();
   const double w0 = std::sqrt(k / (0.5 * m));
   const Collision run = collide(0.5, "sphere");
   const double expected = integrateContactOde(dampingRatioForRestitution(0.5)).duration_times_w0 / w0;
@@ -172,7 +172,7 @@ SlidingRun slide(double v0, double friction) {
   particles.box = {0.05, 0.05};
   particles.walls.push_back({Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()});
   particles.addClass({"sphere", test::kDiameter, test::kDensity, false});
-  const double m = test::kDensity * std::numbers::pi * std::pow(test::kDiameter, 3) / 6.0;
+  const double m = ParticleClass{"sphere", test::kDiameter, test::kDensity, false}.mass();
   particles.add(0, Eigen::Vector3d(0.01, 0.01, 0.5 * test::kDiameter - m * g / k), Eigen::Vector3d(v0, 0.0, 0.0));
   auto law = test::springDashpot(0.5, friction, k);
   law->prepare(particles);
@@ -236,6 +236,34 @@ TEST(Periodicity, AContactAcrossEachBoundaryGivesTheInsideForce) {
     const Eigen::Vector3d across = pairForce(x0, offset);
     EXPECT_LT((across - inside).norm(), 1e-9 * inside.norm()) << "at " << x0.transpose();
   }
+}
+
+// Two spheres pressed together and sheared: the tangential spring is loaded
+// (sticking) when the list is rebuilt at every step (skin ~ 0) or rarely.
+Eigen::Matrix3Xd shearedPair(double skin_ratio, std::int64_t* rebuilds) {
+  Particles particles;
+  particles.box = {0.05, 0.05};
+  particles.addClass({"sphere", test::kDiameter, test::kDensity, false});
+  particles.add(0, Eigen::Vector3d(0.02, 0.02, 0.0100), Eigen::Vector3d(0.02, 0.0, -0.01));
+  particles.add(0, Eigen::Vector3d(0.02, 0.02, 0.0100 - 0.99 * test::kDiameter), Eigen::Vector3d(-0.02, 0.0, 0.01));
+  auto law = test::springDashpot(0.5, 0.8, 2.0e4);
+  law->prepare(particles);
+  DemEngine engine(particles, law, test::settingsWithGravity(Eigen::Vector3d::Zero(), skin_ratio * test::kDiameter));
+  engine.initialize();
+  for (int step = 1; step <= 400; ++step) engine.step(1.0e-6, step);
+  *rebuilds = engine.neighbours().rebuildCount();
+  return particles.velocity;
+}
+
+TEST(ContactHistory, SurvivesNeighbourListRebuilds) {
+  std::int64_t rare = 0, every_step = 0;
+  const Eigen::Matrix3Xd reference = shearedPair(0.3, &rare);
+  const Eigen::Matrix3Xd rebuilt = shearedPair(1e-9, &every_step);
+  ASSERT_LE(rare, 2);
+  ASSERT_GE(every_step, 300);
+  EXPECT_LT((rebuilt - reference).norm(), 1e-12 * reference.norm());
+  // The spring matters: without history (frictionless) the tangential motion differs.
+  EXPECT_GT(std::abs(reference(0, 0) - 0.02), 1e-4);
 }
 
 }  // namespace

@@ -34,7 +34,7 @@ TEST(Energy, ElasticFrictionlessGasConservesEnergy) {
   law->prepare(gas);
   DemEngine engine(gas, law, test::settingsWithGravity(Eigen::Vector3d::Zero()));
   engine.initialize();
-  const double m = test::kDensity * std::numbers::pi * std::pow(test::kDiameter, 3) / 6.0;
+  const double m = ParticleClass{"sphere", test::kDiameter, test::kDensity, false}.mass();
   const double dt = 0.02 * law->binaryContactTime(0.5 * test::kDiameter, m, 0.5 * test::kDiameter, m);
   const double initial = totalEnergy(engine);
   double worst = 0.0;

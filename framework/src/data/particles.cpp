@@ -16,6 +16,8 @@ double wrap(double x, double length) {
 
 }  // namespace
 
+double ParticleClass::volume() const { return std::numbers::pi * diameter * diameter * diameter / 6.0; }
+
 int Particles::addClass(ParticleClass particle_class) {
   if (!(particle_class.diameter > 0.0) || !(particle_class.density > 0.0))
     throw std::invalid_argument("particle class '" + particle_class.name + "' needs a positive diameter and density");
@@ -31,7 +33,7 @@ std::size_t Particles::add(int class_id, const Eigen::Vector3d& at, const Eigen:
 void Particles::addMany(int class_id, const Eigen::Matrix3Xd& at, const Eigen::Vector3d& initial_velocity) {
   const ParticleClass& particle_class = classes.at(static_cast<std::size_t>(class_id));
   const double r = 0.5 * particle_class.diameter;
-  const double m = particle_class.density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  const double m = particle_class.mass();
   const Eigen::Index old_count = position.cols(), added = at.cols();
   for (auto* matrix : {&position, &velocity, &angular_velocity, &force, &torque, &external_force, &external_torque}) {
     matrix->conservativeResize(3, old_count + added);

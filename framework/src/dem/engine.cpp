@@ -35,9 +35,7 @@ Eigen::Vector3d slopeGravity(double magnitude, double slope) {
 
 double smallestContactTime(const Particles& scene, const ContactLaw& law) {
   double smallest = std::numeric_limits<double>::infinity();
-  const auto massOf = [](const ParticleClass& c) {
-    return c.fixed ? kInfiniteMass : c.density * std::numbers::pi * c.diameter * c.diameter * c.diameter / 6.0;
-  };
+  const auto massOf = [](const ParticleClass& c) { return c.fixed ? kInfiniteMass : c.mass(); };
   for (const auto& a : scene.classes) {
     if (a.fixed) continue;
     for (const auto& b : scene.classes)

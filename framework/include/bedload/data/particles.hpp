@@ -31,6 +31,9 @@ struct BEDLOAD_API ParticleClass {
   double diameter = 0.0;  // m
   double density = 0.0;   // kg/m^3
   bool fixed = false;     // members never move
+
+  double volume() const;  // pi d^3 / 6
+  double mass() const { return density * volume(); }
 };
 
 // A flat wall: the plane through `point` with unit `normal` pointing into the grains.
