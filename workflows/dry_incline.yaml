@@ -42,11 +42,11 @@ components:
   slices:
     kind: averager
     type: volume_slices
-    params: {slice_thickness: 1.5e-3, z_bottom: 0.0, z_top: 0.06, average_start: "${average_start}"}
+    params: {slice_thickness: 1.5e-3, z_bottom: 0.0, z_top: 0.12, average_start: "${average_start}"}
   stress:
     kind: averager
     type: granular_stress
-    params: {slice_thickness: 1.5e-3, z_bottom: 0.0, z_top: 0.06, average_start: "${average_start}"}
+    params: {slice_thickness: 1.5e-3, z_bottom: 0.0, z_top: 0.12, average_start: "${average_start}"}
   writer:
     kind: post_processor
     type: series_writer

@@ -133,7 +133,7 @@ int checkCommand(const RunArguments& arguments) {
   return guarded([&] {
     Registry registry = builtinRegistry();
     const Workflow workflow = load(arguments, registry);
-    fmt::print("{}: valid: {} components, time step {:.4g} s{} , {} steps to t = {:.4g} s\n",
+    fmt::print("{}: valid: {} components, time step {:.4g} s{}, {} steps to t = {:.4g} s\n",
                arguments.workflow.string(), workflow.components.size(), workflow.run.time_step,
                workflow.run.auto_time_step ? " (auto, " + workflow.run.time_step_reason + ")" : "",
                stepCount(workflow.run.end_time, workflow.run.time_step), workflow.run.end_time);

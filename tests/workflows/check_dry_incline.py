@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Slow check (ctest -L slow): the dry_incline workflow, 20 layers of 3 mm
-spheres on a 24 degree rough incline, run to 6 s and averaged from 3 s.
- - steady: the kinetic energy of 3-4.5 s and of 4.5-6 s agree within 5 %;
+spheres on a 24 degree rough incline, run to 10 s and averaged from 6 s
+(the flow accelerates for about 5 s).
+ - steady: the kinetic energy of 6-8 s and of 8-10 s agree within 3 %;
  - tau_p / P_p = tan(24 deg) within 3 % in every slice of the flowing depth
    (2 d above the rough bottom to 3 d below the free surface);
  - the velocity profile is Bagnold's, v = A (H^1.5 - (H - z)^1.5): relative
@@ -25,8 +26,8 @@ def main():
     folder = Path(sys.argv[3]) if len(sys.argv) > 3 else Path(tempfile.mkdtemp())
     out = folder / "dry_incline"
     if not (out / "summary.json").exists():
-        subprocess.run([bedload, "run", workflow, "--set", "layers=20", "--threads", "2", "--out", str(out)],
-                       check=True)
+        subprocess.run([bedload, "run", workflow, "--set", "layers=20", "--set", "end_time=10", "--set",
+                        "average_start=6", "--threads", "2", "--out", str(out)], check=True)
     summary = json.loads((out / "summary.json").read_text())
     assert summary["status"] == "completed", summary
     with h5py.File(out / "profiles.h5", "r") as f:
@@ -34,9 +35,10 @@ def main():
         z, phi, vx, mu = (f["/profiles/" + name][:] for name in ["z", "phi", "vx", "mu_p"])
         t, energy = f["/series/t"][:], f["/series/kinetic_energy"][:]
     problems = []
-    first = energy[(t >= 3.0) & (t < 4.5)].mean()
-    second = energy[t >= 4.5].mean()
-    if abs(second - first) > 0.05 * first:
+    first = energy[(t >= 6.0) & (t < 8.0)].mean()
+    second = energy[t >= 8.0].mean()
+    print(f"kinetic energy: {first:.5g} J (6-8 s), {second:.5g} J (8-10 s)")
+    if abs(second - first) > 0.03 * first:
         problems.append(f"not steady: kinetic energy {first:.4g} J then {second:.4g} J")
     bulk = np.median(phi[phi > 0.3])
     surface = z[np.where(phi > 0.5 * bulk)[0].max()]

@@ -172,6 +172,7 @@ class Runner {
     runOnce(nodesAt(workflow_, ScheduleEntry::When::Start));
     const auto every = nodesAt(workflow_, ScheduleEntry::When::Every);
     Progress progress(total_steps, end_time);
+    const auto loop_start = Clock::now();
     std::int64_t step = 0;
     for (; step < total_steps && g_stop_signal == 0; ++step) {
       context_.advanceTo(step);
@@ -183,6 +184,7 @@ class Runner {
       progress.update(step, context_.time());
     }
     progress.finish();
+    stepping_seconds_ = secondsSince(loop_start);
     context_.advanceTo(step);
     steps_done_ = step;
     if (g_stop_signal == 0) runOnce(nodesAt(workflow_, ScheduleEntry::When::End));
@@ -222,8 +224,9 @@ class Runner {
     summary["time_step"] = workflow_.run.time_step;
     summary["steps"] = steps_done_;
     summary["n_particles"] = particles;
+    summary["stepping_seconds"] = stepping_seconds_;  // the time loop alone, without set-up and finalising
     summary["particle_steps_per_second"] =
-        static_cast<double>(particles) * static_cast<double>(steps_done_) / std::max(wall_seconds, 1e-9);
+        static_cast<double>(particles) * static_cast<double>(steps_done_) / std::max(stepping_seconds_, 1e-9);
     summary["status"] = statusName(result.status);
     if (!result.message.empty()) summary["message"] = result.message;
     return summary;
@@ -235,6 +238,7 @@ class Runner {
   RunContext context_;
   std::shared_ptr<spdlog::logger> log_;
   std::int64_t steps_done_ = 0;
+  double stepping_seconds_ = 0.0;
 };
 
 }  // namespace
