@@ -116,6 +116,7 @@ void LinearSpringDashpot::addPairForces(const ContactKinematics& state, ContactP
   const Particles& p = state.particles;
   const auto& x = p.position;
   const double lx = p.box.length_x, ly = p.box.length_y;
+  ContactStatistics stats;  // local: no cache line shared with other threads in the loop
   for (std::size_t c = begin; c < end; ++c) {
     const auto i = static_cast<Eigen::Index>(pairs.first[c]);
     const auto j = static_cast<Eigen::Index>(pairs.second[c]);
@@ -143,20 +144,22 @@ void LinearSpringDashpot::addPairForces(const ContactKinematics& state, ContactP
     contact.effective_mass =
         1.0 / (p.inverse_mass[static_cast<std::size_t>(i)] + p.inverse_mass[static_cast<std::size_t>(j)]);
     const Vec3 force = contactForce(contact, damping_ratio_, tangential_ratio_, friction_, state.time_step,
-                                    pairs.tangential.col(col), out.statistics);
+                                    pairs.tangential.col(col), stats);
     pairs.force.col(col) = force;
     const Vec3 lever = contact.normal.cross(force);
     out.force.col(i) += force;
     out.force.col(j) -= force;
     out.torque.col(i) += arm_i * lever;
     out.torque.col(j) += arm_j * lever;
-    recordOverlap(out.statistics, contact.overlap, 2.0 * std::min(ri, rj), pairs.first[c]);
+    recordOverlap(stats, contact.overlap, 2.0 * std::min(ri, rj), pairs.first[c]);
   }
+  out.statistics.merge(stats);
 }
 
 void LinearSpringDashpot::addWallForces(const ContactKinematics& state, WallContacts& contacts, std::size_t begin,
                                         std::size_t end, ContactAccumulator& out) const {
   const Particles& p = state.particles;
+  ContactStatistics stats;
   for (std::size_t c = begin; c < end; ++c) {
     const auto i = static_cast<Eigen::Index>(contacts.particle[c]);
     const auto col = static_cast<Eigen::Index>(c);
@@ -178,12 +181,13 @@ void LinearSpringDashpot::addWallForces(const ContactKinematics& state, WallCont
     contact.stiffness = normalStiffness(ri, std::numeric_limits<double>::infinity());
     contact.effective_mass = 1.0 / p.inverse_mass[static_cast<std::size_t>(i)];
     const Vec3 force = contactForce(contact, damping_ratio_, tangential_ratio_, friction_, state.time_step,
-                                    contacts.tangential.col(col), out.statistics);
+                                    contacts.tangential.col(col), stats);
     contacts.force.col(col) = force;
     out.force.col(i) += force;
     out.torque.col(i) += arm * contact.normal.cross(force);
-    recordOverlap(out.statistics, contact.overlap, 2.0 * ri, contacts.particle[c]);
+    recordOverlap(stats, contact.overlap, 2.0 * ri, contacts.particle[c]);
   }
+  out.statistics.merge(stats);
 }
 
 void registerContactSpringDashpot(Registrar& registrar) { registerType<LinearSpringDashpot>(registrar); }

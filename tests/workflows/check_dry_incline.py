@@ -23,7 +23,14 @@ D = 3.0e-3
 
 def main():
     bedload, workflow = sys.argv[1], sys.argv[2]
-    folder = Path(sys.argv[3]) if len(sys.argv) > 3 else Path(tempfile.mkdtemp())
+    if len(sys.argv) > 3:
+        check(bedload, workflow, Path(sys.argv[3]))
+        return
+    with tempfile.TemporaryDirectory() as folder:
+        check(bedload, workflow, Path(folder))
+
+
+def check(bedload, workflow, folder):
     out = folder / "dry_incline"
     if not (out / "summary.json").exists():
         subprocess.run([bedload, "run", workflow, "--set", "layers=20", "--set", "end_time=10", "--set",

@@ -85,8 +85,11 @@ struct BEDLOAD_API ContactStatistics {
 };
 
 // Where one thread's contacts put their forces (sized to the particle count).
+// Aligned to a cache line so that neighbouring threads' accumulators never
+// share one; laws should still count statistics locally and merge once.
 struct BEDLOAD_API ContactAccumulator {
-  Eigen::Matrix3Xd force, torque;
+  alignas(64) Eigen::Matrix3Xd force;
+  Eigen::Matrix3Xd torque;
   ContactStatistics statistics;
 };
 
