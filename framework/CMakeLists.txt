@@ -20,6 +20,7 @@ add_library(bedload_framework SHARED
   src/data/time_series.cpp
   src/data/particles.cpp
   src/data/profiles.cpp
+  src/data/grid_1d.cpp
   src/dem/neighbour_list.cpp
   src/dem/engine.cpp
   src/dem/packing.cpp
@@ -34,7 +35,8 @@ add_library(bedload_framework SHARED
   src/runtime/simulation.cpp
   src/builtin/series_writer.cpp
   src/interfaces/drag_closure.cpp
-  src/interfaces/contact_law.cpp)
+  src/interfaces/contact_law.cpp
+  src/interfaces/turbulence_model.cpp)
 add_library(bedload::framework ALIAS bedload_framework)
 set_target_properties(bedload_framework PROPERTIES OUTPUT_NAME bedload EXPORT_NAME framework)
 target_include_directories(bedload_framework PUBLIC

@@ -1,7 +1,15 @@
 # One folder per plugin: <kind>_<model>/, each built by bedload_add_plugin().
-set(BEDLOAD_PLUGINS averager_slices contact_spring_dashpot drag_dallavalle drag_stokes stage_binary_collision stage_dem
-                    stage_granular_bed
-                    stage_settling_sphere)
+set(BEDLOAD_PLUGINS
+    averager_slices
+    contact_spring_dashpot
+    drag_dallavalle
+    drag_stokes
+    stage_binary_collision
+    stage_dem
+    stage_fluid_1d
+    stage_granular_bed
+    stage_settling_sphere
+    turbulence_mixing_length)
 foreach(plugin ${BEDLOAD_PLUGINS})
   add_subdirectory(${plugin})
   install(TARGETS bedload_${plugin} LIBRARY DESTINATION ${BEDLOAD_PLUGIN_INSTALL_DIR})

@@ -1,0 +1,225 @@
+#include "fluid_1d.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "bedload/core/diagnostics.hpp"
+#include "bedload/runtime/run_context.hpp"
+
+namespace bedload::plugins {
+
+namespace {
+
+void checkDomain(const ParamSet& params, std::vector<ParamIssue>& issues) {
+  if (params.getDouble("free_surface") <= params.getDouble("bottom"))
+    issues.push_back({"free_surface", "the free surface must be above the bottom of the fluid domain"});
+}
+
+// Solves the tridiagonal system (lower, diagonal, upper) x = rhs in place (Thomas).
+void solveTridiagonal(const std::vector<double>& lower, std::vector<double> diagonal, const std::vector<double>& upper,
+                      std::vector<double>& rhs) {
+  const std::size_t n = diagonal.size();
+  for (std::size_t k = 1; k < n; ++k) {
+    const double factor = lower[k] / diagonal[k - 1];
+    diagonal[k] -= factor * upper[k - 1];
+    rhs[k] -= factor * rhs[k - 1];
+  }
+  rhs[n - 1] /= diagonal[n - 1];
+  for (std::size_t k = n - 1; k-- > 0;) rhs[k] = (rhs[k] - upper[k] * rhs[k + 1]) / diagonal[k];
+}
+
+Grid1D gridFrom(const ParamSet& params) {
+  const auto cells = static_cast<std::size_t>(params.getInt("n_cells"));
+  const double total = params.getDouble("stretching");
+  const double ratio = cells > 1 ? std::pow(total, 1.0 / static_cast<double>(cells - 1)) : 1.0;
+  return Grid1D::stretched(params.getDouble("bottom"), params.getDouble("free_surface"), cells, ratio);
+}
+
+// Distance between the centres on either side of each face (the wall for face 0).
+double faceSpacing(const Grid1D& grid, std::size_t face) {
+  const auto& centres = grid.centres();
+  return face == 0 ? centres[0] - grid.bottom() : centres[face] - centres[face - 1];
+}
+
+std::vector<double> facesToCentres(const std::vector<double>& faces) {
+  std::vector<double> centres(faces.size() - 1);
+  for (std::size_t k = 0; k < centres.size(); ++k) centres[k] = 0.5 * (faces[k] + faces[k + 1]);
+  return centres;
+}
+
+}  // namespace
+
+ParamDecl Fluid1D::validParams() {
+  ParamDecl decl("1-D turbulent fluid (mixing length), implicit in time, from a no-slip bottom to the free surface");
+  decl.addReference("turbulence", Kind::TurbulenceModel, "mixing-length model");
+  decl.addDouble("bottom", "z of the no-slip bottom of the fluid domain").unit("m").defaultValue(0.0);
+  decl.addDouble("free_surface", "z of the free surface").unit("m");
+  decl.addInt("n_cells", "number of cells").unit("1").defaultValue(200).atLeast(2);
+  decl.addDouble("stretching", "top cell height / bottom cell height (1: uniform)").unit("1").defaultValue(1.0)
+      .greaterThan(0.0);
+  decl.addDouble("fluid_density", "rho_f").unit("kg/m^3").defaultValue(1000.0).greaterThan(0.0);
+  decl.addDouble("kinematic_viscosity", "nu_f").unit("m^2/s").defaultValue(1.0e-6).greaterThan(0.0);
+  decl.addDouble("gravity", "|g|").unit("m/s^2").defaultValue(9.81).atLeast(0.0);
+  decl.addDouble("slope", "tan(a) of the bed").unit("1").defaultValue(0.1).atLeast(0.0);
+  decl.addDouble("fluid_time_step", "largest fluid step within a call").unit("s").defaultValue(1.0e-5)
+      .greaterThan(0.0);
+  decl.addDouble("initial_velocity", "uniform velocity at t = 0").unit("m/s").defaultValue(0.0);
+  decl.addDouble("tolerance", "convergence of the implicit step: largest change / largest velocity").unit("1")
+      .defaultValue(1.0e-10).greaterThan(0.0);
+  decl.addInt("max_iterations", "iterations before the step is declared failed").unit("1").defaultValue(100)
+      .atLeast(1);
+  decl.addDouble("average_start", "time from which profiles are averaged").unit("s").defaultValue(0.0).atLeast(0.0);
+  decl.addString("group", "HDF5 group of the averaged profiles").defaultValue(std::string("/profiles"));
+  decl.addCrossCheck(checkDomain);
+  return decl;
+}
+
+Ports Fluid1D::ports() {
+  return Ports()
+      .output<FluidProfile>("fluid", "velocity, solid fraction, eddy viscosity and Reynolds stress")
+      .output<TimeSeries>("series", "t, surface_velocity, bed_shear_stress, iterations");
+}
+
+Fluid1D::Fluid1D(const ParamSet& params)
+    : turbulence_(params.reference<TurbulenceModel>("turbulence")),
+      driving_acceleration_(params.getDouble("gravity") * std::sin(std::atan(params.getDouble("slope")))),
+      fluid_time_step_(params.getDouble("fluid_time_step")),
+      tolerance_(params.getDouble("tolerance")),
+      average_start_(params.getDouble("average_start")),
+      max_iterations_(static_cast<int>(params.getInt("max_iterations"))),
+      group_(params.getString("group")) {
+  profile_ = provide<FluidProfile>("fluid");
+  profile_->grid = gridFrom(params);
+  profile_->density = params.getDouble("fluid_density");
+  profile_->kinematic_viscosity = params.getDouble("kinematic_viscosity");
+  const std::size_t cells = profile_->grid.cells();
+  profile_->velocity.assign(cells, params.getDouble("initial_velocity"));
+  profile_->solid_fraction.assign(cells, 0.0);
+  profile_->eddy_viscosity.assign(cells + 1, 0.0);
+  profile_->reynolds_stress.assign(cells + 1, 0.0);
+  shear_rate_.assign(cells + 1, 0.0);
+  face_solid_fraction_.assign(cells + 1, 0.0);
+  sum_velocity_.assign(cells, 0.0);
+  sum_eddy_viscosity_.assign(cells + 1, 0.0);
+  sum_reynolds_stress_.assign(cells + 1, 0.0);
+  series_ = provide<TimeSeries>("series");
+  for (const auto& [column, unit] : {std::pair{"t", "s"}, std::pair{"surface_velocity", "m/s"},
+                                     std::pair{"bed_shear_stress", "Pa"}, std::pair{"iterations", "1"}})
+    series_->addColumn(column, unit);
+}
+
+TimeStepLimit Fluid1D::timeStepLimit() const {
+  // Implicit: no stability limit; alone in a workflow it steps at its own fluid step.
+  return {std::numeric_limits<double>::infinity(), fluid_time_step_, "fluid_1d: fluid_time_step"};
+}
+
+void Fluid1D::updateTurbulence(const std::vector<double>& u) {
+  const Grid1D& grid = profile_->grid;
+  const std::size_t cells = grid.cells();
+  const auto& phi = profile_->solid_fraction;
+  face_solid_fraction_[0] = phi[0];
+  face_solid_fraction_[cells] = phi[cells - 1];
+  shear_rate_[0] = u[0] / faceSpacing(grid, 0);
+  shear_rate_[cells] = 0.0;  // free surface: no stress
+  for (std::size_t f = 1; f < cells; ++f) {
+    face_solid_fraction_[f] = 0.5 * (phi[f - 1] + phi[f]);
+    shear_rate_[f] = (u[f] - u[f - 1]) / faceSpacing(grid, f);
+  }
+  turbulence_->eddyViscosity(grid, face_solid_fraction_, shear_rate_, profile_->eddy_viscosity);
+}
+
+// Newton's method on the nonlinear flux F(g) = rho (1 - phi) (nu + l^2 |g|) g, g = du/dz:
+// linearised about the current iterate g*, F ~ rho (1 - phi) [(nu + 2 nu_t*) g - nu_t* g*],
+// each iteration is one tridiagonal solve; it converges quadratically.
+int Fluid1D::advance(double dt) {
+  FluidProfile& p = *profile_;
+  const Grid1D& grid = p.grid;
+  const std::size_t cells = grid.cells();
+  const double rho = p.density, nu = p.kinematic_viscosity;
+  std::vector<double> slope_conductance(cells + 1, 0.0), offset(cells + 1, 0.0);
+  std::vector<double> lower(cells, 0.0), diagonal(cells), upper(cells, 0.0);
+  std::vector<double> iterate = p.velocity, solution(cells);
+  for (int iteration = 1; iteration <= max_iterations_; ++iteration) {
+    updateTurbulence(iterate);
+    for (std::size_t f = 0; f < cells; ++f) {  // the top face (f = cells) carries no stress
+      const double open = rho * (1.0 - face_solid_fraction_[f]);
+      slope_conductance[f] = open * (nu + 2.0 * p.eddy_viscosity[f]) / faceSpacing(grid, f);
+      offset[f] = -open * p.eddy_viscosity[f] * shear_rate_[f];
+    }
+    for (std::size_t k = 0; k < cells; ++k) {
+      const double mass = rho * (1.0 - p.solid_fraction[k]) * grid.height(k);
+      diagonal[k] = mass / dt + slope_conductance[k] + slope_conductance[k + 1];
+      if (k > 0) lower[k] = -slope_conductance[k];
+      if (k + 1 < cells) upper[k] = -slope_conductance[k + 1];
+      solution[k] = mass / dt * p.velocity[k] + mass * driving_acceleration_ + offset[k + 1] - offset[k];
+    }
+    solveTridiagonal(lower, diagonal, upper, solution);
+    double change = 0.0, largest = 0.0;
+    for (std::size_t k = 0; k < cells; ++k) {
+      change = std::max(change, std::abs(solution[k] - iterate[k]));
+      largest = std::max(largest, std::abs(solution[k]));
+    }
+    iterate.swap(solution);
+    if (change <= tolerance_ * largest || largest == 0.0) {
+      p.velocity = iterate;
+      updateTurbulence(p.velocity);
+      for (std::size_t f = 0; f <= cells; ++f)
+        p.reynolds_stress[f] = rho * (1.0 - face_solid_fraction_[f]) * p.eddy_viscosity[f] * shear_rate_[f];
+      return iteration;
+    }
+  }
+  throw SimulationError("fluid_1d '" + name() + "': the eddy-viscosity iteration did not converge in " +
+                        std::to_string(max_iterations_) + " iterations (step " + std::to_string(dt) + " s)");
+}
+
+double Fluid1D::bedShearStress() const {
+  const FluidProfile& p = *profile_;
+  return p.density * (1.0 - face_solid_fraction_[0]) * (p.kinematic_viscosity + p.eddy_viscosity[0]) * shear_rate_[0];
+}
+
+void Fluid1D::execute(RunContext& context) {
+  const double period = context.nodeTimeStep();
+  const auto steps = static_cast<std::int64_t>(std::ceil(period / fluid_time_step_ * (1.0 - 1e-12)));
+  for (std::int64_t s = 0; s < steps; ++s) last_iterations_ = advance(period / static_cast<double>(steps));
+  const double time = context.time() + period;
+  series_->appendRow({time, profile_->velocity.back(), bedShearStress(), static_cast<double>(last_iterations_)});
+  if (time + 1e-12 >= average_start_) accumulateAverage();
+}
+
+void Fluid1D::accumulateAverage() {
+  for (std::size_t k = 0; k < sum_velocity_.size(); ++k) sum_velocity_[k] += profile_->velocity[k];
+  for (std::size_t f = 0; f < sum_eddy_viscosity_.size(); ++f) {
+    sum_eddy_viscosity_[f] += profile_->eddy_viscosity[f];
+    sum_reynolds_stress_[f] += profile_->reynolds_stress[f];
+  }
+  ++samples_;
+}
+
+void Fluid1D::finalize(RunContext& context) {
+  const FluidProfile& p = *profile_;
+  auto& summary = context.summary();
+  double driving = 0.0;
+  for (std::size_t k = 0; k < p.grid.cells(); ++k)
+    driving += p.density * (1.0 - p.solid_fraction[k]) * driving_acceleration_ * p.grid.height(k);
+  summary["bed_shear_stress"] = bedShearStress();
+  summary["driving_stress"] = driving;
+  summary["shear_velocity"] = std::sqrt(std::abs(bedShearStress()) / p.density);
+  summary["surface_velocity"] = p.velocity.back();
+  if (samples_ == 0) return;
+  const auto mean = [this](std::vector<double> sums) {
+    for (double& value : sums) value /= static_cast<double>(samples_);
+    return sums;
+  };
+  OutputStore& output = context.output();
+  output.writeDoubles(group_ + "/z", p.grid.centres(), "m");
+  output.writeDoubles(group_ + "/u_fluid", mean(sum_velocity_), "m/s");
+  output.writeDoubles(group_ + "/nu_t", facesToCentres(mean(sum_eddy_viscosity_)), "m^2/s");
+  output.writeDoubles(group_ + "/reynolds_stress", facesToCentres(mean(sum_reynolds_stress_)), "Pa");
+  output.flush();
+}
+
+void registerStageFluid1D(Registrar& registrar) { registerType<Fluid1D>(registrar); }
+
+}  // namespace bedload::plugins

@@ -1,0 +1,50 @@
+#include "mixing_length.hpp"
+
+#include <algorithm>
+
+namespace bedload::plugins {
+
+ParamDecl LiSawamoto::validParams() {
+  ParamDecl decl("Mixing length kappa * integral of (phi_max - phi) / phi_max from the bottom (Li & Sawamoto 1995)");
+  decl.addDouble("kappa", "von Karman constant").unit("1").defaultValue(0.41).atLeast(0.0);
+  decl.addDouble("phi_max", "solid fraction of the packed bed").unit("1").defaultValue(0.61).greaterThan(0.0)
+      .lessThan(0.75);
+  return decl;
+}
+
+LiSawamoto::LiSawamoto(const ParamSet& params)
+    : kappa_(params.getDouble("kappa")), phi_max_(params.getDouble("phi_max")) {}
+
+void LiSawamoto::mixingLength(const Grid1D& grid, std::span<const double> phi, std::span<double> length) const {
+  const auto& z = grid.faces();
+  const auto openness = [this](double value) { return (phi_max_ - std::min(value, phi_max_)) / phi_max_; };
+  double integral = 0.0;
+  length[0] = 0.0;
+  for (std::size_t f = 1; f < z.size(); ++f) {
+    integral += 0.5 * (openness(phi[f - 1]) + openness(phi[f])) * (z[f] - z[f - 1]);
+    length[f] = kappa_ * integral;
+  }
+}
+
+ParamDecl Prandtl::validParams() {
+  ParamDecl decl("Prandtl's wall mixing length kappa (z - z_bottom + z_0)");
+  decl.addDouble("kappa", "von Karman constant (0: laminar)").unit("1").defaultValue(0.41).atLeast(0.0);
+  decl.addDouble("roughness_diameter", "Nikuradse roughness k_s of the wall (0: smooth); z_0 = k_s / 30").unit("m")
+      .defaultValue(0.0).atLeast(0.0);
+  return decl;
+}
+
+Prandtl::Prandtl(const ParamSet& params)
+    : kappa_(params.getDouble("kappa")), roughness_length_(params.getDouble("roughness_diameter") / 30.0) {}
+
+void Prandtl::mixingLength(const Grid1D& grid, std::span<const double>, std::span<double> length) const {
+  const auto& z = grid.faces();
+  for (std::size_t f = 0; f < z.size(); ++f) length[f] = kappa_ * (z[f] - grid.bottom() + roughness_length_);
+}
+
+void registerMixingLengthModels(Registrar& registrar) {
+  registerType<LiSawamoto>(registrar);
+  registerType<Prandtl>(registrar);
+}
+
+}  // namespace bedload::plugins
