@@ -21,6 +21,7 @@ add_library(bedload_framework SHARED
   src/data/particles.cpp
   src/data/profiles.cpp
   src/data/grid_1d.cpp
+  src/data/drag_exchange.cpp
   src/dem/neighbour_list.cpp
   src/dem/engine.cpp
   src/dem/packing.cpp

@@ -7,6 +7,7 @@ set(BEDLOAD_PLUGINS
     stage_binary_collision
     stage_dem
     stage_fluid_1d
+    stage_fluid_forces
     stage_granular_bed
     stage_settling_sphere
     turbulence_mixing_length)

@@ -61,14 +61,16 @@ nlohmann::json describeParam(const ParamSpec& spec) {
 
 nlohmann::json describePorts(const std::vector<PortSpec>& ports) {
   auto list = nlohmann::json::array();
-  for (const auto& port : ports) list.push_back({{"name", port.name}, {"type", port.data_type}, {"doc", port.doc}});
+  for (const auto& port : ports)
+    list.push_back({{"name", port.name}, {"type", port.data_type}, {"doc", port.doc}, {"optional", port.optional}});
   return list;
 }
 
 void printType(const TypeInfo& info) {
   fmt::print("{} {}  [plugin {}, {}]\n  {}\n", toString(info.kind), info.name, info.plugin, info.origin,
              info.params.doc());
-  for (const auto& port : info.ports.inputs) fmt::print("  input  {} ({}): {}\n", port.name, port.data_type, port.doc);
+  for (const auto& port : info.ports.inputs)
+    fmt::print("  input  {} ({}{}): {}\n", port.name, port.data_type, port.optional ? ", optional" : "", port.doc);
   for (const auto& port : info.ports.outputs) fmt::print("  output {} ({}): {}\n", port.name, port.data_type, port.doc);
   for (const auto& spec : info.params.specs()) {
     std::string facts = toString(spec.type);

@@ -78,6 +78,7 @@ ParamDecl Fluid1D::validParams() {
 
 Ports Fluid1D::ports() {
   return Ports()
+      .optionalInput<DragExchange>("exchange", "grains' momentum and drag per cell (from fluid_forces); absent: clear water")
       .output<FluidProfile>("fluid", "velocity, solid fraction, eddy viscosity and Reynolds stress")
       .output<TimeSeries>("series", "t, surface_velocity, bed_shear_stress, iterations");
 }
@@ -101,6 +102,8 @@ Fluid1D::Fluid1D(const ParamSet& params)
   profile_->reynolds_stress.assign(cells + 1, 0.0);
   shear_rate_.assign(cells + 1, 0.0);
   face_solid_fraction_.assign(cells + 1, 0.0);
+  drag_rate_.assign(cells, 0.0);
+  drag_source_.assign(cells, 0.0);
   sum_velocity_.assign(cells, 0.0);
   sum_eddy_viscosity_.assign(cells + 1, 0.0);
   sum_reynolds_stress_.assign(cells + 1, 0.0);
@@ -150,10 +153,10 @@ int Fluid1D::advance(double dt) {
     }
     for (std::size_t k = 0; k < cells; ++k) {
       const double mass = rho * (1.0 - p.solid_fraction[k]) * grid.height(k);
-      diagonal[k] = mass / dt + slope_conductance[k] + slope_conductance[k + 1];
+      diagonal[k] = mass / dt + slope_conductance[k] + slope_conductance[k + 1] + drag_rate_[k];
       if (k > 0) lower[k] = -slope_conductance[k];
       if (k + 1 < cells) upper[k] = -slope_conductance[k + 1];
-      solution[k] = mass / dt * p.velocity[k] + mass * driving_acceleration_ + offset[k + 1] - offset[k];
+      solution[k] = mass / dt * p.velocity[k] + mass * driving_acceleration_ + offset[k + 1] - offset[k] + drag_source_[k];
     }
     solveTridiagonal(lower, diagonal, upper, solution);
     double change = 0.0, largest = 0.0;
@@ -179,10 +182,56 @@ double Fluid1D::bedShearStress() const {
   return p.density * (1.0 - face_solid_fraction_[0]) * (p.kinematic_viscosity + p.eddy_viscosity[0]) * shear_rate_[0];
 }
 
+void Fluid1D::initialize(RunContext&) {
+  if (hasInput("exchange")) exchange_ = &input<DragExchange>("exchange");
+}
+
+void Fluid1D::beginCouplingPeriod() {
+  if (!exchange_ || exchange_->elapsed <= 0.0) return;
+  profile_->solid_fraction = exchange_->solid_fraction;
+  seen_velocity_ = profile_->velocity;
+  correction_added_ = 0.0;
+  const double per_area_time = 1.0 / (exchange_->area * exchange_->elapsed);
+  for (std::size_t k = 0; k < drag_rate_.size(); ++k) {
+    drag_rate_[k] = exchange_->drag_coefficient[k] * per_area_time;
+    drag_source_[k] = drag_rate_[k] * seen_velocity_[k] - exchange_->momentum[k] * per_area_time;
+  }
+}
+
+// The implicit drag's departure from the grains' momentum over one fluid step.
+void Fluid1D::endFluidStep(double dt) {
+  if (!exchange_ || seen_velocity_.empty()) return;
+  for (std::size_t k = 0; k < drag_rate_.size(); ++k) {
+    const double extra = exchange_->area * dt * drag_rate_[k] * (profile_->velocity[k] - seen_velocity_[k]);
+    exchange_->correction[k] += extra;
+    correction_added_ += extra;
+  }
+}
+
+void Fluid1D::endCouplingPeriod() {
+  if (!exchange_ || seen_velocity_.empty()) return;
+  double removed = correction_added_;
+  for (const double part : exchange_->momentum) removed += part;
+  exchange_->removed_total += removed;
+  ledger_to_grains_ = exchange_->given_total + exchange_->pendingCorrection();
+  const double imbalance = exchange_->removed_total - ledger_to_grains_;
+  largest_imbalance_ = std::max(largest_imbalance_, std::abs(imbalance) / std::max(std::abs(exchange_->removed_total), 1e-300));
+  std::fill(exchange_->momentum.begin(), exchange_->momentum.end(), 0.0);
+  std::fill(exchange_->drag_coefficient.begin(), exchange_->drag_coefficient.end(), 0.0);
+  exchange_->elapsed = 0.0;
+  seen_velocity_.clear();
+}
+
 void Fluid1D::execute(RunContext& context) {
   const double period = context.nodeTimeStep();
   const auto steps = static_cast<std::int64_t>(std::ceil(period / fluid_time_step_ * (1.0 - 1e-12)));
-  for (std::int64_t s = 0; s < steps; ++s) last_iterations_ = advance(period / static_cast<double>(steps));
+  beginCouplingPeriod();
+  for (std::int64_t s = 0; s < steps; ++s) {
+    const double dt = period / static_cast<double>(steps);
+    last_iterations_ = advance(dt);
+    endFluidStep(dt);
+  }
+  endCouplingPeriod();
   const double time = context.time() + period;
   series_->appendRow({time, profile_->velocity.back(), bedShearStress(), static_cast<double>(last_iterations_)});
   if (time + 1e-12 >= average_start_) accumulateAverage();
@@ -207,6 +256,11 @@ void Fluid1D::finalize(RunContext& context) {
   summary["driving_stress"] = driving;
   summary["shear_velocity"] = std::sqrt(std::abs(bedShearStress()) / p.density);
   summary["surface_velocity"] = p.velocity.back();
+  if (exchange_) {
+    summary["drag_momentum_to_grains"] = ledger_to_grains_;  // at the last coupling step
+    summary["drag_momentum_from_fluid"] = exchange_->removed_total;
+    summary["largest_momentum_imbalance"] = largest_imbalance_;
+  }
   if (samples_ == 0) return;
   const auto mean = [this](std::vector<double> sums) {
     for (double& value : sums) value /= static_cast<double>(samples_);

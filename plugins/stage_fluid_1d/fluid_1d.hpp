@@ -2,7 +2,17 @@
 // fluid on a vertical grid from the no-slip bottom z_b to the free surface h
 // (Chassagne et al. 2020, eq. 3; Maurin et al. 2015):
 //
-//     rho (1 - phi) du/dt = d/dz[ rho (1 - phi) (nu + nu_t) du/dz ] + rho (1 - phi) g sin(a)
+//     rho (1 - phi) du/dt = d/dz[ rho (1 - phi) (nu + nu_t) du/dz ] + rho (1 - phi) g sin(a) - n<f_x>
+//
+// Coupled (optional input `exchange` from fluid_forces): phi is the grains'
+// solid fraction per cell, and the drag sink over a coupling period T is
+//     n<f_x> = G_k / (V_k T) + beta_k (u_k - u_k^seen),  beta_k = B_k / (V_k T),
+// with G_k the momentum the grains received in cell k during the period
+// (from the profile u^seen they saw) and B_k the integral of their drag
+// coefficients: the exact exchange plus an implicit linearised drag that
+// keeps long periods stable in the dense bed. What the implicit part removes
+// beyond G_k goes back to the exchange as a correction the grains receive at
+// the next DEM step, so both sides exchange the same momentum (the ledger).
 //
 // with nu_t = l_m^2 |du/dz| from the `turbulence` model, u = 0 at z_b and
 // zero stress at h. Finite volumes (u at cell centres, fluxes at faces; the
@@ -18,12 +28,15 @@
 // Outputs: `fluid` (the profile), `series` (t, surface velocity, bed shear
 // stress, iterations of the last step); time averages from `average_start` written to
 // `group`: z, u_fluid, nu_t, reynolds_stress (faces averaged to the centres).
-// Summary: bed_shear_stress, driving_stress rho g sin(a) int (1 - phi) dz, surface_velocity.
+// Summary: bed_shear_stress, driving_stress rho g sin(a) int (1 - phi) dz, surface_velocity;
+// coupled: drag_momentum_to_grains, drag_momentum_from_fluid and the largest
+// relative imbalance of the ledger over the coupling steps.
 #pragma once
 
 #include <memory>
 
 #include "bedload/core/registry.hpp"
+#include "bedload/data/drag_exchange.hpp"
 #include "bedload/data/fluid_profile.hpp"
 #include "bedload/data/time_series.hpp"
 #include "bedload/interfaces/turbulence_model.hpp"
@@ -38,6 +51,7 @@ class Fluid1D : public Node {
   static Ports ports();
   explicit Fluid1D(const ParamSet& params);
 
+  void initialize(RunContext& context) override;
   void execute(RunContext& context) override;
   void finalize(RunContext& context) override;
   TimeStepLimit timeStepLimit() const override;
@@ -51,10 +65,18 @@ class Fluid1D : public Node {
  private:
   void updateTurbulence(const std::vector<double>& velocity);
   void accumulateAverage();
+  void beginCouplingPeriod();
+  void endFluidStep(double dt);
+  void endCouplingPeriod();
 
   std::shared_ptr<TurbulenceModel> turbulence_;
   std::shared_ptr<FluidProfile> profile_;
   std::shared_ptr<TimeSeries> series_;
+  DragExchange* exchange_ = nullptr;
+  std::vector<double> drag_rate_, drag_source_, seen_velocity_;  // per unit area: beta, beta u^seen - G / (A T)
+  double correction_added_ = 0.0;                                // in this coupling period (N s)
+  double ledger_to_grains_ = 0.0;   // momentum given and owed to the grains at the last coupling step
+  double largest_imbalance_ = 0.0;  // largest |removed - given - owed| / removed over the coupling steps
   double driving_acceleration_;  // g sin(a)
   double fluid_time_step_, tolerance_, average_start_;
   int max_iterations_;

@@ -94,7 +94,7 @@ void readEdge(LoaderContext& context, const YAML::Node& item, const std::string&
 void reportUnconnectedInputs(LoaderContext& context, const std::set<std::string>& connected) {
   for (const auto& instance : context.workflow().components)
     for (const auto& port : instance.type->ports.inputs)
-      if (connected.count(instance.name + "." + port.name) == 0)
+      if (!port.optional && connected.count(instance.name + "." + port.name) == 0)
         context.diagnostics().add(instance.where, "components." + instance.name,
                                   "input port '" + port.name + "' (" + port.data_type +
                                       ") is not connected; add an edge {from: ..., to: " + instance.name + "." +

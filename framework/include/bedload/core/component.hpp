@@ -59,6 +59,7 @@ struct BEDLOAD_API PortSpec {
   std::string name;
   std::string data_type;
   std::string doc;
+  bool optional = false;  // an input the node can run without
 };
 
 struct BEDLOAD_API Ports {
@@ -68,6 +69,12 @@ struct BEDLOAD_API Ports {
   template <class T>
   Ports& input(std::string name, std::string doc) {
     inputs.push_back({std::move(name), std::string(T::type_name), std::move(doc)});
+    return *this;
+  }
+  // An input the node can run without (it checks Node::hasInput).
+  template <class T>
+  Ports& optionalInput(std::string name, std::string doc) {
+    inputs.push_back({std::move(name), std::string(T::type_name), std::move(doc), true});
     return *this;
   }
   template <class T>
@@ -115,6 +122,7 @@ class BEDLOAD_API Node : public Component {
     outputs_[port] = data;
     return data;
   }
+  bool hasInput(const std::string& port) const { return inputs_.count(port) != 0; }
   // Passes the data connected to `input` on as `output` (a stage that updates
   // its input in place, such as the DEM moving the particles it is given).
   void forward(const std::string& input, const std::string& output) { forwards_[output] = input; }

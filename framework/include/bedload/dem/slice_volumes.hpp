@@ -10,6 +10,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "bedload/data/grid_1d.hpp"
 #include "bedload/data/profiles.hpp"
 
 namespace bedload {
@@ -30,6 +31,19 @@ void forEachSliceOfSphere(const SliceGrid& grid, double z0, double r, Visit&& vi
     const double a = grid.bottom + k * grid.thickness;
     const double volume = sphereVolumeBetween(z0, r, a, a + grid.thickness);
     if (volume > 0.0) visit(static_cast<std::size_t>(k), volume);
+  }
+}
+
+// Calls visit(k, volume) for every cell k of a (possibly stretched) fluid grid
+// that the sphere reaches.
+template <class Visit>
+void forEachCellOfSphere(const Grid1D& grid, double z0, double r, Visit&& visit) {
+  const auto& faces = grid.faces();
+  const auto first = std::upper_bound(faces.begin(), faces.end(), z0 - r);
+  std::size_t k = first == faces.begin() ? 0 : static_cast<std::size_t>(first - faces.begin()) - 1;
+  for (; k < grid.cells() && faces[k] < z0 + r; ++k) {
+    const double volume = sphereVolumeBetween(z0, r, faces[k], faces[k + 1]);
+    if (volume > 0.0) visit(k, volume);
   }
 }
 

@@ -1,0 +1,63 @@
+// fluid_forces (stage): the fluid's forces on every sphere, each DEM step
+// (Chassagne et al. 2020, eqs. 1-2), written into the particles' external force:
+//
+//   drag      f_D = beta_p (u_p e_x - v_p),  beta_p from the `drag` closure with
+//             |u_p e_x - v_p|, d_p and the local solid fraction phi_p;
+//   buoyancy  bed_normal: rho_f V_p |g| cos(a) e_z (hydrostatic pressure in the
+//             tilted frame; the streamwise weight is not reduced), or
+//             full: -rho_f V_p g.
+//
+// u_p and phi_p are the fluid velocity and solid fraction averaged over the
+// sphere, each fluid cell k weighted by the share w_pk of the sphere's volume
+// inside it (exact caps), normalised over the part inside the fluid domain (a
+// sphere wholly above the free surface feels no fluid). The same weights put
+// the drag back into the cells: the exchange accumulates the momentum given
+// to the grains and the integral of w_pk beta_p for the fluid's implicit drag,
+// and the correction the fluid leaves after a solve is handed to the grains
+// of each cell at the next step in proportion to w_pk beta_p. Fixed spheres
+// feel and exert drag like the others (they do not move).
+#pragma once
+
+#include <memory>
+
+#include "bedload/core/registry.hpp"
+#include "bedload/data/drag_exchange.hpp"
+#include "bedload/data/fluid_profile.hpp"
+#include "bedload/data/particles.hpp"
+#include "bedload/interfaces/drag_closure.hpp"
+
+namespace bedload::plugins {
+
+class FluidForces : public Node {
+ public:
+  static constexpr Kind kind = Kind::Stage;
+  static constexpr const char* type_name = "fluid_forces";
+  static ParamDecl validParams();
+  static Ports ports();
+  explicit FluidForces(const ParamSet& params);
+
+  void initialize(RunContext& context) override;
+  void execute(RunContext& context) override;
+
+ private:
+  struct CellShare {
+    std::uint32_t cell;
+    double weight;  // share of the particle's wet volume in the cell
+  };
+  void computeShares();
+  void deliverCorrection(double dt);
+
+  std::shared_ptr<DragClosure> drag_;
+  std::shared_ptr<DragExchange> exchange_;
+  Particles* particles_ = nullptr;
+  const FluidProfile* fluid_ = nullptr;
+  bool full_buoyancy_, imposed_hindrance_;
+  double imposed_solid_fraction_, gravity_, slope_;
+  std::vector<std::size_t> share_start_;  // CSR: shares of particle p in [start[p], start[p + 1])
+  std::vector<CellShare> shares_;
+  std::vector<double> speed_, diameter_, phi_, beta_;
+};
+
+void registerStageFluidForces(Registrar& registrar);
+
+}  // namespace bedload::plugins
