@@ -7,7 +7,8 @@
 # in motion. Paper's physics: spring-dashpot contacts at the rigid-grain
 # stiffness, Dallavalle drag with Richardson-Zaki hindrance, buoyancy normal
 # to the bed, Li & Sawamoto mixing length; the fluid is solved every 1e-2 s
-# of DEM time in steps of 1e-3 s. The slices share the fluid grid.
+# of DEM time in steps of 1e-3 s. The slices share the fluid grid, so that
+# the steady momentum balance can be checked slice by slice.
 format: bedload-workflow/1
 name: coupled_bed
 description: small two-way coupled bed of 6 mm grains under a turbulent flow
@@ -56,6 +57,10 @@ components:
     kind: averager
     type: volume_slices
     params: {slice_thickness: 3.0e-4, z_bottom: 0.0, z_top: 0.0687, average_start: "${average_start}", group: /slices}
+  stress:
+    kind: averager
+    type: granular_stress
+    params: {slice_thickness: 3.0e-4, z_bottom: 0.0, z_top: 0.0687, average_start: "${average_start}", group: /stress}
   writer:
     kind: post_processor
     type: series_writer
@@ -65,12 +70,14 @@ graph:
   - {from: fluid.fluid, to: forces.fluid, lag: 1}
   - {from: forces.exchange, to: fluid.exchange}
   - {from: dem.particles, to: slices.particles}
+  - {from: dem.particles, to: stress.particles}
+  - {from: dem.contacts, to: stress.contacts}
   - {from: dem.series, to: writer.series}
 schedule:
   - {at: start, run: [bed]}
   - {every: 1, run: [forces, dem]}
   - {every: 400, run: [fluid]}
-  - {every: 100, run: [slices]}
+  - {every: 100, run: [slices, stress]}
   - {every: 1000, run: [writer]}
 run:
   time_step: 2.5e-5

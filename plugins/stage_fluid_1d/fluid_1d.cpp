@@ -100,13 +100,16 @@ Fluid1D::Fluid1D(const ParamSet& params)
   profile_->solid_fraction.assign(cells, 0.0);
   profile_->eddy_viscosity.assign(cells + 1, 0.0);
   profile_->reynolds_stress.assign(cells + 1, 0.0);
+  profile_->shear_stress.assign(cells + 1, 0.0);
   shear_rate_.assign(cells + 1, 0.0);
   face_solid_fraction_.assign(cells + 1, 0.0);
   drag_rate_.assign(cells, 0.0);
   drag_source_.assign(cells, 0.0);
   sum_velocity_.assign(cells, 0.0);
+  sum_solid_fraction_.assign(cells, 0.0);
   sum_eddy_viscosity_.assign(cells + 1, 0.0);
   sum_reynolds_stress_.assign(cells + 1, 0.0);
+  sum_shear_stress_.assign(cells + 1, 0.0);
   series_ = provide<TimeSeries>("series");
   for (const auto& [column, unit] : {std::pair{"t", "s"}, std::pair{"surface_velocity", "m/s"},
                                      std::pair{"bed_shear_stress", "Pa"}, std::pair{"iterations", "1"}})
@@ -168,8 +171,11 @@ int Fluid1D::advance(double dt) {
     if (change <= tolerance_ * largest || largest == 0.0) {
       p.velocity = iterate;
       updateTurbulence(p.velocity);
-      for (std::size_t f = 0; f <= cells; ++f)
-        p.reynolds_stress[f] = rho * (1.0 - face_solid_fraction_[f]) * p.eddy_viscosity[f] * shear_rate_[f];
+      for (std::size_t f = 0; f <= cells; ++f) {
+        const double open = rho * (1.0 - face_solid_fraction_[f]);
+        p.reynolds_stress[f] = open * p.eddy_viscosity[f] * shear_rate_[f];
+        p.shear_stress[f] = open * (nu + p.eddy_viscosity[f]) * shear_rate_[f];
+      }
       return iteration;
     }
   }
@@ -238,10 +244,14 @@ void Fluid1D::execute(RunContext& context) {
 }
 
 void Fluid1D::accumulateAverage() {
-  for (std::size_t k = 0; k < sum_velocity_.size(); ++k) sum_velocity_[k] += profile_->velocity[k];
+  for (std::size_t k = 0; k < sum_velocity_.size(); ++k) {
+    sum_velocity_[k] += profile_->velocity[k];
+    sum_solid_fraction_[k] += profile_->solid_fraction[k];
+  }
   for (std::size_t f = 0; f < sum_eddy_viscosity_.size(); ++f) {
     sum_eddy_viscosity_[f] += profile_->eddy_viscosity[f];
     sum_reynolds_stress_[f] += profile_->reynolds_stress[f];
+    sum_shear_stress_[f] += profile_->shear_stress[f];
   }
   ++samples_;
 }
@@ -271,6 +281,8 @@ void Fluid1D::finalize(RunContext& context) {
   output.writeDoubles(group_ + "/u_fluid", mean(sum_velocity_), "m/s");
   output.writeDoubles(group_ + "/nu_t", facesToCentres(mean(sum_eddy_viscosity_)), "m^2/s");
   output.writeDoubles(group_ + "/reynolds_stress", facesToCentres(mean(sum_reynolds_stress_)), "Pa");
+  output.writeDoubles(group_ + "/fluid_shear_stress", facesToCentres(mean(sum_shear_stress_)), "Pa");
+  output.writeDoubles(group_ + "/phi_fluid", mean(sum_solid_fraction_), "1");
   output.flush();
 }
 

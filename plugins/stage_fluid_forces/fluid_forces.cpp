@@ -72,7 +72,7 @@ void FluidForces::execute(RunContext& context) {
   Particles& p = *particles_;
   computeShares();
   const std::size_t n = p.size();
-  speed_.resize(n), diameter_.resize(n), phi_.resize(n), beta_.resize(n);
+  speed_.resize(n), diameter_.resize(n), phi_.resize(n), beta_.resize(n), buoyancy_x_.resize(n);
   std::vector<double> fluid_velocity(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     double phi = 0.0;
@@ -96,15 +96,18 @@ void FluidForces::execute(RunContext& context) {
     const bool wet = share_start_[i + 1] > share_start_[i];
     const double beta = wet ? beta_[i] : 0.0;
     const Eigen::Vector3d drag = beta * (Eigen::Vector3d(fluid_velocity[i], 0.0, 0.0) - p.velocity.col(c));
-    const double volume = p.mass[i] / p.classes[static_cast<std::size_t>(p.class_index[i])].density;
-    p.external_force.col(c) = drag + (wet ? volume : 0.0) * buoyancy_per_volume;
-    exchange_->given_total += drag.x() * dt;
+    const double wet_volume = wet ? p.classes[static_cast<std::size_t>(p.class_index[i])].volume() : 0.0;
+    p.external_force.col(c) = drag + wet_volume * buoyancy_per_volume;
+    buoyancy_x_[i] = wet_volume * buoyancy_per_volume.x();
     for (std::size_t s = share_start_[i]; s < share_start_[i + 1]; ++s) {
       exchange_->momentum[shares_[s].cell] += shares_[s].weight * drag.x() * dt;
       exchange_->drag_coefficient[shares_[s].cell] += shares_[s].weight * beta * dt;
     }
   }
   deliverCorrection(dt);
+  // The ledger counts what the grains are given: the x-force written, less buoyancy.
+  for (std::size_t i = 0; i < n; ++i)
+    exchange_->given_total += (p.external_force(0, static_cast<Eigen::Index>(i)) - buoyancy_x_[i]) * dt;
   exchange_->elapsed += dt;
 }
 
@@ -121,7 +124,6 @@ void FluidForces::deliverCorrection(double dt) {
       if (weight_sum[k] > 0.0) impulse += exchange_->correction[k] * shares_[s].weight * beta_[i] / weight_sum[k];
     }
     particles_->external_force(0, static_cast<Eigen::Index>(i)) += impulse / dt;
-    exchange_->given_total += impulse;
   }
   for (std::size_t k = 0; k < weight_sum.size(); ++k)
     if (weight_sum[k] > 0.0) exchange_->correction[k] = 0.0;  // delivered; kept where no grain can take it

@@ -55,7 +55,7 @@ class FluidForces : public Node {
   double imposed_solid_fraction_, gravity_, slope_;
   std::vector<std::size_t> share_start_;  // CSR: shares of particle p in [start[p], start[p + 1])
   std::vector<CellShare> shares_;
-  std::vector<double> speed_, diameter_, phi_, beta_;
+  std::vector<double> speed_, diameter_, phi_, beta_, buoyancy_x_;
 };
 
 void registerStageFluidForces(Registrar& registrar);

@@ -1,0 +1,202 @@
+// Fluid-particle coupling against closed forms and conservation.
+//  - Terminal settling of one glass sphere (6, 4 and 3 mm) in water through
+//    fluid_forces + the DEM: the velocity after 1.5 s equals the root of the
+//    closure's formula beta(v) v = (rho_p - rho_f) V g (written out here),
+//    within 0.5 % (a 2 % change of the closure's a moves it by 1 %), also with an
+//    imposed solid fraction (hindered settling, (1 - phi)^-3.1).
+//  - Averager: phi of a lattice of spheres cut by slices is exact; the integral
+//    of phi over the slices times the area equals the spheres' volume to 1e-12,
+//    for random positions crossing periodic boundaries and slice edges.
+//  - Ledger: in a two-way coupled run, momentum given to the grains (with what
+//    they are owed) equals momentum taken from the fluid at every coupling step
+//    to 1e-11 relative.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "averager_slices/slice_averager.hpp"
+#include "bedload/dem/packing.hpp"
+#include "bedload/runtime/run_context.hpp"
+#include "bedload/runtime/simulation.hpp"
+#include "contact_spring_dashpot/linear_spring_dashpot.hpp"
+#include "drag_dallavalle/dallavalle_drag.hpp"
+#include "stage_dem/dem_stage.hpp"
+#include "stage_fluid_1d/fluid_1d.hpp"
+#include "stage_fluid_forces/fluid_forces.hpp"
+#include "stage_granular_bed/granular_bed.hpp"
+#include "support/dem_scenes.hpp"
+#include "support/temp_files.hpp"
+#include "turbulence_mixing_length/mixing_length.hpp"
+
+namespace bedload {
+namespace {
+
+constexpr double kRhoF = 1000.0, kNu = 1.0e-6, kG = 9.81;
+
+std::shared_ptr<plugins::DallavalleDrag> dallavalle() {
+  ParamSet params;
+  params.set("a", 0.4);
+  params.set("b", 24.4);
+  params.set("hindrance_exponent", 3.1);
+  return std::make_shared<plugins::DallavalleDrag>(params);
+}
+
+// Root of the closure's formula, 0.5 rho_f (pi d^2 / 4) (0.4 + 24.4 nu / (v d)) (1 - phi)^-3.1 v^2
+// = (rho_p - rho_f) V g: a quadratic in v.
+double terminalVelocity(double d, double phi) {
+  const double weight = (test::kDensity - kRhoF) * std::numbers::pi * d * d * d / 6.0 * kG;
+  const double scale = 0.5 * kRhoF * std::numbers::pi * d * d / 4.0 * std::pow(1.0 - phi, -3.1);
+  const double a = scale * 0.4, b = scale * 24.4 * kNu / d;  // a v^2 + b v = weight
+  return (-b + std::sqrt(b * b + 4.0 * a * weight)) / (2.0 * a);
+}
+
+double settle(double d, const std::string& hindrance, double phi) {
+  test::TempDir dir;
+  OutputStore store(dir.path() / "out.h5");
+  const double dt = 1.0e-4;
+  RunContext context(dt, 0, 1, dir.path(), store);
+  auto particles = std::make_shared<Particles>();
+  particles->box = {0.1, 0.1};
+  particles->addClass({"glass", d, test::kDensity, false});
+  particles->add(0, Eigen::Vector3d(0.05, 0.05, 0.0));
+  auto fluid = std::make_shared<FluidProfile>();  // water at rest from z = -3 m to 0.1 m
+  fluid->grid = Grid1D::uniform(-3.0, 0.1, 310);
+  fluid->velocity.assign(fluid->grid.cells(), 0.0);
+  ParamSet params;
+  params.setReference("drag", "drag", dallavalle());
+  params.set("buoyancy", std::string("full"));
+  params.set("hindrance", hindrance);
+  params.set("imposed_solid_fraction", phi);
+  params.set("gravity", kG);
+  params.set("slope", 0.0);
+  plugins::FluidForces forces(params);
+  forces.connectInput("particles", particles);
+  forces.connectInput("fluid", fluid);
+  forces.initialize(context);
+  auto law = test::springDashpot(0.5, 0.4, 1.0e4);
+  law->prepare(*particles);
+  DemEngine engine(*particles, law, test::settingsWithGravity(Eigen::Vector3d(0.0, 0.0, -kG), 0.3 * d));
+  engine.initialize();
+  context.setNodeTimeStep(dt);
+  for (std::int64_t step = 1; step <= 15000; ++step) {
+    forces.execute(context);
+    engine.step(dt, step);
+  }
+  EXPECT_GT(particles->position(2, 0), -3.0 + d) << "the sphere left the fluid";
+  return -particles->velocity(2, 0);
+}
+
+TEST(Settling, TerminalVelocityOfGlassSpheres) {
+  for (const double d : {6.0e-3, 4.0e-3, 3.0e-3}) {
+    const double expected = terminalVelocity(d, 0.0);
+    EXPECT_NEAR(settle(d, "local", 0.0), expected, 5e-3 * expected) << "d = " << d;
+  }
+}
+
+TEST(Settling, HinderedByAnImposedSolidFraction) {
+  const double d = 3.0e-3, phi = 0.3;
+  const double expected = terminalVelocity(d, phi);
+  EXPECT_LT(expected, 0.6 * terminalVelocity(d, 0.0));  // hindrance matters here
+  EXPECT_NEAR(settle(d, "imposed", phi), expected, 5e-3 * expected);
+}
+
+// phi profile of `particles` on slices of thickness h from z_bottom to z_top.
+std::vector<double> slicePhi(std::shared_ptr<Particles> particles, double h, double bottom, double top) {
+  test::TempDir dir;
+  OutputStore store(dir.path() / "out.h5");
+  RunContext context(1e-3, 0, 1, dir.path(), store);
+  ParamSet params;
+  params.set("slice_thickness", h);
+  params.set("z_bottom", bottom);
+  params.set("z_top", top);
+  params.set("average_start", 0.0);
+  params.set("group", std::string("/profiles"));
+  plugins::VolumeSlices slices(params);
+  slices.connectInput("particles", particles);
+  slices.initialize(context);
+  slices.execute(context);
+  auto profiles = std::dynamic_pointer_cast<Profiles>(slices.output("profiles"));
+  return profiles->find("phi")->values;
+}
+
+TEST(SliceAverager, ExactSolidFractionOfALattice) {
+  // Layers of 5 x 5 spheres of radius r, centred in slices of thickness 2 r:
+  // phi = 25 (4/3 pi r^3) / (L^2 2 r) in each slice holding a layer.
+  auto particles = std::make_shared<Particles>();
+  const double r = 1.5e-3, length = 0.015;
+  particles->box = {length, length};
+  particles->addClass({"s", 2 * r, test::kDensity, false});
+  for (int layer = 0; layer < 3; ++layer)
+    for (int i = 0; i < 5; ++i)
+      for (int j = 0; j < 5; ++j) particles->add(0, Eigen::Vector3d((i + 0.5) * 3e-3, (j + 0.5) * 3e-3, (2 * layer + 1) * r));
+  const auto phi = slicePhi(particles, 2 * r, 0.0, 8 * r);
+  const double expected = 25.0 * 4.0 / 3.0 * std::numbers::pi * r * r * r / (length * length * 2 * r);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(phi[static_cast<std::size_t>(k)], expected, 1e-12 * expected);
+  EXPECT_EQ(phi[3], 0.0);
+}
+
+TEST(SliceAverager, IntegralOfPhiIsTheParticleVolume) {
+  std::mt19937_64 generator(9);
+  auto particles = std::make_shared<Particles>();
+  particles->box = {0.02, 0.03};
+  const int small = particles->addClass({"small", 3e-3, test::kDensity, false});
+  const int large = particles->addClass({"large", 6e-3, test::kDensity, false});
+  double volume = 0.0;
+  for (int n = 0; n < 300; ++n) {
+    const int c = n % 3 == 0 ? large : small;
+    // x and y also outside [0, L): spheres across the periodic boundaries
+    particles->add(c, Eigen::Vector3d(0.03 * uniform01(generator) - 0.005, 0.04 * uniform01(generator) - 0.005,
+                                      0.004 + 0.05 * uniform01(generator)));
+    volume += particles->classes[static_cast<std::size_t>(c)].volume();
+  }
+  const double h = 7.3e-4;  // no relation to the diameters: slice edges cut the spheres anywhere
+  const auto phi = slicePhi(particles, h, 0.0, 0.06);
+  double integral = 0.0;
+  for (const double value : phi) integral += value * h * particles->box.area();
+  EXPECT_NEAR(integral, volume, 1e-12 * volume);
+}
+
+TEST(Coupling, LedgerBalancesAtEveryCouplingStep) {
+  Registry registry;
+  registerBuiltinTypes(registry);
+  plugins::registerContactSpringDashpot(registry);
+  plugins::registerDragDallavalle(registry);
+  plugins::registerStageDem(registry);
+  plugins::registerStageFluid1D(registry);
+  plugins::registerStageFluidForces(registry);
+  plugins::registerGranularBed(registry);
+  plugins::registerMixingLengthModels(registry);
+  test::TempDir dir;
+  const std::string text = R"(format: bedload-workflow/1
+components:
+  contacts: {kind: contact_law, type: linear_spring_dashpot}
+  drag: {kind: drag_closure, type: dallavalle_richardson_zaki}
+  mixing: {kind: turbulence_model, type: li_sawamoto}
+  bed: {kind: stage, type: granular_bed, params: {n_small_layers: 0.0, n_large_layers: 3.0, domain_length_x: 0.03, domain_length_y: 0.03}}
+  forces: {kind: stage, type: fluid_forces, params: {drag: drag}}
+  dem: {kind: stage, type: dem, params: {contact_law: contacts, slope: 0.1}}
+  fluid: {kind: stage, type: fluid_1d, params: {turbulence: mixing, free_surface: 0.06, n_cells: 100, fluid_time_step: 1.0e-3}}
+graph:
+  - {from: bed.particles, to: dem.particles}
+  - {from: bed.particles, to: forces.particles}
+  - {from: fluid.fluid, to: forces.fluid, lag: 1}
+  - {from: forces.exchange, to: fluid.exchange}
+schedule:
+  - {at: start, run: [bed]}
+  - {every: 1, run: [forces, dem]}
+  - {every: 40, run: [fluid]}
+run: {time_step: 2.5e-5, end_time: 0.5}
+)";
+  Workflow workflow = loadWorkflow(dir.write("coupled.yaml", text), {}, registry);
+  RunOptions options;
+  options.out_dir = dir.path() / "run";
+  const RunResult result = runWorkflow(workflow, options);
+  ASSERT_EQ(result.status, RunStatus::Completed) << result.message;
+  EXPECT_GT(result.summary.at("drag_momentum_from_fluid").get<double>(), 0.0);
+  EXPECT_LT(result.summary.at("largest_momentum_imbalance").get<double>(), 1e-11);
+}
+
+}  // namespace
+}  // namespace bedload
