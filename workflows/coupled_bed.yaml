@@ -7,7 +7,7 @@
 # in motion. Paper's physics: spring-dashpot contacts at the rigid-grain
 # stiffness, Dallavalle drag with Richardson-Zaki hindrance, buoyancy normal
 # to the bed, Li & Sawamoto mixing length; the fluid is solved every 1e-2 s
-# of DEM time in steps of 1e-3 s. The slices share the fluid grid, so that
+# of DEM time in steps of 1e-5 s (the paper's set-up). The slices share the fluid grid, so that
 # the steady momentum balance can be checked slice by slice.
 format: bedload-workflow/1
 name: coupled_bed
@@ -50,7 +50,7 @@ components:
       bottom: 0.0
       free_surface: 0.0687
       n_cells: 229
-      fluid_time_step: 1.0e-3
+      fluid_time_step: 1.0e-5
       slope: 0.1
       average_start: ${average_start}
   slices:
