@@ -7,8 +7,9 @@
 # in motion. Paper's physics: spring-dashpot contacts at the rigid-grain
 # stiffness, Dallavalle drag with Richardson-Zaki hindrance, buoyancy normal
 # to the bed, Li & Sawamoto mixing length; the fluid is solved every 1e-2 s
-# of DEM time in steps of 1e-5 s (the paper's set-up). The slices share the fluid grid, so that
-# the steady momentum balance can be checked slice by slice.
+# of DEM time in steps of 1e-5 s (the paper's set-up). The slices share the
+# fluid grid, so all profiles (phi, vx, tau_p, u_fluid, drag_x, ...) sit on
+# one axis /profiles/z and the momentum balance can be checked slice by slice.
 format: bedload-workflow/1
 name: coupled_bed
 description: small two-way coupled bed of 6 mm grains under a turbulent flow
@@ -56,11 +57,11 @@ components:
   slices:
     kind: averager
     type: volume_slices
-    params: {slice_thickness: 3.0e-4, z_bottom: 0.0, z_top: 0.0687, average_start: "${average_start}", group: /slices}
+    params: {slice_thickness: 3.0e-4, z_bottom: 0.0, z_top: 0.0687, average_start: "${average_start}"}
   stress:
     kind: averager
     type: granular_stress
-    params: {slice_thickness: 3.0e-4, z_bottom: 0.0, z_top: 0.0687, average_start: "${average_start}", group: /stress}
+    params: {slice_thickness: 3.0e-4, z_bottom: 0.0, z_top: 0.0687, average_start: "${average_start}"}
   writer:
     kind: post_processor
     type: series_writer
