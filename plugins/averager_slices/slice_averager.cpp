@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -47,6 +48,28 @@ SliceSums sliceSums(const Particles& p, const SliceGrid& grid) {
 
 Eigen::Vector3d meanVelocity(const SliceSums& sums, std::size_t k) {
   return sums.volume[k] > 0.0 ? Eigen::Vector3d(sums.momentum[k] / sums.volume[k]) : Eigen::Vector3d::Zero();
+}
+
+// Integral over [a, b] of the share of a sphere (centre z0, radius r) lying above the plane z.
+double shareAboveIntegral(double z0, double r, double a, double b) {
+  const auto primitive = [](double s) { return (2.0 * s - 1.5 * s * s + 0.25 * s * s * s * s + 3.25) / 4.0; };
+  const double below = std::max(0.0, std::min(b, z0 - r) - a);  // the share is 1 under the sphere
+  const double lo = std::clamp((a - z0) / r, -1.0, 1.0), hi = std::clamp((b - z0) / r, -1.0, 1.0);
+  return below + r * (primitive(hi) - primitive(lo));
+}
+
+// Calls visit(k, w_k), w_k the slice average of share_j(z) - share_i(z) for a contact between
+// spheres i and j: the consistent partition of its force across planes for volume-weighted loads.
+template <class Visit>
+void forEachSliceOfVolumeShare(const SliceGrid& grid, double z_i, double r_i, double z_j, double r_j, Visit&& visit) {
+  const double lo = std::min(z_i - r_i, z_j - r_j), hi = std::max(z_i + r_i, z_j + r_j);
+  const double first = std::max(std::floor((lo - grid.bottom) / grid.thickness), 0.0);
+  const double last = std::min(std::floor((hi - grid.bottom) / grid.thickness), static_cast<double>(grid.count) - 1.0);
+  for (double k = first; k <= last; k += 1.0) {
+    const double a = grid.bottom + k * grid.thickness, b = a + grid.thickness;
+    const double weight = (shareAboveIntegral(z_j, r_j, a, b) - shareAboveIntegral(z_i, r_i, a, b)) / grid.thickness;
+    if (weight != 0.0) visit(static_cast<std::size_t>(k), weight);
+  }
 }
 
 std::vector<double> ratio(const std::vector<double>& numerator, const std::vector<double>& denominator) {
@@ -155,8 +178,15 @@ std::vector<double> VolumeSlices::averaged(std::size_t column) const {
 ParamDecl GranularStress::validParams() {
   ParamDecl decl("Granular pressure and shear stress of horizontal slices, kinetic and contact parts");
   declareSlices(decl);
+  decl.addChoice("contact_spreading", {"branch", "volume"},
+                 "branch: each contact over the slices its branch crosses (the paper's); volume: by the share of "
+                 "each sphere's volume above the plane (balances volume-weighted loads exactly)")
+      .defaultValue(std::string("branch"));
   return decl;
 }
+
+GranularStress::GranularStress(const ParamSet& params)
+    : SliceAverager(params), volume_spreading_(params.getString("contact_spreading") == "volume") {}
 
 Ports GranularStress::ports() {
   return Ports()
@@ -211,17 +241,25 @@ void GranularStress::addContacts() {
   const Particles& p = particles();
   const ContactPairs& pairs = *contacts_->pairs;
   Profiles& out = profiles();
-  const double inverse_volume = 1.0 / sliceVolume();
+  const double inverse_area = 1.0 / p.box.area();
   for (std::size_t c = 0; c < pairs.size(); ++c) {
     const auto col = static_cast<Eigen::Index>(c);
     const Eigen::Vector3d force = pairs.force.col(col);
     if (force.squaredNorm() == 0.0) continue;
-    const auto i = static_cast<Eigen::Index>(pairs.first[c]), j = static_cast<Eigen::Index>(pairs.second[c]);
-    const double z_i = p.position(2, i), b_z = p.position(2, j) - z_i;
-    forEachSliceOfSegment(out.grid, z_i, z_i + b_z, [&](std::size_t k, double fraction) {
-      out.values(pressure_contact_)[k] -= fraction * force.z() * b_z * inverse_volume;
-      out.values(tau_contact_)[k] += fraction * force.x() * b_z * inverse_volume;
-    });
+    const auto i = static_cast<std::size_t>(pairs.first[c]), j = static_cast<std::size_t>(pairs.second[c]);
+    const double z_i = p.position(2, static_cast<Eigen::Index>(i)), z_j = p.position(2, static_cast<Eigen::Index>(j));
+    // The force is carried across a plane at z in proportion to w(z): the branch's crossing
+    // sign(b_z) [z between the centres], or the difference of volume shares above z.
+    const auto add = [&](std::size_t k, double weight) {
+      out.values(pressure_contact_)[k] -= weight * force.z() * inverse_area;
+      out.values(tau_contact_)[k] += weight * force.x() * inverse_area;
+    };
+    if (volume_spreading_)
+      forEachSliceOfVolumeShare(out.grid, z_i, p.radius[i], z_j, p.radius[j], add);
+    else
+      forEachSliceOfSegment(out.grid, z_i, z_j, [&](std::size_t k, double fraction) {
+        add(k, fraction * (z_j - z_i) / out.grid.thickness);
+      });
   }
 }
 

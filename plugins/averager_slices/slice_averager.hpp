@@ -9,7 +9,11 @@
 //               v' = v_p - <v>_k (fluctuation about the slice mean);
 //     contact:  P = -sum_c w_c^k F_z b_z / V,  tau = sum_c w_c^k F_x b_z / V,
 //               F the force on the first sphere, b the branch vector to the second,
-//               w_c^k the fraction of the branch's height inside slice k;
+//               w_c^k the fraction of the branch's height inside slice k
+//               (`contact_spreading: branch`, the paper's), or, with `volume`,
+//               w_c^k = slice mean of chi_j(z) - chi_i(z), chi the share of a
+//               sphere's volume above z: the partition under which the stress
+//               balances the volume-weighted weight and drag exactly;
 // P^p is the normal load per area across a horizontal plane and tau^p the
 // downstream force per area that the grains above exert on those below; both
 // are positive in a sheared bed. mu_p = tau_p / P_p.
@@ -83,7 +87,7 @@ class GranularStress : public SliceAverager {
   static constexpr const char* type_name = "granular_stress";
   static ParamDecl validParams();
   static Ports ports();
-  explicit GranularStress(const ParamSet& params) : SliceAverager(params) {}
+  explicit GranularStress(const ParamSet& params);
   void initialize(RunContext& context) override;
 
  protected:
@@ -94,6 +98,7 @@ class GranularStress : public SliceAverager {
   void addKinetic();
   void addContacts();
   const ContactNetwork* contacts_ = nullptr;
+  bool volume_spreading_;
   std::size_t pressure_ = 0, pressure_kinetic_ = 0, pressure_contact_ = 0;
   std::size_t tau_ = 0, tau_kinetic_ = 0, tau_contact_ = 0, mu_ = 0;
 };
