@@ -3,7 +3,9 @@
 // volume_slices: per slice of thickness h and volume V = L_x L_y h, with V_p^k
 // the exact part of sphere p inside slice k (spherical caps),
 //     phi_k   = sum_p V_p^k / V,   phi_c,k for each mobile class c,
-//     <v>_k   = sum_p V_p^k v_p / sum_p V_p^k          (vx, vz).
+//     <v>_k   = sum_p V_p^k v_p / sum_p V_p^k          (vx, vz),
+//     n<f_x>_k = sum_p (V_p^k / V_p) f^D_x,p / V        (drag_x: the fluid drag on
+//               the grains per unit volume, from the fluid_forces stage).
 // granular_stress: the granular stress of the slice (Chassagne et al. 2020, sec. II),
 //     kinetic:  P = sum_p rho_p V_p^k (v'_z)^2 / V,  tau = -sum_p rho_p V_p^k v'_x v'_z / V,
 //               v' = v_p - <v>_k (fluctuation about the slice mean);
@@ -77,7 +79,7 @@ class VolumeSlices : public SliceAverager {
   std::vector<double> averaged(std::size_t column) const override;
 
  private:
-  std::size_t phi_ = 0, vx_ = 0, vz_ = 0, flux_x_ = 0, flux_z_ = 0;
+  std::size_t phi_ = 0, vx_ = 0, vz_ = 0, drag_x_ = 0, flux_x_ = 0, flux_z_ = 0;
   std::vector<std::size_t> class_phi_;  // column per class (mobile classes only)
 };
 

@@ -101,14 +101,12 @@ Fluid1D::Fluid1D(const ParamSet& params)
   profile_->eddy_viscosity.assign(cells + 1, 0.0);
   profile_->reynolds_stress.assign(cells + 1, 0.0);
   profile_->shear_stress.assign(cells + 1, 0.0);
-  profile_->drag.assign(cells, 0.0);
   shear_rate_.assign(cells + 1, 0.0);
   face_solid_fraction_.assign(cells + 1, 0.0);
   drag_rate_.assign(cells, 0.0);
   drag_source_.assign(cells, 0.0);
   sum_velocity_.assign(cells, 0.0);
   sum_solid_fraction_.assign(cells, 0.0);
-  sum_drag_.assign(cells, 0.0);
   sum_eddy_viscosity_.assign(cells + 1, 0.0);
   sum_reynolds_stress_.assign(cells + 1, 0.0);
   sum_shear_stress_.assign(cells + 1, 0.0);
@@ -219,11 +217,8 @@ void Fluid1D::endFluidStep(double dt) {
 void Fluid1D::endCouplingPeriod() {
   if (!exchange_ || seen_velocity_.empty()) return;
   double removed = 0.0;
-  const double period = exchange_->elapsed;
   for (std::size_t k = 0; k < drag_rate_.size(); ++k) {
-    const double momentum = exchange_->momentum[k] + period_correction_[k];
-    removed += momentum;
-    profile_->drag[k] = momentum / (exchange_->area * profile_->grid.height(k) * period);
+    removed += exchange_->momentum[k] + period_correction_[k];
   }
   exchange_->removed_total += removed;
   ledger_to_grains_ = exchange_->given_total + exchange_->pendingCorrection();
@@ -254,7 +249,6 @@ void Fluid1D::accumulateAverage() {
   for (std::size_t k = 0; k < sum_velocity_.size(); ++k) {
     sum_velocity_[k] += profile_->velocity[k];
     sum_solid_fraction_[k] += profile_->solid_fraction[k];
-    sum_drag_[k] += profile_->drag[k];
   }
   for (std::size_t f = 0; f < sum_eddy_viscosity_.size(); ++f) {
     sum_eddy_viscosity_[f] += profile_->eddy_viscosity[f];
@@ -291,7 +285,6 @@ void Fluid1D::finalize(RunContext& context) {
   output.writeDoubles(group_ + "/reynolds_stress", facesToCentres(mean(sum_reynolds_stress_)), "Pa");
   output.writeDoubles(group_ + "/fluid_shear_stress", facesToCentres(mean(sum_shear_stress_)), "Pa");
   output.writeDoubles(group_ + "/phi_fluid", mean(sum_solid_fraction_), "1");
-  if (exchange_) output.writeDoubles(group_ + "/drag_x", mean(sum_drag_), "N/m^3");
   output.flush();
 }
 

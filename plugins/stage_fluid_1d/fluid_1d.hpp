@@ -28,9 +28,7 @@
 // Outputs: `fluid` (the profile), `series` (t, surface velocity, bed shear
 // stress, iterations of the last step); time averages from `average_start` written to
 // `group`: z, u_fluid, nu_t, reynolds_stress, fluid_shear_stress (viscous +
-// turbulent; faces averaged to the centres), phi_fluid (the phi it saw) and,
-// coupled, drag_x = n<f_x> (N/m^3), the drag momentum given to the grains per
-// unit volume and time in each cell.
+// turbulent; faces averaged to the centres) and phi_fluid (the phi it saw).
 // Summary: bed_shear_stress, driving_stress rho g sin(a) int (1 - phi) dz, surface_velocity;
 // coupled: drag_momentum_to_grains, drag_momentum_from_fluid and the largest
 // relative imbalance of the ledger over the coupling steps.
@@ -86,7 +84,7 @@ class Fluid1D : public Node {
   std::string group_;
   std::vector<double> shear_rate_;  // du/dz at the faces
   std::vector<double> face_solid_fraction_;
-  std::vector<double> sum_velocity_, sum_solid_fraction_, sum_drag_, sum_eddy_viscosity_, sum_reynolds_stress_, sum_shear_stress_;
+  std::vector<double> sum_velocity_, sum_solid_fraction_, sum_eddy_viscosity_, sum_reynolds_stress_, sum_shear_stress_;
   std::size_t samples_ = 0;
   int last_iterations_ = 0;
 };

@@ -98,6 +98,7 @@ void FluidForces::execute(RunContext& context) {
     const Eigen::Vector3d drag = beta * (Eigen::Vector3d(fluid_velocity[i], 0.0, 0.0) - p.velocity.col(c));
     const double wet_volume = wet ? p.classes[static_cast<std::size_t>(p.class_index[i])].volume() : 0.0;
     p.external_force.col(c) = drag + wet_volume * buoyancy_per_volume;
+    p.fluid_drag.col(c) = drag;
     buoyancy_x_[i] = wet_volume * buoyancy_per_volume.x();
     for (std::size_t s = share_start_[i]; s < share_start_[i + 1]; ++s) {
       exchange_->momentum[shares_[s].cell] += shares_[s].weight * drag.x() * dt;
@@ -124,6 +125,7 @@ void FluidForces::deliverCorrection(double dt) {
       if (weight_sum[k] > 0.0) impulse += exchange_->correction[k] * shares_[s].weight * beta_[i] / weight_sum[k];
     }
     particles_->external_force(0, static_cast<Eigen::Index>(i)) += impulse / dt;
+    particles_->fluid_drag(0, static_cast<Eigen::Index>(i)) += impulse / dt;
   }
   for (std::size_t k = 0; k < weight_sum.size(); ++k)
     if (weight_sum[k] > 0.0) exchange_->correction[k] = 0.0;  // delivered; kept where no grain can take it

@@ -6,7 +6,8 @@
 //    imposed solid fraction (hindered settling, (1 - phi)^-3.1).
 //  - Averager: phi of a lattice of spheres cut by slices is exact; the integral
 //    of phi over the slices times the area equals the spheres' volume to 1e-12,
-//    for random positions crossing periodic boundaries and slice edges.
+//    and that of n<f_x> the total drag, for random positions crossing periodic
+//    boundaries and slice edges.
 //  - Ledger: in a two-way coupled run, momentum given to the grains (with what
 //    they are owed) equals momentum taken from the fluid at every coupling step
 //    to 1e-11 relative.
@@ -102,8 +103,9 @@ TEST(Settling, HinderedByAnImposedSolidFraction) {
   EXPECT_NEAR(settle(d, "imposed", phi), expected, 5e-3 * expected);
 }
 
-// phi profile of `particles` on slices of thickness h from z_bottom to z_top.
-std::vector<double> slicePhi(std::shared_ptr<Particles> particles, double h, double bottom, double top) {
+// A column of the slice profile of `particles` on slices of thickness h from z_bottom to z_top.
+std::vector<double> sliceColumn(std::shared_ptr<Particles> particles, double h, double bottom, double top,
+                                const std::string& column = "phi") {
   test::TempDir dir;
   OutputStore store(dir.path() / "out.h5");
   RunContext context(1e-3, 0, 1, dir.path(), store);
@@ -118,7 +120,7 @@ std::vector<double> slicePhi(std::shared_ptr<Particles> particles, double h, dou
   slices.initialize(context);
   slices.execute(context);
   auto profiles = std::dynamic_pointer_cast<Profiles>(slices.output("profiles"));
-  return profiles->find("phi")->values;
+  return profiles->find(column)->values;
 }
 
 TEST(SliceAverager, ExactSolidFractionOfALattice) {
@@ -131,7 +133,7 @@ TEST(SliceAverager, ExactSolidFractionOfALattice) {
   for (int layer = 0; layer < 3; ++layer)
     for (int i = 0; i < 5; ++i)
       for (int j = 0; j < 5; ++j) particles->add(0, Eigen::Vector3d((i + 0.5) * 3e-3, (j + 0.5) * 3e-3, (2 * layer + 1) * r));
-  const auto phi = slicePhi(particles, 2 * r, 0.0, 8 * r);
+  const auto phi = sliceColumn(particles, 2 * r, 0.0, 8 * r);
   const double expected = 25.0 * 4.0 / 3.0 * std::numbers::pi * r * r * r / (length * length * 2 * r);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(phi[static_cast<std::size_t>(k)], expected, 1e-12 * expected);
   EXPECT_EQ(phi[3], 0.0);
@@ -143,19 +145,23 @@ TEST(SliceAverager, IntegralOfPhiIsTheParticleVolume) {
   particles->box = {0.02, 0.03};
   const int small = particles->addClass({"small", 3e-3, test::kDensity, false});
   const int large = particles->addClass({"large", 6e-3, test::kDensity, false});
-  double volume = 0.0;
+  double volume = 0.0, drag = 0.0;
   for (int n = 0; n < 300; ++n) {
     const int c = n % 3 == 0 ? large : small;
     // x and y also outside [0, L): spheres across the periodic boundaries
     particles->add(c, Eigen::Vector3d(0.03 * uniform01(generator) - 0.005, 0.04 * uniform01(generator) - 0.005,
                                       0.004 + 0.05 * uniform01(generator)));
     volume += particles->classes[static_cast<std::size_t>(c)].volume();
+    particles->fluid_drag(0, n) = 1e-4 * (1.0 + uniform01(generator));
+    drag += particles->fluid_drag(0, n);
   }
   const double h = 7.3e-4;  // no relation to the diameters: slice edges cut the spheres anywhere
-  const auto phi = slicePhi(particles, h, 0.0, 0.06);
-  double integral = 0.0;
-  for (const double value : phi) integral += value * h * particles->box.area();
+  double integral = 0.0, drag_integral = 0.0;
+  for (const double value : sliceColumn(particles, h, 0.0, 0.06)) integral += value * h * particles->box.area();
+  for (const double value : sliceColumn(particles, h, 0.0, 0.06, "drag_x"))
+    drag_integral += value * h * particles->box.area();
   EXPECT_NEAR(integral, volume, 1e-12 * volume);
+  EXPECT_NEAR(drag_integral, drag, 1e-12 * drag);  // n<f_x> integrates to the total drag
 }
 
 TEST(Coupling, LedgerBalancesAtEveryCouplingStep) {

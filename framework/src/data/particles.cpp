@@ -35,7 +35,8 @@ void Particles::addMany(int class_id, const Eigen::Matrix3Xd& at, const Eigen::V
   const double r = 0.5 * particle_class.diameter;
   const double m = particle_class.mass();
   const Eigen::Index old_count = position.cols(), added = at.cols();
-  for (auto* matrix : {&position, &velocity, &angular_velocity, &force, &torque, &external_force, &external_torque}) {
+  for (auto* matrix :
+       {&position, &velocity, &angular_velocity, &force, &torque, &external_force, &external_torque, &fluid_drag}) {
     matrix->conservativeResize(3, old_count + added);
     matrix->rightCols(added).setZero();
   }

@@ -25,7 +25,6 @@ class BEDLOAD_API FluidProfile : public PortData {
   std::vector<double> eddy_viscosity;   // nu_t at the faces (m^2/s)
   std::vector<double> reynolds_stress;  // rho_f (1 - phi) nu_t du/dz at the faces (Pa)
   std::vector<double> shear_stress;     // rho_f (1 - phi) (nu + nu_t) du/dz at the faces (Pa)
-  std::vector<double> drag;             // n<f_x> of the last coupling period at the centres (N/m^3)
 };
 
 }  // namespace bedload

@@ -64,6 +64,7 @@ class BEDLOAD_API Particles : public PortData {
   Eigen::Matrix3Xd position, velocity, angular_velocity;
   Eigen::Matrix3Xd force, torque;                    // total of the last force evaluation
   Eigen::Matrix3Xd external_force, external_torque;  // filled by other stages (fluid) each step
+  Eigen::Matrix3Xd fluid_drag;                       // the drag part of external_force (for averages)
   std::vector<double> radius, mass, inverse_mass, inverse_inertia;
   std::vector<int> class_index;
   std::vector<std::uint8_t> fixed;
