@@ -77,7 +77,7 @@ graph:
 schedule:
   - {at: start, run: [bed]}
   - {every: 1, run: [forces, dem]}
-  - {every: 400, run: [fluid]}
+  - {every: 1, run: [fluid]}
   - {every: 100, run: [slices, stress]}
   - {every: 1000, run: [writer]}
 run:

@@ -65,6 +65,8 @@ ParamDecl Fluid1D::validParams() {
   decl.addDouble("slope", "tan(a) of the bed").unit("1").defaultValue(0.1).atLeast(0.0);
   decl.addDouble("fluid_time_step", "largest fluid step within a call").unit("s").defaultValue(1.0e-5)
       .greaterThan(0.0);
+  decl.addDouble("coupling_period", "simulated time between fluid solves (0: at every call)").unit("s")
+      .defaultValue(1.0e-2).atLeast(0.0);
   decl.addDouble("initial_velocity", "uniform velocity at t = 0").unit("m/s").defaultValue(0.0);
   decl.addDouble("tolerance", "convergence of the implicit step: largest change / largest velocity").unit("1")
       .defaultValue(1.0e-10).greaterThan(0.0);
@@ -87,6 +89,7 @@ Fluid1D::Fluid1D(const ParamSet& params)
     : turbulence_(params.reference<TurbulenceModel>("turbulence")),
       driving_acceleration_(params.getDouble("gravity") * std::sin(std::atan(params.getDouble("slope")))),
       fluid_time_step_(params.getDouble("fluid_time_step")),
+      coupling_period_(params.getDouble("coupling_period")),
       tolerance_(params.getDouble("tolerance")),
       average_start_(params.getDouble("average_start")),
       max_iterations_(static_cast<int>(params.getInt("max_iterations"))),
@@ -118,7 +121,8 @@ Fluid1D::Fluid1D(const ParamSet& params)
 
 TimeStepLimit Fluid1D::timeStepLimit() const {
   // Implicit: no stability limit; alone in a workflow it steps at its own fluid step.
-  return {std::numeric_limits<double>::infinity(), fluid_time_step_, "fluid_1d: fluid_time_step"};
+  return {std::numeric_limits<double>::infinity(), std::max(fluid_time_step_, coupling_period_),
+          "fluid_1d: fluid_time_step or coupling_period"};
 }
 
 void Fluid1D::updateTurbulence(const std::vector<double>& u) {
@@ -231,7 +235,10 @@ void Fluid1D::endCouplingPeriod() {
 }
 
 void Fluid1D::execute(RunContext& context) {
-  const double period = context.nodeTimeStep();
+  pending_time_ += context.nodeTimeStep();
+  if (pending_time_ < coupling_period_ * (1.0 - 1e-9)) return;
+  const double period = pending_time_;
+  pending_time_ = 0.0;
   const auto steps = static_cast<std::int64_t>(std::ceil(period / fluid_time_step_ * (1.0 - 1e-12)));
   beginCouplingPeriod();
   for (std::int64_t s = 0; s < steps; ++s) {
@@ -240,7 +247,7 @@ void Fluid1D::execute(RunContext& context) {
     endFluidStep(dt);
   }
   endCouplingPeriod();
-  const double time = context.time() + period;
+  const double time = context.time() + context.nodeTimeStep();
   series_->appendRow({time, profile_->velocity.back(), bedShearStress(), static_cast<double>(last_iterations_)});
   if (time + 1e-12 >= average_start_) accumulateAverage();
 }

@@ -19,9 +19,10 @@
 // bottom flux uses the half cell to the wall), backward Euler in time with
 // the nonlinear turbulent flux solved to convergence each step (Newton, one
 // tridiagonal solve per iteration), so steps far above the explicit limit
-// dz^2 / nu_t are stable. Each call advances the fluid
-// over the time it covers (its `every: N` coupling period) in steps of at
-// most `fluid_time_step`.
+// dz^2 / nu_t are stable. The fluid is solved once `coupling_period` of
+// simulated time has passed since the last solve (1e-2 s by default, the
+// paper's; schedule it every step or every few), over that time, in steps of
+// at most `fluid_time_step` (1e-5 s by default).
 //
 // Grid: `n_cells` cells, uniform or stretched geometrically with the top cell
 // `stretching` times the bottom one (fine near the bed).
@@ -79,7 +80,8 @@ class Fluid1D : public Node {
   double ledger_to_grains_ = 0.0;   // momentum given and owed to the grains at the last coupling step
   double largest_imbalance_ = 0.0;  // largest |removed - given - owed| / removed over the coupling steps
   double driving_acceleration_;  // g sin(a)
-  double fluid_time_step_, tolerance_, average_start_;
+  double fluid_time_step_, coupling_period_, tolerance_, average_start_;
+  double pending_time_ = 0.0;  // simulated time since the last solve
   int max_iterations_;
   std::string group_;
   std::vector<double> shear_rate_;  // du/dz at the faces

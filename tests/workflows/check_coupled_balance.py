@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """A short two-way coupled run on a small bed (workflows/coupled_bed.yaml at
-theta = 0.2: free surface 4.5 cm, 6 s, averaged from 3 s) must balance, in
+theta = 0.2: free surface 4.5 cm, 10 s, averaged from 3 s) must balance, in
 every slice from the top of the fixed bottom (z >= 6 mm) to the surface,
     fluid shear + grain shear = integral_z^h (rho_f (1 - phi) + rho_p phi) g sin(a) dz'
 within 3 % (PHYSICS section 5), with the grain shear's contact part spread by
@@ -21,7 +21,7 @@ from pathlib import Path
 import h5py
 import numpy as np
 
-SETTINGS = ["end_time=6", "average_start=3", "fluid.free_surface=0.045", "fluid.n_cells=150", "slices.z_top=0.045",
+SETTINGS = ["end_time=10", "average_start=3", "fluid.free_surface=0.045", "fluid.n_cells=150", "slices.z_top=0.045",
             "stress.z_top=0.045", "stress.contact_spreading=volume", "fluid.fluid_time_step=1.0e-3"]
 
 
