@@ -2,7 +2,8 @@
 //  - Laminar film on a slope (kappa = 0): u = (g sin a / nu)(h z - z^2 / 2) within
 //    0.1 % of u_max on 40 uniform cells (a 2 % change of nu fails), second order in
 //    the grid spacing on uniform and stretched grids (error ratio 3.5 to 4.5 per halving).
-//  - Clear water with Prandtl's mixing length over a smooth wall: the steady
+//  - Clear water with Prandtl's mixing length over a smooth wall and a rough bed
+//    (l_m = kappa (z + k_s / 30), k_s = 6 mm): the steady
 //    profile against the exact balance rho (nu + (kappa z)^2 |u'|) u' = rho g sin(a) (h - z),
 //    integrated finely from the same no-slip bottom, within 1 %; bed shear stress
 //    rho g h sin(a) to 1e-6; in a deep flow the log-law slope du / d ln z = u* / kappa
@@ -80,10 +81,11 @@ TEST(LaminarFilm, SecondOrderOnUniformAndStretchedGrids) {
   }
 }
 
-// u(z) of the exact steady balance with l_m = kappa z, by fine integration of u'(z).
-std::vector<double> exactMixingLengthProfile(const std::vector<double>& z, double depth, double u_star, double kappa) {
+// u(z) of the exact steady balance with l_m = kappa (z + z0), by fine integration of u'(z).
+std::vector<double> exactMixingLengthProfile(const std::vector<double>& z, double depth, double u_star, double kappa,
+                                             double z0) {
   const auto shear = [&](double height) {
-    const double l = kappa * height, stress = u_star * u_star * (1.0 - height / depth);
+    const double l = kappa * (height + z0), stress = u_star * u_star * (1.0 - height / depth);
     return l == 0.0 ? stress / kNu : (-kNu + std::sqrt(kNu * kNu + 4.0 * l * l * stress)) / (2.0 * l * l);
   };
   std::vector<double> u(z.size());
@@ -103,15 +105,18 @@ std::vector<double> exactMixingLengthProfile(const std::vector<double>& z, doubl
 TEST(ClearWater, PrandtlMixingLengthMatchesTheExactBalance) {
   const double depth = 0.04, slope = 0.01, kappa = 0.41;
   const double u_star = std::sqrt(kG * sinSlope(slope) * depth);
-  auto fluid = makeFluid(prandtl(kappa), depth, slope, 400, 50.0);
-  runToSteadyState(fluid, 0.1, 3000);
-  const auto& z = fluid.profile().grid.centres();
-  const auto& u = fluid.profile().velocity;
-  const std::vector<double> exact = exactMixingLengthProfile(z, depth, u_star, kappa);
-  double worst = 0.0;
-  for (std::size_t k = 0; k < z.size(); ++k) worst = std::max(worst, std::abs(u[k] - exact[k]) / exact[k]);
-  EXPECT_LT(worst, 0.01);
-  EXPECT_NEAR(fluid.bedShearStress(), 1000.0 * kG * sinSlope(slope) * depth, 1e-6 * 1000.0 * kG * sinSlope(slope) * depth);
+  for (const double roughness : {0.0, 6.0e-3}) {  // smooth wall, and a rough bed of 6 mm grains
+    auto fluid = makeFluid(prandtl(kappa, roughness), depth, slope, 400, 50.0);
+    runToSteadyState(fluid, 0.1, 3000);
+    const auto& z = fluid.profile().grid.centres();
+    const auto& u = fluid.profile().velocity;
+    const std::vector<double> exact = exactMixingLengthProfile(z, depth, u_star, kappa, roughness / 30.0);
+    double worst = 0.0;
+    for (std::size_t k = 0; k < z.size(); ++k) worst = std::max(worst, std::abs(u[k] - exact[k]) / exact[k]);
+    EXPECT_LT(worst, 0.01) << "k_s = " << roughness;
+    const double driving = 1000.0 * kG * sinSlope(slope) * depth;
+    EXPECT_NEAR(fluid.bedShearStress(), driving, 1e-6 * driving) << "k_s = " << roughness;
+  }
 }
 
 TEST(ClearWater, LogLawNearTheBed) {
