@@ -4,6 +4,7 @@ set(BEDLOAD_PLUGINS
     contact_spring_dashpot
     drag_dallavalle
     drag_stokes
+    stage_bedload_bed
     stage_binary_collision
     stage_dem
     stage_fluid_1d

@@ -15,13 +15,15 @@ add_executable(bedload_tests
   verification/test_dem_engine.cpp
   verification/test_fluid_1d.cpp
   verification/test_coupling.cpp
+  verification/test_bed_preparation.cpp
   support/temp_files.cpp
   support/dem_scenes.cpp)
 target_include_directories(bedload_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/plugins)
 target_link_libraries(bedload_tests PRIVATE bedload::framework GTest::gtest_main
   drag_dallavalle_objects drag_stokes_objects stage_settling_sphere_objects test_nodes_objects
   contact_spring_dashpot_objects stage_dem_objects stage_binary_collision_objects stage_granular_bed_objects
-  stage_fluid_1d_objects stage_fluid_forces_objects turbulence_mixing_length_objects averager_slices_objects)
+  stage_fluid_1d_objects stage_fluid_forces_objects turbulence_mixing_length_objects averager_slices_objects
+  stage_bedload_bed_objects)
 target_compile_definitions(bedload_tests PRIVATE
   BEDLOAD_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_plugins"
   BEDLOAD_BUILD_PLUGIN_DIR="${BEDLOAD_PLUGIN_OUTPUT_DIRECTORY}")

@@ -1,0 +1,223 @@
+#include "bedload_bed.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <numbers>
+#include <random>
+#include <sstream>
+
+#include "bedload/dem/engine.hpp"
+#include "bedload/dem/slice_volumes.hpp"
+#include "bedload/runtime/run_context.hpp"
+#include "bedload/version.hpp"
+
+namespace bedload::plugins {
+
+namespace {
+
+constexpr char kMagic[16] = "bedload-bed/1";
+
+double bedHeightOf(const ParamSet& params) {
+  const double layers = params.getDouble("bed_height");
+  return (layers > 0.0 ? layers : BedloadBed::heightRule(params.getDouble("theta"))) * params.getDouble("d_large");
+}
+
+void checkBed(const ParamSet& params, std::vector<ParamIssue>& issues) {
+  const double d_s = params.getDouble("d_small"), d_l = params.getDouble("d_large");
+  if (d_s > d_l) issues.push_back({"d_small", "d_small must not exceed d_large (the large grains lie over the small ones)"});
+  if (params.getDouble("n_large_layers") * d_l > bedHeightOf(params) + 1e-12)
+    issues.push_back({"n_large_layers", fmt::format("N_l d_l exceeds the bed height H = {:.4g} m", bedHeightOf(params))});
+  if (params.getDouble("domain_length") * d_s <= 4.0 * d_l)
+    issues.push_back({"domain_length", fmt::format("the box (domain_length d_small) must be longer than 4 d_large = {:.4g} m",
+                                                   4.0 * d_l)});
+  if (params.getDouble("fluid_density") >= params.getDouble("density"))
+    issues.push_back({"fluid_density", "the grains must be denser than the fluid (fluid_density < density)"});
+}
+
+// FNV-1a, 64 bits.
+std::uint64_t hashOf(const std::string& text) {
+  std::uint64_t hash = 1469598103934665603ull;
+  for (const unsigned char c : text) hash = (hash ^ c) * 1099511628211ull;
+  return hash;
+}
+
+}  // namespace
+
+double BedloadBed::heightRule(double theta) { return theta <= 0.5 ? 8.5 : theta <= 0.7 ? 10.5 : 16.5; }
+
+ParamDecl BedloadBed::validParams() {
+  ParamDecl decl("The paper's bed: small under large grains over a rough fixed bottom, rained, settled and cached");
+  decl.addReference("contact_law", Kind::ContactLaw, "contact law used to settle the bed");
+  decl.addDouble("d_small", "small diameter d_s").unit("m").defaultValue(3.0e-3).greaterThan(0.0);
+  decl.addDouble("d_large", "large diameter d_l").unit("m").defaultValue(6.0e-3).greaterThan(0.0);
+  decl.addDouble("n_large_layers", "N_l, layers of large grains on top").unit("1").defaultValue(2.0).atLeast(0.0);
+  decl.addDouble("theta", "Shields number on d_l (sets H by the paper's rule)").unit("1").defaultValue(0.45)
+      .greaterThan(0.0);
+  decl.addDouble("bed_height", "H in d_l; 0 applies the rule 8.5 / 10.5 / 16.5 by theta").unit("1").defaultValue(0.0)
+      .atLeast(0.0);
+  decl.addDouble("domain_length", "box length in x and y, in d_small").unit("1").defaultValue(30.0).greaterThan(0.0);
+  decl.addDouble("density", "grain density rho_p").unit("kg/m^3").defaultValue(2500.0).greaterThan(0.0);
+  decl.addDouble("fluid_density", "fluid density rho_f").unit("kg/m^3").defaultValue(1000.0).atLeast(0.0);
+  decl.addDouble("packing_fraction", "phi_max of the layer rule and of P_max").unit("1").defaultValue(0.61)
+      .greaterThan(0.0).lessThan(0.75);
+  decl.addDouble("gravity", "|g|").unit("m/s^2").defaultValue(9.81).greaterThan(0.0);
+  decl.addDouble("slope", "tan(a)").unit("1").defaultValue(0.1).atLeast(0.0);
+  decl.addDouble("settle_energy", "settled when the kinetic energy per grain < this m_s g d_s").unit("1")
+      .defaultValue(1.0e-6).greaterThan(0.0);
+  decl.addDouble("settle_time_max", "longest settling").unit("s").defaultValue(3.0).greaterThan(0.0);
+  decl.addString("cache_folder", "folder of settled beds, relative to the run folder's parent ('' : no cache)")
+      .defaultValue(std::string("bed_cache"));
+  decl.addCrossCheck(checkBed);
+  return decl;
+}
+
+Ports BedloadBed::ports() { return Ports().output<Particles>("particles", "the settled bed, z = 0 at its top"); }
+
+BedloadBed::BedloadBed(const ParamSet& params)
+    : law_(params.reference<ContactLaw>("contact_law")),
+      fluid_density_(params.getDouble("fluid_density")),
+      gravity_(params.getDouble("gravity")),
+      slope_(params.getDouble("slope")),
+      settle_energy_(params.getDouble("settle_energy")),
+      settle_time_max_(params.getDouble("settle_time_max")),
+      cache_folder_(params.getString("cache_folder")) {
+  bed_.d_small = params.getDouble("d_small");
+  bed_.d_large = params.getDouble("d_large");
+  bed_.n_large_layers = params.getDouble("n_large_layers");
+  bed_.n_small_layers = std::max(0.0, (bedHeightOf(params) - bed_.n_large_layers * bed_.d_large) / bed_.d_small);
+  bed_.density = params.getDouble("density");
+  bed_.packing_fraction = params.getDouble("packing_fraction");
+  particles_ = provide<Particles>("particles");
+  const double length = params.getDouble("domain_length") * bed_.d_small;
+  particles_->box = {length, length};
+  classes_ = addBedClasses(*particles_, bed_);
+  particles_->max_pressure = (bed_.density - fluid_density_) * bed_.packing_fraction * gravity_ *
+                             std::cos(std::atan(slope_)) * bed_.height();
+}
+
+void BedloadBed::connected() { law_->prepare(*particles_); }
+
+std::string BedloadBed::cacheKey(std::uint64_t seed) const {
+  std::ostringstream key;
+  key.precision(17);
+  key << kVersion << ' ' << seed << ' ' << bed_.d_small << ' ' << bed_.d_large << ' ' << bed_.n_small_layers << ' '
+      << bed_.n_large_layers << ' ' << bed_.density << ' ' << bed_.packing_fraction << ' ' << particles_->box.length_x
+      << ' ' << fluid_density_ << ' ' << gravity_ << ' ' << slope_ << ' ' << settle_energy_ << ' ' << settle_time_max_;
+  for (const auto& a : particles_->classes)
+    for (const auto& b : particles_->classes)
+      key << ' ' << law_->binaryContactTime(0.5 * a.diameter, a.mass(), 0.5 * b.diameter, b.fixed ? kInfiniteMass : b.mass());
+  return fmt::format("{:016x}", hashOf(key.str()));
+}
+
+void BedloadBed::initialize(RunContext& context) {
+  std::mt19937_64 generator(context.seed());
+  const auto [small, large] = placeLooseBed(*particles_, bed_, classes_, generator);
+  log().info("{} small and {} large grains over {} fixed; H = {:.4g} m ({:.3g} small + {:.3g} large layers)", small,
+             large, particles_->size() - small - large, bed_.height(), bed_.n_small_layers, bed_.n_large_layers);
+  std::filesystem::path file;
+  if (!cache_folder_.empty()) {
+    file = context.runDirectory().parent_path() / cache_folder_ / (cacheKey(context.seed()) + ".bin");
+    reused_ = load(file);
+  }
+  if (reused_) {
+    log().info("reused the settled bed {}", file.string());
+  } else {
+    settle();
+    bed_top_ = bedTop();
+    particles_->position.row(2).array() -= bed_top_;
+    if (!file.empty()) save(file);
+  }
+}
+
+// Rains the bed under the buoyant bed-normal gravity until it is at rest.
+void BedloadBed::settle() {
+  DemSettings settings;
+  settings.gravity = Eigen::Vector3d(0.0, 0.0, -(1.0 - fluid_density_ / bed_.density) * gravity_ * std::cos(std::atan(slope_)));
+  settings.skin = 0.3 * bed_.d_small;
+  DemEngine engine(*particles_, law_, settings);
+  engine.initialize();
+  const double dt = 0.1 * smallestContactTime(*particles_, *law_);
+  const double small_mass = bed_.density * std::numbers::pi * std::pow(bed_.d_small, 3) / 6.0;
+  const double threshold =
+      settle_energy_ * small_mass * gravity_ * bed_.d_small * static_cast<double>(particles_->mobileCount());
+  std::int64_t step = 0;
+  double time = 0.0;
+  while (time < settle_time_max_ && (time < 0.2 || particles_->kineticEnergy() > threshold)) {
+    engine.step(dt, ++step);
+    time += dt;
+  }
+  settle_seconds_ = time;
+  particles_->velocity.setZero();
+  particles_->angular_velocity.setZero();
+  log().info("settled in {:.3g} s of simulated time ({} steps), kinetic energy {:.3g} J", time, step,
+             particles_->kineticEnergy());
+}
+
+// Height where phi falls to half its bulk value, from slices of d_s / 4.
+double BedloadBed::bedTop() const {
+  const Particles& p = *particles_;
+  SliceGrid grid;
+  grid.bottom = p.position.row(2).minCoeff() - bed_.d_large;
+  grid.thickness = 0.25 * bed_.d_small;
+  grid.count = static_cast<std::size_t>(std::ceil((p.position.row(2).maxCoeff() + bed_.d_large - grid.bottom) / grid.thickness));
+  std::vector<double> phi(grid.count, 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    forEachSliceOfSphere(grid, p.position(2, static_cast<Eigen::Index>(i)), p.radius[i],
+                         [&](std::size_t k, double volume) { phi[k] += volume / (p.box.area() * grid.thickness); });
+  const double bulk = *std::max_element(phi.begin(), phi.end());
+  std::size_t top = 0;
+  for (std::size_t k = 0; k < phi.size(); ++k)
+    if (phi[k] > 0.5 * bulk) top = k;
+  return grid.centre(top);
+}
+
+bool BedloadBed::load(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return false;
+  char magic[sizeof(kMagic)] = {};
+  std::uint64_t count = 0;
+  in.read(magic, sizeof(magic));
+  in.read(reinterpret_cast<char*>(&count), sizeof(count));
+  if (!in || std::memcmp(magic, kMagic, sizeof(kMagic)) != 0 || count != particles_->size()) {
+    log().warn("ignoring the bed cache {}: not a bed of this layout", file.string());
+    return false;
+  }
+  Eigen::Matrix3Xd positions(3, static_cast<Eigen::Index>(count));
+  in.read(reinterpret_cast<char*>(positions.data()), static_cast<std::streamsize>(sizeof(double) * 3 * count));
+  in.read(reinterpret_cast<char*>(&bed_top_), sizeof(bed_top_));
+  if (!in) return false;
+  particles_->position = positions;
+  return true;
+}
+
+// Written to a temporary file and renamed, so a stopped run never leaves half a bed.
+void BedloadBed::save(const std::filesystem::path& file) const {
+  std::filesystem::create_directories(file.parent_path());
+  const auto temporary = file.string() + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    const std::uint64_t count = particles_->size();
+    out.write(kMagic, sizeof(kMagic));
+    out.write(reinterpret_cast<const char*>(&count), sizeof(count));
+    out.write(reinterpret_cast<const char*>(particles_->position.data()),
+              static_cast<std::streamsize>(sizeof(double) * 3 * count));
+    out.write(reinterpret_cast<const char*>(&bed_top_), sizeof(bed_top_));
+  }
+  std::filesystem::rename(temporary, file);
+}
+
+void BedloadBed::finalize(RunContext& context) {
+  auto& summary = context.summary();
+  summary["bed_height"] = bed_.height();
+  summary["settled_bed_top"] = bed_top_;  // height of the top above the rough bottom's base, before the shift
+  summary["bed_reused"] = reused_;
+  summary["settle_time"] = settle_seconds_;
+}
+
+void registerBedloadBed(Registrar& registrar) { registerType<BedloadBed>(registrar); }
+
+}  // namespace bedload::plugins

@@ -1,0 +1,65 @@
+// bedload_bed (stage): the paper's bed preparation (Chassagne et al. 2020, sec. II).
+//
+//  - Height rule H(theta) = 8.5 d_l (theta <= 0.5), 10.5 d_l (<= 0.7), 16.5 d_l above,
+//    unless `bed_height` (in d_l) is given; N_s = (H - N_l d_l) / d_s layers of small
+//    grains under N_l (fractional allowed) layers of large ones, count_i =
+//    phi_max L_x L_y N_i d_i / (pi d_i^3 / 6); box L_x = L_y = `domain_length` d_s.
+//  - A rough fixed bottom of small spheres at random heights within one diameter,
+//    then the grains on loose lattices, rained and settled with the workflow's
+//    contact law under the buoyant bed-normal gravity (1 - rho_f / rho_p) g cos(a)
+//    until the kinetic energy per grain is below `settle_energy` m_s g d_s (or
+//    `settle_time_max`); then shifted so that z = 0 is the top of the bed at rest
+//    (the height where phi falls to half its bulk value).
+//  - The settled bed is saved under `cache_folder` (relative to the run folder's
+//    parent, so the runs of a sweep share it) with a key from the bed parameters,
+//    the seed and the contact law's binary contact times; a later run with the
+//    same key reuses it bit for bit.
+// Scene facts: the classes and P_max = (rho_p - rho_f) phi_max g cos(a) H.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+
+#include "bedload/core/registry.hpp"
+#include "bedload/data/particles.hpp"
+#include "bedload/dem/packing.hpp"
+#include "bedload/interfaces/contact_law.hpp"
+
+namespace bedload::plugins {
+
+class BedloadBed : public Node {
+ public:
+  static constexpr Kind kind = Kind::Stage;
+  static constexpr const char* type_name = "bedload_bed";
+  static ParamDecl validParams();
+  static Ports ports();
+  explicit BedloadBed(const ParamSet& params);
+
+  void connected() override;
+  void initialize(RunContext& context) override;
+  void execute(RunContext&) override {}
+  void finalize(RunContext& context) override;
+
+  // H / d_l of the paper's rule.
+  static double heightRule(double theta);
+
+ private:
+  std::string cacheKey(std::uint64_t seed) const;
+  void settle();
+  double bedTop() const;
+  bool load(const std::filesystem::path& file);
+  void save(const std::filesystem::path& file) const;
+
+  std::shared_ptr<ContactLaw> law_;
+  std::shared_ptr<Particles> particles_;
+  BedLayers bed_;
+  BedClasses classes_;
+  double fluid_density_, gravity_, slope_, settle_energy_, settle_time_max_;
+  std::string cache_folder_;
+  double bed_top_ = 0.0, settle_seconds_ = 0.0;
+  bool reused_ = false;
+};
+
+void registerBedloadBed(Registrar& registrar);
+
+}  // namespace bedload::plugins

@@ -1,0 +1,93 @@
+// The paper's bed preparation (bedload_bed).
+//  - Particle counts and volumes per class follow the layer rule
+//    count_i = phi_max L^2 N_i d_i / (pi d_i^3 / 6) exactly (rounded), with
+//    N_s = (H - N_l d_l) / d_s and H from the theta rule.
+//  - The settled bed's top lies H above the top of the rough bottom within
+//    half a small diameter, and z = 0 is that top.
+//  - A second run with the same parameters and seed reuses the saved bed:
+//    bit-identical particles.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "bedload/runtime/simulation.hpp"
+#include "contact_spring_dashpot/linear_spring_dashpot.hpp"
+#include "stage_bedload_bed/bedload_bed.hpp"
+#include "support/temp_files.hpp"
+
+namespace bedload {
+namespace {
+
+struct BedRun {
+  Particles particles;
+  nlohmann::json summary;
+};
+
+BedRun prepare(const test::TempDir& dir, const std::string& run_name) {
+  Registry registry;
+  registerBuiltinTypes(registry);
+  plugins::registerContactSpringDashpot(registry);
+  plugins::registerBedloadBed(registry);
+  const std::string text = R"(format: bedload-workflow/1
+components:
+  contacts: {kind: contact_law, type: linear_spring_dashpot}
+  bed: {kind: stage, type: bedload_bed, params: {contact_law: contacts, n_large_layers: 1.0, bed_height: 3.0,
+        domain_length: 9.0}}
+schedule:
+  - {at: start, run: [bed]}
+run: {time_step: 1.0e-3, end_time: 1.0e-3, seed: 4}
+)";
+  Workflow workflow = loadWorkflow(dir.write("bed.yaml", text), {}, registry);
+  RunOptions options;
+  options.out_dir = dir.path() / "runs" / run_name;
+  const RunResult result = runWorkflow(workflow, options);
+  EXPECT_EQ(result.status, RunStatus::Completed) << result.message;
+  auto* node = dynamic_cast<Node*>(workflow.find("bed")->object.get());
+  return {*std::dynamic_pointer_cast<Particles>(node->output("particles")), result.summary};
+}
+
+TEST(BedPreparation, CountsHeightAndReuse) {
+  test::TempDir dir;
+  const BedRun first = prepare(dir, "first");
+  const Particles& bed = first.particles;
+  const double d_s = 3.0e-3, d_l = 6.0e-3, length = 9.0 * d_s, height = 3.0 * d_l;
+  const double n_s = (height - d_l) / d_s;
+  std::size_t small = 0, large = 0;
+  double small_volume = 0.0, large_volume = 0.0;
+  for (std::size_t i = 0; i < bed.size(); ++i) {
+    const auto& particle_class = bed.classes[static_cast<std::size_t>(bed.class_index[i])];
+    if (particle_class.name == "small") ++small, small_volume += particle_class.volume();
+    if (particle_class.name == "large") ++large, large_volume += particle_class.volume();
+  }
+  const auto expected = [&](double layers, double d) {
+    return static_cast<std::size_t>(std::llround(0.61 * length * length * layers * d / (std::numbers::pi * d * d * d / 6.0)));
+  };
+  EXPECT_EQ(small, expected(n_s, d_s));
+  EXPECT_EQ(large, expected(1.0, d_l));
+  EXPECT_NEAR(small_volume, static_cast<double>(expected(n_s, d_s)) * std::numbers::pi * std::pow(d_s, 3) / 6.0, 1e-18);
+  EXPECT_NEAR(large_volume, static_cast<double>(expected(1.0, d_l)) * std::numbers::pi * std::pow(d_l, 3) / 6.0, 1e-18);
+
+  // Height: the top (now z = 0) above the mean top of the fixed rough bottom.
+  double bottom_top = 0.0;
+  std::size_t fixed = 0;
+  for (std::size_t i = 0; i < bed.size(); ++i)
+    if (bed.fixed[i]) bottom_top += bed.position(2, static_cast<Eigen::Index>(i)) + bed.radius[i], ++fixed;
+  bottom_top /= static_cast<double>(fixed);
+  EXPECT_NEAR(0.0 - bottom_top, height, 0.5 * d_s);
+  EXPECT_FALSE(first.summary.at("bed_reused").get<bool>());
+
+  const BedRun second = prepare(dir, "second");
+  EXPECT_TRUE(second.summary.at("bed_reused").get<bool>());
+  EXPECT_EQ(second.particles.position, bed.position);  // bit-identical
+}
+
+TEST(BedPreparation, HeightRuleOfThePaper) {
+  EXPECT_EQ(plugins::BedloadBed::heightRule(0.45), 8.5);
+  EXPECT_EQ(plugins::BedloadBed::heightRule(0.5), 8.5);
+  EXPECT_EQ(plugins::BedloadBed::heightRule(0.6), 10.5);
+  EXPECT_EQ(plugins::BedloadBed::heightRule(0.9), 16.5);
+}
+
+}  // namespace
+}  // namespace bedload
