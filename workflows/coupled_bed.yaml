@@ -17,7 +17,7 @@ parameters:
   end_time: {default: 5.0, unit: s, doc: simulated time}
   average_start: {default: 3.0, unit: s, doc: start of the time averages}
   seed: {default: 1, unit: "1", doc: random seed of the bed}
-plugins: [averager_slices, contact_spring_dashpot, drag_dallavalle, stage_dem, stage_fluid_1d, stage_fluid_forces,
+plugins: [averager_slices, contact_spring_dashpot, drag_dallavalle, post_transport_rate, stage_dem, stage_fluid_1d, stage_fluid_forces,
           stage_granular_bed, turbulence_mixing_length]
 components:
   contacts:
@@ -62,7 +62,15 @@ components:
     kind: averager
     type: granular_stress
     params: {slice_thickness: 3.0e-4, z_bottom: 0.0, z_top: 0.0687, average_start: "${average_start}"}
+  transport:
+    kind: post_processor
+    type: transport_rate
+    params: {d_large: 6.0e-3, density_ratio: 2.5, average_start: "${average_start}"}
   writer:
+    kind: post_processor
+    type: series_writer
+    params: {group: /series/dem}
+  transport_writer:
     kind: post_processor
     type: series_writer
 graph:
@@ -74,12 +82,14 @@ graph:
   - {from: dem.particles, to: stress.particles}
   - {from: dem.contacts, to: stress.contacts}
   - {from: dem.series, to: writer.series}
+  - {from: slices.profiles, to: transport.profiles}
+  - {from: transport.series, to: transport_writer.series}
 schedule:
   - {at: start, run: [bed]}
   - {every: 1, run: [forces, dem]}
   - {every: 1, run: [fluid]}
-  - {every: 100, run: [slices, stress]}
-  - {every: 1000, run: [writer]}
+  - {every: 100, run: [slices, stress, transport]}
+  - {every: 1000, run: [writer, transport_writer]}
 run:
   time_step: 2.5e-5
   end_time: ${end_time}

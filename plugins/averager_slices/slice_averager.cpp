@@ -132,7 +132,7 @@ ParamDecl VolumeSlices::validParams() {
 Ports VolumeSlices::ports() {
   return Ports()
       .input<Particles>("particles", "the spheres")
-      .output<Profiles>("profiles", "phi, phi_<class>, vx, vz, drag_x per slice");
+      .output<Profiles>("profiles", "phi, phi_<class>, qs_<class>, vx, vz, drag_x per slice");
 }
 
 void VolumeSlices::initialize(RunContext& context) {
@@ -141,6 +141,8 @@ void VolumeSlices::initialize(RunContext& context) {
   phi_ = out.addColumn("phi", "1");
   for (const auto& particle_class : particles().classes)
     class_phi_.push_back(particle_class.fixed ? kNoColumn : out.addColumn("phi_" + particle_class.name, "1"));
+  for (const auto& particle_class : particles().classes)
+    class_transport_.push_back(particle_class.fixed ? kNoColumn : out.addColumn("qs_" + particle_class.name, "m/s"));
   vx_ = out.addColumn("vx", "m/s");
   vz_ = out.addColumn("vz", "m/s");
   drag_x_ = out.addColumn("drag_x", "N/m^3");
@@ -156,11 +158,13 @@ void VolumeSlices::sample() {
   for (std::size_t i = 0; i < p.size(); ++i) {
     const auto c = static_cast<Eigen::Index>(i);
     const std::size_t class_column = class_phi_[static_cast<std::size_t>(p.class_index[i])];
+    const std::size_t transport_column = class_transport_[static_cast<std::size_t>(p.class_index[i])];
     const double particle_volume = p.classes[static_cast<std::size_t>(p.class_index[i])].volume();
     forEachSliceOfSphere(grid, p.position(2, c), p.radius[i], [&](std::size_t k, double volume) {
       const double fraction = volume * inverse_volume;
       out.values(phi_)[k] += fraction;
       if (class_column != kNoColumn) out.values(class_column)[k] += fraction;
+      if (transport_column != kNoColumn) out.values(transport_column)[k] += fraction * p.velocity(0, c);
       out.values(flux_x_)[k] += fraction * p.velocity(0, c);
       out.values(flux_z_)[k] += fraction * p.velocity(2, c);
       out.values(drag_x_)[k] += volume / particle_volume * p.fluid_drag(0, c) * inverse_volume;

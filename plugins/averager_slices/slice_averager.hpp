@@ -4,6 +4,7 @@
 // the exact part of sphere p inside slice k (spherical caps),
 //     phi_k   = sum_p V_p^k / V,   phi_c,k for each mobile class c,
 //     <v>_k   = sum_p V_p^k v_p / sum_p V_p^k          (vx, vz),
+//     q_s,c,k = sum_{p in c} V_p^k v_x,p / V = phi_c <v_x>_c   (qs_<class>, per class),
 //     n<f_x>_k = sum_p (V_p^k / V_p) f^D_x,p / V        (drag_x: the fluid drag on
 //               the grains per unit volume, from the fluid_forces stage).
 // granular_stress: the granular stress of the slice (Chassagne et al. 2020, sec. II),
@@ -80,7 +81,8 @@ class VolumeSlices : public SliceAverager {
 
  private:
   std::size_t phi_ = 0, vx_ = 0, vz_ = 0, drag_x_ = 0, flux_x_ = 0, flux_z_ = 0;
-  std::vector<std::size_t> class_phi_;  // column per class (mobile classes only)
+  std::vector<std::size_t> class_phi_;        // column per class (mobile classes only)
+  std::vector<std::size_t> class_transport_;  // q_s of each mobile class
 };
 
 class GranularStress : public SliceAverager {

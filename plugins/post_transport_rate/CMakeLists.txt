@@ -1,0 +1,1 @@
+bedload_add_plugin(post_transport_rate SOURCES transport_rate.cpp ENTRY entry.cpp)

@@ -1,0 +1,40 @@
+// transport_rate (post_processor): the bedload transport rate from the slice
+// profiles of `volume_slices`, at each of its samples,
+//     Q_s = sum_c integral q_s,c dz = sum_c sum_k q_s,c,k h   (m^2/s),
+//     Q_s* = Q_s / sqrt((rho_p / rho_f - 1) g d_l^3),
+// as a series (t, qs, qs_star) and, from `average_start` on, its time mean
+// with the standard error from block averaging (`blocks` consecutive blocks;
+// the error is the spread of the block means / sqrt(blocks), which accounts
+// for the correlation of successive samples shorter than a block).
+// Schedule it right after the averager, at the same interval.
+#pragma once
+
+#include <memory>
+
+#include "bedload/core/registry.hpp"
+#include "bedload/data/profiles.hpp"
+#include "bedload/data/time_series.hpp"
+
+namespace bedload::plugins {
+
+class TransportRate : public Node {
+ public:
+  static constexpr Kind kind = Kind::PostProcessor;
+  static constexpr const char* type_name = "transport_rate";
+  static ParamDecl validParams();
+  static Ports ports();
+  explicit TransportRate(const ParamSet& params);
+
+  void execute(RunContext& context) override;
+  void finalize(RunContext& context) override;
+
+ private:
+  double scale_, average_start_;
+  std::int64_t blocks_;
+  std::vector<double> averaged_;  // Q_s of the samples in the average
+  std::shared_ptr<TimeSeries> series_;
+};
+
+void registerTransportRate(Registrar& registrar);
+
+}  // namespace bedload::plugins
