@@ -95,8 +95,7 @@ BedloadBed::BedloadBed(const ParamSet& params)
   const double length = params.getDouble("domain_length") * bed_.d_small;
   particles_->box = {length, length};
   classes_ = addBedClasses(*particles_, bed_);
-  particles_->max_pressure = (bed_.density - fluid_density_) * bed_.packing_fraction * gravity_ *
-                             std::cos(std::atan(slope_)) * bed_.height();
+  particles_->max_pressure = bed_.maxPressure(fluid_density_, gravity_, slope_);
 }
 
 void BedloadBed::connected() { law_->prepare(*particles_); }

@@ -1,5 +1,6 @@
 #include "fluid_forces.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "bedload/dem/engine.hpp"
@@ -45,6 +46,9 @@ void FluidForces::initialize(RunContext&) {
   fluid_ = &input<FluidProfile>("fluid");
   exchange_->area = particles_->box.area();
   exchange_->resize(fluid_->grid.cells());
+  const Eigen::Vector3d gravity = slopeGravity(gravity_, slope_);
+  buoyancy_per_volume_ = full_buoyancy_ ? Eigen::Vector3d(-fluid_->density * gravity)
+                                        : Eigen::Vector3d(0.0, 0.0, -fluid_->density * gravity.z());
 }
 
 // Shares w_pk of each sphere's wet volume in the fluid cells, and the cells' phi.
@@ -72,48 +76,46 @@ void FluidForces::execute(RunContext& context) {
   Particles& p = *particles_;
   computeShares();
   const std::size_t n = p.size();
-  speed_.resize(n), diameter_.resize(n), phi_.resize(n), beta_.resize(n), buoyancy_x_.resize(n);
-  std::vector<double> fluid_velocity(n, 0.0);
+  speed_.resize(n), diameter_.resize(n), phi_.resize(n), beta_.resize(n);
+  fluid_velocity_.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     double phi = 0.0;
     for (std::size_t s = share_start_[i]; s < share_start_[i + 1]; ++s) {
-      fluid_velocity[i] += shares_[s].weight * fluid_->velocity[shares_[s].cell];
+      fluid_velocity_[i] += shares_[s].weight * fluid_->velocity[shares_[s].cell];
       phi += shares_[s].weight * exchange_->solid_fraction[shares_[s].cell];
     }
     const auto c = static_cast<Eigen::Index>(i);
-    speed_[i] = (Eigen::Vector3d(fluid_velocity[i], 0.0, 0.0) - p.velocity.col(c)).norm();
+    speed_[i] = (Eigen::Vector3d(fluid_velocity_[i], 0.0, 0.0) - p.velocity.col(c)).norm();
     diameter_[i] = 2.0 * p.radius[i];
     phi_[i] = std::min(imposed_hindrance_ ? imposed_solid_fraction_ : phi, 0.74);
   }
   drag_->dragFactors(speed_, diameter_, phi_, {fluid_->density, fluid_->kinematic_viscosity}, beta_);
 
-  const Eigen::Vector3d gravity = slopeGravity(gravity_, slope_);
-  const Eigen::Vector3d buoyancy_per_volume =
-      full_buoyancy_ ? Eigen::Vector3d(-fluid_->density * gravity)
-                     : Eigen::Vector3d(0.0, 0.0, fluid_->density * gravity_ * std::cos(std::atan(slope_)));
   for (std::size_t i = 0; i < n; ++i) {
     const auto c = static_cast<Eigen::Index>(i);
-    const bool wet = share_start_[i + 1] > share_start_[i];
-    const double beta = wet ? beta_[i] : 0.0;
-    const Eigen::Vector3d drag = beta * (Eigen::Vector3d(fluid_velocity[i], 0.0, 0.0) - p.velocity.col(c));
-    const double wet_volume = wet ? p.classes[static_cast<std::size_t>(p.class_index[i])].volume() : 0.0;
-    p.external_force.col(c) = drag + wet_volume * buoyancy_per_volume;
+    const double beta = isWet(i) ? beta_[i] : 0.0;
+    const Eigen::Vector3d drag = beta * (Eigen::Vector3d(fluid_velocity_[i], 0.0, 0.0) - p.velocity.col(c));
     p.fluid_drag.col(c) = drag;
-    buoyancy_x_[i] = wet_volume * buoyancy_per_volume.x();
     for (std::size_t s = share_start_[i]; s < share_start_[i + 1]; ++s) {
       exchange_->momentum[shares_[s].cell] += shares_[s].weight * drag.x() * dt;
       exchange_->drag_coefficient[shares_[s].cell] += shares_[s].weight * beta * dt;
     }
   }
   deliverCorrection(dt);
-  // The ledger counts what the grains are given: the x-force written, less buoyancy.
-  for (std::size_t i = 0; i < n; ++i)
-    exchange_->given_total += (p.external_force(0, static_cast<Eigen::Index>(i)) - buoyancy_x_[i]) * dt;
+  // The one place the force is written; the ledger counts its drag part.
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto c = static_cast<Eigen::Index>(i);
+    const double wet_volume = isWet(i) ? p.classes[static_cast<std::size_t>(p.class_index[i])].volume() : 0.0;
+    p.external_force.col(c) = p.fluid_drag.col(c) + wet_volume * buoyancy_per_volume_;
+    exchange_->given_total += p.fluid_drag(0, c) * dt;
+  }
   exchange_->elapsed += dt;
 }
 
 // Hands the fluid's correction of each cell to its grains, in proportion to w_pk beta_p.
 void FluidForces::deliverCorrection(double dt) {
+  const auto& owed = exchange_->correction;
+  if (std::all_of(owed.begin(), owed.end(), [](double value) { return value == 0.0; })) return;  // between solves
   std::vector<double> weight_sum(exchange_->correction.size(), 0.0);
   for (std::size_t i = 0; i < particles_->size(); ++i)
     for (std::size_t s = share_start_[i]; s < share_start_[i + 1]; ++s)
@@ -124,7 +126,6 @@ void FluidForces::deliverCorrection(double dt) {
       const std::size_t k = shares_[s].cell;
       if (weight_sum[k] > 0.0) impulse += exchange_->correction[k] * shares_[s].weight * beta_[i] / weight_sum[k];
     }
-    particles_->external_force(0, static_cast<Eigen::Index>(i)) += impulse / dt;
     particles_->fluid_drag(0, static_cast<Eigen::Index>(i)) += impulse / dt;
   }
   for (std::size_t k = 0; k < weight_sum.size(); ++k)

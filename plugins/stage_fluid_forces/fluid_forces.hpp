@@ -46,6 +46,8 @@ class FluidForces : public Node {
   };
   void computeShares();
   void deliverCorrection(double dt);
+  // A sphere with some volume inside the fluid domain.
+  bool isWet(std::size_t i) const { return share_start_[i + 1] > share_start_[i]; }
 
   std::shared_ptr<DragClosure> drag_;
   std::shared_ptr<DragExchange> exchange_;
@@ -55,7 +57,8 @@ class FluidForces : public Node {
   double imposed_solid_fraction_, gravity_, slope_;
   std::vector<std::size_t> share_start_;  // CSR: shares of particle p in [start[p], start[p + 1])
   std::vector<CellShare> shares_;
-  std::vector<double> speed_, diameter_, phi_, beta_, buoyancy_x_;
+  Eigen::Vector3d buoyancy_per_volume_ = Eigen::Vector3d::Zero();
+  std::vector<double> speed_, diameter_, phi_, beta_, fluid_velocity_;
 };
 
 void registerStageFluidForces(Registrar& registrar);

@@ -2,7 +2,6 @@
 
 #include <spdlog/spdlog.h>
 
-#include <cmath>
 #include <random>
 
 #include "bedload/runtime/run_context.hpp"
@@ -61,9 +60,8 @@ GranularBed::GranularBed(const ParamSet& params) {
   particles_ = provide<Particles>("particles");
   particles_->box = {params.getDouble("domain_length_x"), params.getDouble("domain_length_y")};
   classes_ = addBedClasses(*particles_, bed_);
-  const double cos_slope = std::cos(std::atan(params.getDouble("slope")));
-  particles_->max_pressure = (bed_.density - params.getDouble("fluid_density")) * bed_.packing_fraction *
-                             params.getDouble("gravity") * cos_slope * bed_.height();
+  particles_->max_pressure =
+      bed_.maxPressure(params.getDouble("fluid_density"), params.getDouble("gravity"), params.getDouble("slope"));
 }
 
 void GranularBed::initialize(RunContext& context) {

@@ -43,8 +43,7 @@ Scene makeScene(double n_large_layers) {
   const BedClasses classes = addBedClasses(scene.particles, bed);
   std::mt19937_64 generator(1);
   placeLooseBed(scene.particles, bed, classes, generator);
-  scene.particles.max_pressure =
-      (bed.density - rho_f) * bed.packing_fraction * g * std::cos(std::atan(slope)) * bed.height();
+  scene.particles.max_pressure = bed.maxPressure(rho_f, g, slope);
   ParamSet params;
   params.set("restitution", 0.5);
   params.set("friction", 0.4);

@@ -75,6 +75,10 @@ double addLooseLattice(Particles& particles, int class_index, std::size_t count,
   return z_start + static_cast<double>(layers) * hz;
 }
 
+double BedLayers::maxPressure(double fluid_density, double gravity, double slope) const {
+  return (density - fluid_density) * packing_fraction * gravity * std::cos(std::atan(slope)) * height();
+}
+
 BedClasses addBedClasses(Particles& particles, const BedLayers& bed) {
   BedClasses classes;
   classes.bottom = particles.addClass({"bottom", bed.d_small, bed.density, true});

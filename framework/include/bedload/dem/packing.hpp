@@ -48,6 +48,9 @@ struct BEDLOAD_API BedLayers {
   double lattice_spacing = 1.2;
 
   double height() const { return n_small_layers * d_small + n_large_layers * d_large; }
+  // The largest static granular pressure, P_max = (rho_p - rho_f) phi_max |g| cos(a) H (Pa),
+  // for the rigid-grain stiffness rule; rho_f = 0 for a dry bed.
+  double maxPressure(double fluid_density, double gravity, double slope) const;
 };
 
 // Class indices of a bed's classes in a Particles (-1: class absent).
