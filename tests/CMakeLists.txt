@@ -18,7 +18,8 @@ add_executable(bedload_tests
   verification/test_coupling.cpp
   verification/test_bed_preparation.cpp
   support/temp_files.cpp
-  support/dem_scenes.cpp)
+  support/dem_scenes.cpp
+  support/runs.cpp)
 target_include_directories(bedload_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/plugins)
 target_link_libraries(bedload_tests PRIVATE bedload::framework GTest::gtest_main
   drag_dallavalle_objects drag_stokes_objects stage_settling_sphere_objects test_nodes_objects

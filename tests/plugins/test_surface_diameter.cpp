@@ -7,7 +7,7 @@
 
 #include "bedload/runtime/run_context.hpp"
 #include "post_surface_diameter/surface_diameter.hpp"
-#include "support/temp_files.hpp"
+#include "support/runs.hpp"
 
 namespace bedload {
 namespace {
@@ -28,9 +28,8 @@ TEST(SurfaceDiameter, MeanDiameterAboveTheBedTop) {
   params.set("average_start", 0.0);
   plugins::SurfaceDiameter node(params);
   node.connectInput("profiles", profiles);
-  test::TempDir dir;
-  OutputStore store(dir.path() / "out.h5");
-  RunContext context(1e-3, 0, 1, dir.path(), store);
+  test::NodeContext node_context;
+  RunContext& context = node_context.get();
   node.execute(context);
   node.execute(context);  // the mean of identical samples is the sample
   node.finalize(context);

@@ -14,7 +14,7 @@
 #include "bedload/runtime/simulation.hpp"
 #include "contact_spring_dashpot/linear_spring_dashpot.hpp"
 #include "stage_bedload_bed/bedload_bed.hpp"
-#include "support/temp_files.hpp"
+#include "support/runs.hpp"
 
 namespace bedload {
 namespace {
@@ -25,10 +25,6 @@ struct BedRun {
 };
 
 BedRun prepare(const test::TempDir& dir, const std::string& run_name) {
-  Registry registry;
-  registerBuiltinTypes(registry);
-  plugins::registerContactSpringDashpot(registry);
-  plugins::registerBedloadBed(registry);
   const std::string text = R"(format: bedload-workflow/1
 components:
   contacts: {kind: contact_law, type: linear_spring_dashpot}
@@ -38,13 +34,10 @@ schedule:
   - {at: start, run: [bed]}
 run: {time_step: 1.0e-3, end_time: 1.0e-3, seed: 4}
 )";
-  Workflow workflow = loadWorkflow(dir.write("bed.yaml", text), {}, registry);
-  RunOptions options;
-  options.out_dir = dir.path() / "runs" / run_name;
-  const RunResult result = runWorkflow(workflow, options);
-  EXPECT_EQ(result.status, RunStatus::Completed) << result.message;
-  auto* node = dynamic_cast<Node*>(workflow.find("bed")->object.get());
-  return {*std::dynamic_pointer_cast<Particles>(node->output("particles")), result.summary};
+  const auto run = test::runWorkflowText(dir, text, {plugins::registerContactSpringDashpot, plugins::registerBedloadBed},
+                                         std::filesystem::path("runs") / run_name);
+  EXPECT_EQ(run.result.status, RunStatus::Completed) << run.result.message;
+  return {*std::dynamic_pointer_cast<Particles>(run.node("bed").output("particles")), run.result.summary};
 }
 
 TEST(BedPreparation, CountsHeightAndReuse) {

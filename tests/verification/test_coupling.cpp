@@ -28,7 +28,7 @@
 #include "stage_fluid_forces/fluid_forces.hpp"
 #include "stage_granular_bed/granular_bed.hpp"
 #include "support/dem_scenes.hpp"
-#include "support/temp_files.hpp"
+#include "support/runs.hpp"
 #include "turbulence_mixing_length/mixing_length.hpp"
 
 namespace bedload {
@@ -54,10 +54,9 @@ double terminalVelocity(double d, double phi) {
 }
 
 double settle(double d, const std::string& hindrance, double phi) {
-  test::TempDir dir;
-  OutputStore store(dir.path() / "out.h5");
   const double dt = 1.0e-4;
-  RunContext context(dt, 0, 1, dir.path(), store);
+  test::NodeContext node_context(dt);
+  RunContext& context = node_context.get();
   auto particles = std::make_shared<Particles>();
   particles->box = {0.1, 0.1};
   particles->addClass({"glass", d, test::kDensity, false});
@@ -106,9 +105,8 @@ TEST(Settling, HinderedByAnImposedSolidFraction) {
 // A column of the slice profile of `particles` on slices of thickness h from z_bottom to z_top.
 std::vector<double> sliceColumn(std::shared_ptr<Particles> particles, double h, double bottom, double top,
                                 const std::string& column = "phi") {
-  test::TempDir dir;
-  OutputStore store(dir.path() / "out.h5");
-  RunContext context(1e-3, 0, 1, dir.path(), store);
+  test::NodeContext node_context;
+  RunContext& context = node_context.get();
   ParamSet params;
   params.set("slice_thickness", h);
   params.set("z_bottom", bottom);
@@ -165,15 +163,6 @@ TEST(SliceAverager, IntegralOfPhiIsTheParticleVolume) {
 }
 
 TEST(Coupling, LedgerBalancesAtEveryCouplingStep) {
-  Registry registry;
-  registerBuiltinTypes(registry);
-  plugins::registerContactSpringDashpot(registry);
-  plugins::registerDragDallavalle(registry);
-  plugins::registerStageDem(registry);
-  plugins::registerStageFluid1D(registry);
-  plugins::registerStageFluidForces(registry);
-  plugins::registerGranularBed(registry);
-  plugins::registerMixingLengthModels(registry);
   test::TempDir dir;
   const std::string text = R"(format: bedload-workflow/1
 components:
@@ -195,13 +184,14 @@ schedule:
   - {every: 40, run: [fluid]}
 run: {time_step: 2.5e-5, end_time: 0.5}
 )";
-  Workflow workflow = loadWorkflow(dir.write("coupled.yaml", text), {}, registry);
-  RunOptions options;
-  options.out_dir = dir.path() / "run";
-  const RunResult result = runWorkflow(workflow, options);
-  ASSERT_EQ(result.status, RunStatus::Completed) << result.message;
-  EXPECT_GT(result.summary.at("drag_momentum_from_fluid").get<double>(), 0.0);
-  EXPECT_LT(result.summary.at("largest_momentum_imbalance").get<double>(), 1e-11);
+  const auto run = test::runWorkflowText(
+      dir, text,
+      {plugins::registerContactSpringDashpot, plugins::registerDragDallavalle, plugins::registerStageDem,
+       plugins::registerStageFluid1D, plugins::registerStageFluidForces, plugins::registerGranularBed,
+       plugins::registerMixingLengthModels});
+  ASSERT_EQ(run.result.status, RunStatus::Completed) << run.result.message;
+  EXPECT_GT(run.result.summary.at("drag_momentum_from_fluid").get<double>(), 0.0);
+  EXPECT_LT(run.result.summary.at("largest_momentum_imbalance").get<double>(), 1e-11);
 }
 
 }  // namespace

@@ -25,7 +25,7 @@
 #include "stage_binary_collision/sphere_pair.hpp"
 #include "stage_dem/dem_stage.hpp"
 #include "support/dem_scenes.hpp"
-#include "support/temp_files.hpp"
+#include "support/runs.hpp"
 
 namespace bedload {
 namespace {
@@ -93,20 +93,12 @@ std::string collisionWorkflow(double e, const std::string& partner, double angle
 }
 
 Collision collide(double e, const std::string& partner, double angle_deg = 0.0, double fraction = 0.01) {
-  Registry registry;
-  registerBuiltinTypes(registry);
-  plugins::registerContactSpringDashpot(registry);
-  plugins::registerStageDem(registry);
-  plugins::registerSpherePair(registry);
-  plugins::registerCollisionProbe(registry);
   test::TempDir dir;
-  Workflow workflow = loadWorkflow(dir.write("collision.yaml", collisionWorkflow(e, partner, angle_deg, fraction)), {},
-                                   registry);
-  RunOptions options;
-  options.out_dir = dir.path() / "run";
-  const RunResult result = runWorkflow(workflow, options);
-  EXPECT_EQ(result.status, RunStatus::Completed) << result.message;
-  const auto& s = result.summary;
+  const auto run = test::runWorkflowText(dir, collisionWorkflow(e, partner, angle_deg, fraction),
+                                         {plugins::registerContactSpringDashpot, plugins::registerStageDem,
+                                          plugins::registerSpherePair, plugins::registerCollisionProbe});
+  EXPECT_EQ(run.result.status, RunStatus::Completed) << run.result.message;
+  const auto& s = run.result.summary;
   return {s.at("measured_restitution").get<double>(), s.at("contact_duration").get<double>(),
           s.at("contact_time").get<double>(), s.at("rebound_angular_velocity").get<double>(),
           s.at("max_overlap").get<double>()};

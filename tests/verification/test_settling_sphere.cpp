@@ -13,7 +13,7 @@
 #include "drag_dallavalle/dallavalle_drag.hpp"
 #include "drag_stokes/stokes_drag.hpp"
 #include "stage_settling_sphere/settling_sphere.hpp"
-#include "support/temp_files.hpp"
+#include "support/runs.hpp"
 
 namespace bedload {
 namespace {
@@ -34,21 +34,13 @@ struct Settling {
 };
 
 Settling settle(const std::string& drag_type, double diameter, const std::string& time_step, double end_time) {
-  Registry registry;
-  registerBuiltinTypes(registry);
-  plugins::registerDragDallavalle(registry);
-  plugins::registerDragStokes(registry);
-  plugins::registerStageSettlingSphere(registry);
   test::TempDir dir;
-  Workflow workflow = loadWorkflow(dir.write("settle.yaml", workflowText(drag_type, diameter, time_step, end_time)),
-                                   {}, registry);
-  RunOptions options;
-  options.out_dir = dir.path() / "run";
-  const RunResult result = runWorkflow(workflow, options);
-  EXPECT_EQ(result.status, RunStatus::Completed) << result.message;
-  auto* node = dynamic_cast<Node*>(workflow.find("sphere")->object.get());
-  return {result.summary["settling_velocity"].get<double>(),
-          std::dynamic_pointer_cast<TimeSeries>(node->output("series"))};
+  const auto run = test::runWorkflowText(
+      dir, workflowText(drag_type, diameter, time_step, end_time),
+      {plugins::registerDragDallavalle, plugins::registerDragStokes, plugins::registerStageSettlingSphere});
+  EXPECT_EQ(run.result.status, RunStatus::Completed) << run.result.message;
+  return {run.result.summary["settling_velocity"].get<double>(),
+          std::dynamic_pointer_cast<TimeSeries>(run.node("sphere").output("series"))};
 }
 
 double stokesTerminalVelocity(double d) { return (kRhoP - kRhoF) * kG * d * d / (18.0 * kRhoF * kNu); }
