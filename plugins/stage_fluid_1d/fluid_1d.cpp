@@ -108,11 +108,6 @@ Fluid1D::Fluid1D(const ParamSet& params)
   face_solid_fraction_.assign(cells + 1, 0.0);
   drag_rate_.assign(cells, 0.0);
   drag_source_.assign(cells, 0.0);
-  sum_velocity_.assign(cells, 0.0);
-  sum_solid_fraction_.assign(cells, 0.0);
-  sum_eddy_viscosity_.assign(cells + 1, 0.0);
-  sum_reynolds_stress_.assign(cells + 1, 0.0);
-  sum_shear_stress_.assign(cells + 1, 0.0);
   series_ = provide<TimeSeries>("series");
   for (const auto& [column, unit] : {std::pair{"t", "s"}, std::pair{"surface_velocity", "m/s"},
                                      std::pair{"bed_shear_stress", "Pa"}, std::pair{"iterations", "1"}})
@@ -249,20 +244,9 @@ void Fluid1D::execute(RunContext& context) {
   endCouplingPeriod();
   const double time = context.time() + context.nodeTimeStep();
   series_->appendRow({time, profile_->velocity.back(), bedShearStress(), static_cast<double>(last_iterations_)});
-  if (time + 1e-12 >= average_start_) accumulateAverage();
-}
-
-void Fluid1D::accumulateAverage() {
-  for (std::size_t k = 0; k < sum_velocity_.size(); ++k) {
-    sum_velocity_[k] += profile_->velocity[k];
-    sum_solid_fraction_[k] += profile_->solid_fraction[k];
-  }
-  for (std::size_t f = 0; f < sum_eddy_viscosity_.size(); ++f) {
-    sum_eddy_viscosity_[f] += profile_->eddy_viscosity[f];
-    sum_reynolds_stress_[f] += profile_->reynolds_stress[f];
-    sum_shear_stress_[f] += profile_->shear_stress[f];
-  }
-  ++samples_;
+  if (time + 1e-12 >= average_start_)
+    average_.add({&profile_->velocity, &profile_->solid_fraction, &profile_->eddy_viscosity, &profile_->reynolds_stress,
+                  &profile_->shear_stress});
 }
 
 void Fluid1D::finalize(RunContext& context) {
@@ -280,18 +264,14 @@ void Fluid1D::finalize(RunContext& context) {
     summary["drag_momentum_from_fluid"] = exchange_->removed_total;
     summary["largest_momentum_imbalance"] = largest_imbalance_;
   }
-  if (samples_ == 0) return;
-  const auto mean = [this](std::vector<double> sums) {
-    for (double& value : sums) value /= static_cast<double>(samples_);
-    return sums;
-  };
+  if (average_.samples() == 0) return;
   OutputStore& output = context.output();
   output.writeDoubles(group_ + "/z", p.grid.centres(), "m");
-  output.writeDoubles(group_ + "/u_fluid", mean(sum_velocity_), "m/s");
-  output.writeDoubles(group_ + "/nu_t", facesToCentres(mean(sum_eddy_viscosity_)), "m^2/s");
-  output.writeDoubles(group_ + "/reynolds_stress", facesToCentres(mean(sum_reynolds_stress_)), "Pa");
-  output.writeDoubles(group_ + "/fluid_shear_stress", facesToCentres(mean(sum_shear_stress_)), "Pa");
-  output.writeDoubles(group_ + "/phi_fluid", mean(sum_solid_fraction_), "1");
+  output.writeDoubles(group_ + "/u_fluid", average_.mean(0), "m/s");
+  output.writeDoubles(group_ + "/phi_fluid", average_.mean(1), "1");
+  output.writeDoubles(group_ + "/nu_t", facesToCentres(average_.mean(2)), "m^2/s");
+  output.writeDoubles(group_ + "/reynolds_stress", facesToCentres(average_.mean(3)), "Pa");
+  output.writeDoubles(group_ + "/fluid_shear_stress", facesToCentres(average_.mean(4)), "Pa");
   output.flush();
 }
 

@@ -40,6 +40,7 @@
 #include "bedload/core/registry.hpp"
 #include "bedload/data/drag_exchange.hpp"
 #include "bedload/data/fluid_profile.hpp"
+#include "bedload/data/profiles.hpp"
 #include "bedload/data/time_series.hpp"
 #include "bedload/interfaces/turbulence_model.hpp"
 
@@ -66,7 +67,6 @@ class Fluid1D : public Node {
 
  private:
   void updateTurbulence(const std::vector<double>& velocity);
-  void accumulateAverage();
   void beginCouplingPeriod();
   void endFluidStep(double dt);
   void endCouplingPeriod();
@@ -86,8 +86,7 @@ class Fluid1D : public Node {
   std::string group_;
   std::vector<double> shear_rate_;  // du/dz at the faces
   std::vector<double> face_solid_fraction_;
-  std::vector<double> sum_velocity_, sum_solid_fraction_, sum_eddy_viscosity_, sum_reynolds_stress_, sum_shear_stress_;
-  std::size_t samples_ = 0;
+  ProfileAverage average_;  // of velocity, solid fraction, eddy viscosity, Reynolds and total shear stress
   int last_iterations_ = 0;
 };
 

@@ -14,11 +14,16 @@ const Profiles::Column* Profiles::find(std::string_view name) const {
 }
 
 void ProfileAverage::add(const Profiles& sample) {
-  const auto& columns = sample.columns();
+  std::vector<const std::vector<double>*> columns;
+  for (const auto& column : sample.columns()) columns.push_back(&column.values);
+  add(columns);
+}
+
+void ProfileAverage::add(const std::vector<const std::vector<double>*>& columns) {
   if (sums_.empty())
-    for (const auto& column : columns) sums_.emplace_back(column.values.size(), 0.0);
+    for (const auto* column : columns) sums_.emplace_back(column->size(), 0.0);
   for (std::size_t c = 0; c < columns.size(); ++c)
-    for (std::size_t k = 0; k < columns[c].values.size(); ++k) sums_[c][k] += columns[c].values[k];
+    for (std::size_t k = 0; k < columns[c]->size(); ++k) sums_[c][k] += (*columns[c])[k];
   ++samples_;
 }
 

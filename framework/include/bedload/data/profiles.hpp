@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 #include <string_view>
 #include <vector>
 
@@ -47,10 +48,12 @@ class BEDLOAD_API Profiles : public PortData {
   std::vector<Column> columns_;
 };
 
-// Running time average of every column of a Profiles (equal weight per sample).
+// Running time average of a fixed set of columns (equal weight per sample):
+// every column of a Profiles, or any vectors given in the same order each time.
 class BEDLOAD_API ProfileAverage {
  public:
   void add(const Profiles& sample);
+  void add(const std::vector<const std::vector<double>*>& columns);
   std::size_t samples() const { return samples_; }
   // Mean of column `column` over the samples added.
   std::vector<double> mean(std::size_t column) const;
