@@ -29,6 +29,7 @@ add_library(bedload_framework SHARED
   src/workflow/yaml_values.cpp
   src/workflow/loader.cpp
   src/workflow/parameters.cpp
+  src/workflow/expression.cpp
   src/workflow/components.cpp
   src/workflow/graph.cpp
   src/workflow/construct.cpp

@@ -2,6 +2,7 @@
 set(BEDLOAD_PLUGINS
     averager_slices
     contact_spring_dashpot
+    post_particle_snapshots
     post_surface_diameter
     post_transport_rate
     drag_dallavalle

@@ -75,7 +75,7 @@ void printType(const TypeInfo& info) {
   for (const auto& spec : info.params.specs()) {
     std::string facts = toString(spec.type);
     if (!spec.unit.empty()) facts += ", " + spec.unit;
-    facts += spec.default_value ? ", default " + formatValue(*spec.default_value) : ", required";
+    facts += spec.default_value ? ", default " + formatValue(*spec.default_value) : spec.optional ? ", optional" : ", required";
     if (const std::string range = spec.rangeText(); !range.empty()) facts += ", " + range;
     fmt::print("    {} ({}): {}\n", spec.name, facts, spec.doc);
   }

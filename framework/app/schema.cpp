@@ -14,8 +14,8 @@ namespace {
 using nlohmann::json;
 
 const json kSubstitution = {{"type", "string"},
-                            {"pattern", "^\\$\\{[A-Za-z_][A-Za-z0-9_]*\\}$"},
-                            {"description", "a workflow parameter, ${name}"}};
+                            {"pattern", "^\\$\\{[^}]+\\}$"},
+                            {"description", "a workflow parameter ${name}, or arithmetic on them ${a + b}"}};
 const char* kIdentifier = "^[A-Za-z_][A-Za-z0-9_]*$";
 
 json valueSchema(const ParamSpec& spec) {
@@ -113,10 +113,15 @@ json envelopeSchema(const Registry& registry) {
       {"title", "bedload workflow"},
       {"type", "object"},
       {"additionalProperties", false},
-      {"required", {"format", "components", "schedule", "run"}},
+      // A workflow of its own, or `extends: BASE` with other parameter defaults.
+      {"anyOf",
+       {{{"required", {"format", "components", "schedule", "run"}}, {"not", {{"required", {"extends"}}}}},
+        {{"required", {"format", "extends"}},
+         {"propertyNames", {{"enum", {"format", "extends", "name", "description", "parameters"}}}}}}},
       {"definitions", {{"component", componentSchema(registry)}, {"schedule_entry", scheduleEntrySchema()}}},
       {"properties",
        {{"format", {{"const", kWorkflowFormat}}},
+        {"extends", {{"type", "string"}}},
         {"name", {{"type", "string"}}},
         {"description", {{"type", "string"}}},
         {"parameters", {{"type", "object"}, {"additionalProperties", parameter}}},

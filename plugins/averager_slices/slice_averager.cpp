@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <stdexcept>
 
 #include "bedload/dem/slice_volumes.hpp"
 #include "bedload/runtime/run_context.hpp"
@@ -14,11 +16,23 @@ namespace bedload::plugins {
 namespace {
 
 void checkRange(const ParamSet& params, std::vector<ParamIssue>& issues) {
-  if (params.getDouble("z_top") <= params.getDouble("z_bottom"))
+  if (params.has("slice_thickness") != params.has("z_top"))
+    issues.push_back({params.has("z_top") ? "z_top" : "slice_thickness",
+                      "give both slice_thickness and z_top, or neither and connect the `fluid` input"});
+  else if (params.has("z_top") && params.getDouble("z_top") <= params.getDouble("z_bottom"))
     issues.push_back({"z_top", "z_top must be above z_bottom"});
 }
 
 constexpr std::size_t kNoColumn = std::numeric_limits<std::size_t>::max();
+
+// The cells of a uniform fluid grid as slices (the profiles then share the fluid's axis).
+SliceGrid gridOf(const Grid1D& fluid) {
+  SliceGrid grid{fluid.bottom(), fluid.height(0), fluid.cells()};
+  for (std::size_t k = 0; k < fluid.cells(); ++k)
+    if (std::abs(fluid.height(k) - grid.thickness) > 1e-9 * grid.thickness)
+      throw std::runtime_error("slices on the fluid grid need a uniform grid (fluid_1d stretching: 1)");
+  return grid;
+}
 
 SliceGrid gridFrom(const ParamSet& params) {
   SliceGrid grid;
@@ -82,9 +96,10 @@ std::vector<double> ratio(const std::vector<double>& numerator, const std::vecto
 }  // namespace
 
 void SliceAverager::declareSlices(ParamDecl& decl) {
-  decl.addDouble("slice_thickness", "thickness h of the slices").unit("m").greaterThan(0.0);
+  decl.addDouble("slice_thickness", "thickness h of the slices (absent: the cells of the `fluid` input)").unit("m")
+      .greaterThan(0.0).optional();
   decl.addDouble("z_bottom", "bottom of the lowest slice").unit("m").defaultValue(0.0);
-  decl.addDouble("z_top", "top of the profiles").unit("m");
+  decl.addDouble("z_top", "top of the profiles (absent: the fluid's free surface)").unit("m").optional();
   decl.addDouble("average_start", "samples from this time on enter the time average").unit("s").defaultValue(0.0)
       .atLeast(0.0);
   decl.addString("group", "HDF5 group of the time-averaged profiles").defaultValue(std::string("/profiles"));
@@ -92,14 +107,28 @@ void SliceAverager::declareSlices(ParamDecl& decl) {
 }
 
 SliceAverager::SliceAverager(const ParamSet& params)
-    : average_start_(params.getDouble("average_start")), group_(params.getString("group")) {
+    : average_start_(params.getDouble("average_start")),
+      group_(params.getString("group")),
+      slices_given_(params.has("slice_thickness")) {
   profiles_ = provide<Profiles>("profiles");
-  profiles_->grid = gridFrom(params);
+  if (slices_given_) profiles_->grid = gridFrom(params);
+}
+
+void SliceAverager::connected() {
+  if (slices_given_ == hasInput("fluid"))
+    throw std::invalid_argument(slices_given_ ? "give the slices either by slice_thickness/z_top or by the fluid input, not both"
+                                              : "no slices: set slice_thickness and z_top, or connect the fluid input");
 }
 
 double SliceAverager::sliceVolume() const { return profiles_->grid.volume(particles_->box.area()); }
 
-void SliceAverager::initialize(RunContext&) { particles_ = &input<Particles>("particles"); }
+void SliceAverager::initialize(RunContext&) {
+  particles_ = &input<Particles>("particles");
+  if (slices_given_) return;
+  const Grid1D& fluid = input<FluidProfile>("fluid").grid;
+  if (fluid.cells() == 0) throw std::logic_error("averager '" + name() + "': schedule the fluid before the averager");
+  profiles_->grid = gridOf(fluid);
+}
 
 void SliceAverager::execute(RunContext& context) {
   for (std::size_t c = 0; c < profiles_->columns().size(); ++c) std::fill(profiles_->values(c).begin(), profiles_->values(c).end(), 0.0);
@@ -132,6 +161,7 @@ ParamDecl VolumeSlices::validParams() {
 Ports VolumeSlices::ports() {
   return Ports()
       .input<Particles>("particles", "the spheres")
+      .optionalInput<FluidProfile>("fluid", "slices on the fluid's (uniform) cells, instead of slice_thickness/z_top")
       .output<Profiles>("profiles", "phi, phi_<class>, qs_<class>, vx, vz, drag_x per slice");
 }
 
@@ -185,6 +215,8 @@ std::vector<double> VolumeSlices::averaged(std::size_t column) const {
 ParamDecl GranularStress::validParams() {
   ParamDecl decl("Granular pressure and shear stress of horizontal slices, kinetic and contact parts");
   declareSlices(decl);
+  decl.addDouble("mu_1", "static friction coefficient of mu(I): z_1 is where the measured mu_p falls to it").unit("1")
+      .defaultValue(0.35).greaterThan(0.0);
   decl.addChoice("contact_spreading", {"branch", "volume"},
                  "branch: each contact over the slices its branch crosses (the paper's); volume: by the share of "
                  "each sphere's volume above the plane (balances volume-weighted loads exactly)")
@@ -193,12 +225,15 @@ ParamDecl GranularStress::validParams() {
 }
 
 GranularStress::GranularStress(const ParamSet& params)
-    : SliceAverager(params), volume_spreading_(params.getString("contact_spreading") == "volume") {}
+    : SliceAverager(params),
+      volume_spreading_(params.getString("contact_spreading") == "volume"),
+      mu_1_(params.getDouble("mu_1")) {}
 
 Ports GranularStress::ports() {
   return Ports()
       .input<Particles>("particles", "the spheres")
       .input<ContactNetwork>("contacts", "the contact forces of the DEM")
+      .optionalInput<FluidProfile>("fluid", "slices on the fluid's (uniform) cells, instead of slice_thickness/z_top")
       .output<Profiles>("profiles", "pressure_p, tau_p (with _kinetic and _contact parts), mu_p per slice");
 }
 
@@ -213,6 +248,13 @@ void GranularStress::initialize(RunContext& context) {
   tau_kinetic_ = out.addColumn("tau_p_kinetic", "Pa");
   tau_contact_ = out.addColumn("tau_p_contact", "Pa");
   mu_ = out.addColumn("mu_p", "1");
+  shear_rate_ = out.addColumn("shear_rate", "1/s");
+  d_mean_ = out.addColumn("d_mean", "m");
+  inertial_ = out.addColumn("inertial_number", "1");
+  phi_ = out.addColumn("_phi", "1");  // '_': averaged helpers of the rheology, not written
+  phi_vx_ = out.addColumn("_phi_vx", "m/s");
+  phi_d_ = out.addColumn("_phi_d", "m");
+  phi_density_ = out.addColumn("_phi_density", "kg/m^3");
 }
 
 void GranularStress::sample() {
@@ -226,18 +268,25 @@ void GranularStress::sample() {
   out.values(mu_) = ratio(out.values(tau_), out.values(pressure_));
 }
 
+// Kinetic stress of the mobile grains, and the volume fractions the rheology needs (all grains).
 void GranularStress::addKinetic() {
   const Particles& p = particles();
   Profiles& out = profiles();
   const SliceSums sums = sliceSums(p, out.grid);
   const double inverse_volume = 1.0 / sliceVolume();
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.fixed[i] != 0) continue;
     const auto c = static_cast<Eigen::Index>(i);
-    const double density = p.classes[static_cast<std::size_t>(p.class_index[i])].density;
+    const ParticleClass& particle_class = p.classes[static_cast<std::size_t>(p.class_index[i])];
+    const bool mobile = p.fixed[i] == 0;
     forEachSliceOfSphere(out.grid, p.position(2, c), p.radius[i], [&](std::size_t k, double volume) {
+      const double fraction = volume * inverse_volume;
+      out.values(phi_)[k] += fraction;
+      out.values(phi_vx_)[k] += fraction * p.velocity(0, c);
+      out.values(phi_d_)[k] += fraction * particle_class.diameter;
+      out.values(phi_density_)[k] += fraction * particle_class.density;
+      if (!mobile) return;
       const Eigen::Vector3d fluctuation = p.velocity.col(c) - meanVelocity(sums, k);
-      const double weight = density * volume * inverse_volume;
+      const double weight = particle_class.density * fraction;
       out.values(pressure_kinetic_)[k] += weight * fluctuation.z() * fluctuation.z();
       out.values(tau_kinetic_)[k] -= weight * fluctuation.x() * fluctuation.z();
     });
@@ -270,9 +319,59 @@ void GranularStress::addContacts() {
   }
 }
 
+// d<v_x>/dz of the averaged velocity <phi v_x> / <phi>: central differences, one-sided at the ends.
+std::vector<double> GranularStress::shearRate() const {
+  const std::vector<double> velocity = ratio(average().mean(phi_vx_), average().mean(phi_));
+  const std::size_t n = velocity.size();
+  const double h = profiles().grid.thickness;
+  std::vector<double> rate(n, 0.0);
+  for (std::size_t k = 0; k < n && n > 1; ++k) {
+    const std::size_t below = k == 0 ? 0 : k - 1, above = k + 1 == n ? k : k + 1;
+    rate[k] = (velocity[above] - velocity[below]) / (static_cast<double>(above - below) * h);
+  }
+  return rate;
+}
+
+// I = d |gamma_dot| / sqrt(P / rho_p), where P > 0.
+std::vector<double> GranularStress::inertialNumber() const {
+  const std::vector<double> rate = shearRate(), diameter = ratio(average().mean(phi_d_), average().mean(phi_));
+  const std::vector<double> density = ratio(average().mean(phi_density_), average().mean(phi_));
+  const std::vector<double> pressure = average().mean(pressure_);
+  std::vector<double> number(rate.size(), 0.0);
+  for (std::size_t k = 0; k < number.size(); ++k)
+    if (pressure[k] > 0.0 && density[k] > 0.0)
+      number[k] = diameter[k] * std::abs(rate[k]) / std::sqrt(pressure[k] / density[k]);
+  return number;
+}
+
 std::vector<double> GranularStress::averaged(std::size_t column) const {
   if (column == mu_) return ratio(average().mean(tau_), average().mean(pressure_));
+  if (column == shear_rate_) return shearRate();
+  if (column == d_mean_) return ratio(average().mean(phi_d_), average().mean(phi_));
+  if (column == inertial_) return inertialNumber();
   return average().mean(column);
+}
+
+// z_1: going down from the surface through the slices holding grains (phi above a tenth
+// of its largest value), the first height where mu_p falls to mu_1 (linear interpolation).
+std::optional<double> GranularStress::creepingDepth() const {
+  const std::vector<double> mu = averaged(mu_), phi = average().mean(phi_);
+  const double dense = 0.1 * *std::max_element(phi.begin(), phi.end());
+  const SliceGrid& grid = profiles().grid;
+  for (std::size_t k = mu.size(); k-- > 1;) {
+    if (phi[k] < dense || phi[k - 1] < dense) continue;
+    if (mu[k] > mu_1_ && mu[k - 1] <= mu_1_)
+      return grid.centre(k - 1) + (mu_1_ - mu[k - 1]) / (mu[k] - mu[k - 1]) * grid.thickness;
+    if (mu[k] <= mu_1_) return std::nullopt;  // mu_p under mu_1 already at the top of the grains
+  }
+  return std::nullopt;
+}
+
+void GranularStress::finalize(RunContext& context) {
+  SliceAverager::finalize(context);
+  if (average().samples() == 0) return;
+  const auto depth = creepingDepth();
+  context.summary()["z_1"] = depth ? nlohmann::json(*depth) : nlohmann::json(nullptr);
 }
 
 void registerSliceAveragers(Registrar& registrar) {

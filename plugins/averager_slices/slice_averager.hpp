@@ -17,12 +17,18 @@
 //               w_c^k = slice mean of chi_j(z) - chi_i(z), chi the share of a
 //               sphere's volume above z: the partition under which the stress
 //               balances the volume-weighted weight and drag exactly;
+// then the rheology of the time averages: shear_rate = d<v_x>/dz (<v_x> = <phi v_x>/<phi>),
+// d_mean = sum_c phi_c d_c / phi, inertial_number I = d_mean |shear_rate| / sqrt(P_p / rho_p);
+// summary z_1, the height where mu_p falls to `mu_1` going down from the surface.
 // P^p is the normal load per area across a horizontal plane and tau^p the
 // downstream force per area that the grains above exert on those below; both
 // are positive in a sheared bed. mu_p = tau_p / P_p.
 // Fixed spheres count in the contact part and the volume, not in velocities.
 // Sphere-wall contacts are not included.
 //
+// Slices: `slice_thickness` from `z_bottom` to `z_top`, or the cells of a
+// uniform fluid grid (optional input `fluid`), so that the profiles share the
+// fluid's axis /profiles/z.
 // Each execute() takes one sample (schedule it `every: N` steps); samples at
 // t >= average_start enter the time average, written at the end under
 // `group` (default /profiles): z (slice centres) and the type's columns;
@@ -30,8 +36,10 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "bedload/core/registry.hpp"
+#include "bedload/data/fluid_profile.hpp"
 #include "bedload/data/particles.hpp"
 #include "bedload/data/profiles.hpp"
 #include "bedload/interfaces/contact_law.hpp"
@@ -44,6 +52,7 @@ class SliceAverager : public Node {
   static void declareSlices(ParamDecl& decl);
   explicit SliceAverager(const ParamSet& params);
 
+  void connected() override;
   void initialize(RunContext& context) override;
   void execute(RunContext& context) override;
   void finalize(RunContext& context) override;
@@ -54,6 +63,7 @@ class SliceAverager : public Node {
   // The time-averaged column to write, by index in profiles().
   virtual std::vector<double> averaged(std::size_t column) const { return average_.mean(column); }
   Profiles& profiles() { return *profiles_; }
+  const Profiles& profiles() const { return *profiles_; }
   const ProfileAverage& average() const { return average_; }
   const Particles& particles() const { return *particles_; }
   double sliceVolume() const;
@@ -64,6 +74,7 @@ class SliceAverager : public Node {
   ProfileAverage average_;
   double average_start_;
   std::string group_;
+  bool slices_given_;  // slice_thickness and z_top set (else the fluid's cells)
 };
 
 class VolumeSlices : public SliceAverager {
@@ -93,18 +104,24 @@ class GranularStress : public SliceAverager {
   static Ports ports();
   explicit GranularStress(const ParamSet& params);
   void initialize(RunContext& context) override;
+  void finalize(RunContext& context) override;
 
  protected:
   void sample() override;
   std::vector<double> averaged(std::size_t column) const override;
 
  private:
+  std::vector<double> shearRate() const;
+  std::vector<double> inertialNumber() const;
+  std::optional<double> creepingDepth() const;
   void addKinetic();
   void addContacts();
   const ContactNetwork* contacts_ = nullptr;
   bool volume_spreading_;
+  double mu_1_;
   std::size_t pressure_ = 0, pressure_kinetic_ = 0, pressure_contact_ = 0;
   std::size_t tau_ = 0, tau_kinetic_ = 0, tau_contact_ = 0, mu_ = 0;
+  std::size_t shear_rate_ = 0, d_mean_ = 0, inertial_ = 0, phi_ = 0, phi_vx_ = 0, phi_d_ = 0, phi_density_ = 0;
 };
 
 void registerSliceAveragers(Registrar& registrar);

@@ -21,7 +21,8 @@ ParamDecl TransportRate::validParams() {
 Ports TransportRate::ports() {
   return Ports()
       .input<Profiles>("profiles", "slice profiles with qs_<class> columns (volume_slices)")
-      .output<TimeSeries>("series", "t, qs, qs_star");
+      .optionalInput<TimeSeries>("dem_series", "the DEM's series: its latest kinetic energy, overlap, ... join each row")
+      .output<TimeSeries>("series", "t, qs, qs_star (and the DEM's columns but t)");
 }
 
 TransportRate::TransportRate(const ParamSet& params)
@@ -35,13 +36,24 @@ TransportRate::TransportRate(const ParamSet& params)
   series_->addColumn("qs_star", "1");
 }
 
+void TransportRate::connected() {
+  if (!hasInput("dem_series")) return;
+  dem_series_ = &input<TimeSeries>("dem_series");
+  for (const auto& column : dem_series_->columns())
+    if (column.name != "t") series_->addColumn(column.name, column.unit);
+}
+
 void TransportRate::execute(RunContext& context) {
   const Profiles& profiles = input<Profiles>("profiles");
   double rate = 0.0;
   for (const auto& column : profiles.columns())
     if (column.name.rfind("qs_", 0) == 0)
       rate += std::accumulate(column.values.begin(), column.values.end(), 0.0) * profiles.grid.thickness;
-  series_->appendRow({context.time(), rate, rate * scale_});
+  std::vector<double> row{context.time(), rate, rate * scale_};
+  if (dem_series_)
+    for (const auto& column : dem_series_->columns())
+      if (column.name != "t") row.push_back(column.values.empty() ? 0.0 : column.values.back());
+  series_->appendRow(row);
   if (context.time() + 1e-12 >= average_start_) averaged_.push_back(rate);
 }
 

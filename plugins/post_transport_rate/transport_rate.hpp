@@ -6,7 +6,9 @@
 // with the standard error from block averaging (`blocks` consecutive blocks;
 // the error is the spread of the block means / sqrt(blocks), which accounts
 // for the correlation of successive samples shorter than a block).
-// Schedule it right after the averager, at the same interval.
+// Schedule it right after the averager, at the same interval. With the DEM's
+// series connected (`dem_series`), each row also carries the DEM's latest
+// kinetic energy and largest overlap, so /series/ holds the run's one record.
 #pragma once
 
 #include <memory>
@@ -25,6 +27,7 @@ class TransportRate : public Node {
   static Ports ports();
   explicit TransportRate(const ParamSet& params);
 
+  void connected() override;
   void execute(RunContext& context) override;
   void finalize(RunContext& context) override;
 
@@ -33,6 +36,7 @@ class TransportRate : public Node {
   std::int64_t blocks_;
   std::vector<double> averaged_;  // Q_s of the samples in the average
   std::shared_ptr<TimeSeries> series_;
+  const TimeSeries* dem_series_ = nullptr;
 };
 
 void registerTransportRate(Registrar& registrar);

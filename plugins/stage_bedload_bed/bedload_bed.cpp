@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <sstream>
@@ -29,7 +30,7 @@ double bedHeightOf(const ParamSet& params) {
 void checkBed(const ParamSet& params, std::vector<ParamIssue>& issues) {
   const double d_s = params.getDouble("d_small"), d_l = params.getDouble("d_large");
   if (d_s > d_l) issues.push_back({"d_small", "d_small must not exceed d_large (the large grains lie over the small ones)"});
-  if (params.getDouble("n_large_layers") * d_l > bedHeightOf(params) + 1e-12)
+  if (params.getString("mixture") == "bidisperse" && params.getDouble("n_large_layers") * d_l > bedHeightOf(params) + 1e-12)
     issues.push_back({"n_large_layers", fmt::format("N_l d_l exceeds the bed height H = {:.4g} m", bedHeightOf(params))});
   if (params.getDouble("domain_length") * d_s <= 4.0 * d_l)
     issues.push_back({"domain_length", fmt::format("the box (domain_length d_small) must be longer than 4 d_large = {:.4g} m",
@@ -54,18 +55,23 @@ ParamDecl BedloadBed::validParams() {
   decl.addReference("contact_law", Kind::ContactLaw, "contact law used to settle the bed");
   decl.addDouble("d_small", "small diameter d_s").unit("m").defaultValue(3.0e-3).greaterThan(0.0);
   decl.addDouble("d_large", "large diameter d_l").unit("m").defaultValue(6.0e-3).greaterThan(0.0);
-  decl.addDouble("n_large_layers", "N_l, layers of large grains on top").unit("1").defaultValue(2.0).atLeast(0.0);
+  decl.addChoice("mixture", {"bidisperse", "monodisperse"},
+                 "bidisperse: N_l layers of large over small grains; monodisperse: the reference, all large (N_l = H / d_l)")
+      .defaultValue(std::string("bidisperse"));
+  decl.addDouble("n_large_layers", "N_l, layers of large grains on top (bidisperse)").unit("1").defaultValue(2.0)
+      .atLeast(0.0);
   decl.addDouble("theta", "Shields number on d_l (sets H by the paper's rule)").unit("1").defaultValue(0.45)
       .greaterThan(0.0);
   decl.addDouble("bed_height", "H in d_l; 0 applies the rule 8.5 / 10.5 / 16.5 by theta").unit("1").defaultValue(0.0)
       .atLeast(0.0);
   decl.addDouble("domain_length", "box length in x and y, in d_small").unit("1").defaultValue(30.0).greaterThan(0.0);
   decl.addDouble("density", "grain density rho_p").unit("kg/m^3").defaultValue(2500.0).greaterThan(0.0);
-  decl.addDouble("fluid_density", "fluid density rho_f").unit("kg/m^3").defaultValue(1000.0).atLeast(0.0);
+  decl.addDouble("fluid_density", "fluid density rho_f").unit("kg/m^3").defaultValue(1000.0).greaterThan(0.0);
   decl.addDouble("packing_fraction", "phi_max of the layer rule and of P_max").unit("1").defaultValue(0.61)
       .greaterThan(0.0).lessThan(0.75);
   decl.addDouble("gravity", "|g|").unit("m/s^2").defaultValue(9.81).greaterThan(0.0);
-  decl.addDouble("slope", "tan(a)").unit("1").defaultValue(0.1).atLeast(0.0);
+  decl.addDouble("slope", "tan(a) (the flow is driven by gravity along the slope)").unit("1").defaultValue(0.1)
+      .greaterThan(0.0);
   decl.addDouble("settle_energy", "settled when the kinetic energy per grain < this m_s g d_s").unit("1")
       .defaultValue(1.0e-6).greaterThan(0.0);
   decl.addDouble("settle_time_max", "longest settling").unit("s").defaultValue(3.0).greaterThan(0.0);
@@ -75,7 +81,11 @@ ParamDecl BedloadBed::validParams() {
   return decl;
 }
 
-Ports BedloadBed::ports() { return Ports().output<Particles>("particles", "the settled bed, z = 0 at its top"); }
+Ports BedloadBed::ports() {
+  return Ports()
+      .output<Particles>("particles", "the settled bed, z = 0 at its top")
+      .output<BedScene>("scene", "h_w from theta, the fixed bottom, H, z_i, diameters and densities");
+}
 
 BedloadBed::BedloadBed(const ParamSet& params)
     : law_(params.reference<ContactLaw>("contact_law")),
@@ -87,7 +97,8 @@ BedloadBed::BedloadBed(const ParamSet& params)
       cache_folder_(params.getString("cache_folder")) {
   bed_.d_small = params.getDouble("d_small");
   bed_.d_large = params.getDouble("d_large");
-  bed_.n_large_layers = params.getDouble("n_large_layers");
+  const bool monodisperse = params.getString("mixture") == "monodisperse";
+  bed_.n_large_layers = monodisperse ? bedHeightOf(params) / bed_.d_large : params.getDouble("n_large_layers");
   bed_.n_small_layers = std::max(0.0, (bedHeightOf(params) - bed_.n_large_layers * bed_.d_large) / bed_.d_small);
   bed_.density = params.getDouble("density");
   bed_.packing_fraction = params.getDouble("packing_fraction");
@@ -96,6 +107,17 @@ BedloadBed::BedloadBed(const ParamSet& params)
   particles_->box = {length, length};
   classes_ = addBedClasses(*particles_, bed_);
   particles_->max_pressure = bed_.maxPressure(fluid_density_, gravity_, slope_);
+  scene_ = provide<BedScene>("scene");
+  scene_->theta = params.getDouble("theta");
+  scene_->water_depth = BedScene::waterDepth(scene_->theta, bed_.density / fluid_density_, bed_.d_large, slope_);
+  scene_->bed_height = bed_.height();
+  scene_->interface_depth = -bed_.n_large_layers * bed_.d_large;
+  scene_->d_small = bed_.d_small;
+  scene_->d_large = bed_.d_large;
+  scene_->density = bed_.density;
+  scene_->fluid_density = fluid_density_;
+  scene_->gravity = gravity_;
+  scene_->slope = slope_;
 }
 
 void BedloadBed::connected() { law_->prepare(*particles_); }
@@ -130,6 +152,17 @@ void BedloadBed::initialize(RunContext& context) {
     particles_->position.row(2).array() -= bed_top_;
     if (!file.empty()) save(file);
   }
+  stateFixedBottom();
+}
+
+void BedloadBed::stateFixedBottom() {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < particles_->size(); ++i)
+    if (particles_->fixed[i] != 0) lowest = std::min(lowest, particles_->position(2, static_cast<Eigen::Index>(i)));
+  scene_->fixed_bottom = lowest;
+  scene_->settled = true;
+  log().info("theta = {:.4g}: h_w = {:.4g} m above the bed top; fixed bottom at z = {:.4g} m, interface z_i = {:.4g} m",
+             scene_->theta, scene_->water_depth, lowest, scene_->interface_depth);
 }
 
 // Rains the bed under the buoyant bed-normal gravity until it is at rest.
@@ -150,10 +183,10 @@ void BedloadBed::settle() {
     time += dt;
   }
   settle_seconds_ = time;
-  particles_->velocity.setZero();
-  particles_->angular_velocity.setZero();
   log().info("settled in {:.3g} s of simulated time ({} steps), kinetic energy {:.3g} J", time, step,
              particles_->kineticEnergy());
+  particles_->velocity.setZero();
+  particles_->angular_velocity.setZero();
 }
 
 // Height where phi falls to half its bulk value, from slices of d_s / 4.
@@ -215,6 +248,12 @@ void BedloadBed::finalize(RunContext& context) {
   summary["settled_bed_top"] = bed_top_;  // height of the top above the rough bottom's base, before the shift
   summary["bed_reused"] = reused_;
   summary["settle_time"] = settle_seconds_;
+  summary["theta"] = scene_->theta;
+  summary["h_w"] = scene_->water_depth;
+  summary["z_i"] = scene_->interface_depth;
+  summary["d_small"] = bed_.d_small;
+  summary["d_large"] = bed_.d_large;
+  summary["n_large_layers"] = bed_.n_large_layers;
 }
 
 void registerBedloadBed(Registrar& registrar) { registerType<BedloadBed>(registrar); }

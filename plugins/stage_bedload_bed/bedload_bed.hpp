@@ -4,6 +4,7 @@
 //    unless `bed_height` (in d_l) is given; N_s = (H - N_l d_l) / d_s layers of small
 //    grains under N_l (fractional allowed) layers of large ones, count_i =
 //    phi_max L_x L_y N_i d_i / (pi d_i^3 / 6); box L_x = L_y = `domain_length` d_s.
+//    `mixture: monodisperse` is the reference: the same H, all large (N_l = H / d_l).
 //  - A rough fixed bottom of small spheres at random heights within one diameter,
 //    then the grains on loose lattices, rained and settled with the workflow's
 //    contact law under the buoyant bed-normal gravity (1 - rho_f / rho_p) g cos(a)
@@ -14,6 +15,10 @@
 //    parent, so the runs of a sweep share it) with a key from the bed parameters,
 //    the seed and the contact law's binary contact times; a later run with the
 //    same key reuses it bit for bit.
+//  - Shields forcing: `theta` (on d_l) sets the water depth above z = 0,
+//    h_w = theta (rho_p / rho_f - 1) d_l / sin(a), stated on the `scene` output
+//    with the fixed bottom (the lowest centre of the rough bottom: the fluid's
+//    no-slip wall), H and the interface z_i = -N_l d_l.
 // Scene facts: the classes and P_max = (rho_p - rho_f) phi_max g cos(a) H.
 #pragma once
 
@@ -21,6 +26,7 @@
 #include <memory>
 
 #include "bedload/core/registry.hpp"
+#include "bedload/data/bed_scene.hpp"
 #include "bedload/data/particles.hpp"
 #include "bedload/dem/packing.hpp"
 #include "bedload/interfaces/contact_law.hpp"
@@ -47,11 +53,13 @@ class BedloadBed : public Node {
   std::string cacheKey(std::uint64_t seed) const;
   void settle();
   double bedTop() const;
+  void stateFixedBottom();
   bool load(const std::filesystem::path& file);
   void save(const std::filesystem::path& file) const;
 
   std::shared_ptr<ContactLaw> law_;
   std::shared_ptr<Particles> particles_;
+  std::shared_ptr<BedScene> scene_;
   BedLayers bed_;
   BedClasses classes_;
   double fluid_density_, gravity_, slope_, settle_energy_, settle_time_max_;

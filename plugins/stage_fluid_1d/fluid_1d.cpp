@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "bedload/core/diagnostics.hpp"
 #include "bedload/runtime/run_context.hpp"
@@ -13,7 +14,10 @@ namespace bedload::plugins {
 namespace {
 
 void checkDomain(const ParamSet& params, std::vector<ParamIssue>& issues) {
-  if (params.getDouble("free_surface") <= params.getDouble("bottom"))
+  if (params.has("bottom") != params.has("free_surface"))
+    issues.push_back({params.has("bottom") ? "free_surface" : "bottom",
+                      "give both `bottom` and `free_surface`, or neither and connect the `scene` input"});
+  else if (params.has("bottom") && params.getDouble("free_surface") <= params.getDouble("bottom"))
     issues.push_back({"free_surface", "the free surface must be above the bottom of the fluid domain"});
 }
 
@@ -30,11 +34,10 @@ void solveTridiagonal(const std::vector<double>& lower, std::vector<double> diag
   for (std::size_t k = n - 1; k-- > 0;) rhs[k] = (rhs[k] - upper[k] * rhs[k + 1]) / diagonal[k];
 }
 
-Grid1D gridFrom(const ParamSet& params) {
-  const auto cells = static_cast<std::size_t>(params.getInt("n_cells"));
-  const double total = params.getDouble("stretching");
-  const double ratio = cells > 1 ? std::pow(total, 1.0 / static_cast<double>(cells - 1)) : 1.0;
-  return Grid1D::stretched(params.getDouble("bottom"), params.getDouble("free_surface"), cells, ratio);
+// n_cells over [bottom, top], each cell `ratio` times the one below, the top one `stretching` times the bottom one.
+Grid1D stretchedGrid(double bottom, double top, std::size_t cells, double stretching) {
+  const double ratio = cells > 1 ? std::pow(stretching, 1.0 / static_cast<double>(cells - 1)) : 1.0;
+  return Grid1D::stretched(bottom, top, cells, ratio);
 }
 
 // Distance between the centres on either side of each face (the wall for face 0).
@@ -54,8 +57,9 @@ std::vector<double> facesToCentres(const std::vector<double>& faces) {
 ParamDecl Fluid1D::validParams() {
   ParamDecl decl("1-D turbulent fluid (mixing length), implicit in time, from a no-slip bottom to the free surface");
   decl.addReference("turbulence", Kind::TurbulenceModel, "mixing-length model");
-  decl.addDouble("bottom", "z of the no-slip bottom of the fluid domain").unit("m").defaultValue(0.0);
-  decl.addDouble("free_surface", "z of the free surface").unit("m");
+  decl.addDouble("bottom", "z of the no-slip bottom of the fluid domain (absent: the scene's fixed bottom)").unit("m")
+      .optional();
+  decl.addDouble("free_surface", "z of the free surface (absent: h_w of the scene)").unit("m").optional();
   decl.addInt("n_cells", "number of cells").unit("1").defaultValue(200).atLeast(2);
   decl.addDouble("stretching", "top cell height / bottom cell height (1: uniform)").unit("1").defaultValue(1.0)
       .greaterThan(0.0);
@@ -81,6 +85,7 @@ ParamDecl Fluid1D::validParams() {
 Ports Fluid1D::ports() {
   return Ports()
       .optionalInput<DragExchange>("exchange", "grains' momentum and drag per cell (from fluid_forces); absent: clear water")
+      .optionalInput<BedScene>("scene", "the domain [fixed bottom, h_w] of a bedload scene, instead of bottom/free_surface")
       .output<FluidProfile>("fluid", "velocity, solid fraction, eddy viscosity and Reynolds stress")
       .output<TimeSeries>("series", "t, surface_velocity, bed_shear_stress, iterations");
 }
@@ -93,13 +98,31 @@ Fluid1D::Fluid1D(const ParamSet& params)
       tolerance_(params.getDouble("tolerance")),
       average_start_(params.getDouble("average_start")),
       max_iterations_(static_cast<int>(params.getInt("max_iterations"))),
-      group_(params.getString("group")) {
+      group_(params.getString("group")),
+      cells_(static_cast<std::size_t>(params.getInt("n_cells"))),
+      stretching_(params.getDouble("stretching")),
+      initial_velocity_(params.getDouble("initial_velocity")),
+      domain_given_(params.has("bottom")) {
   profile_ = provide<FluidProfile>("fluid");
-  profile_->grid = gridFrom(params);
   profile_->density = params.getDouble("fluid_density");
   profile_->kinematic_viscosity = params.getDouble("kinematic_viscosity");
+  if (domain_given_) buildGrid(params.getDouble("bottom"), params.getDouble("free_surface"));
+  series_ = provide<TimeSeries>("series");
+  for (const auto& [column, unit] : {std::pair{"t", "s"}, std::pair{"surface_velocity", "m/s"},
+                                     std::pair{"bed_shear_stress", "Pa"}, std::pair{"iterations", "1"}})
+    series_->addColumn(column, unit);
+}
+
+void Fluid1D::connected() {
+  if (domain_given_ == hasInput("scene"))
+    throw std::invalid_argument(domain_given_ ? "give the domain either by bottom/free_surface or by the scene input, not both"
+                                              : "no fluid domain: set bottom and free_surface, or connect the scene input");
+}
+
+void Fluid1D::buildGrid(double bottom, double free_surface) {
+  profile_->grid = stretchedGrid(bottom, free_surface, cells_, stretching_);
   const std::size_t cells = profile_->grid.cells();
-  profile_->velocity.assign(cells, params.getDouble("initial_velocity"));
+  profile_->velocity.assign(cells, initial_velocity_);
   profile_->solid_fraction.assign(cells, 0.0);
   profile_->eddy_viscosity.assign(cells + 1, 0.0);
   profile_->reynolds_stress.assign(cells + 1, 0.0);
@@ -108,10 +131,6 @@ Fluid1D::Fluid1D(const ParamSet& params)
   face_solid_fraction_.assign(cells + 1, 0.0);
   drag_rate_.assign(cells, 0.0);
   drag_source_.assign(cells, 0.0);
-  series_ = provide<TimeSeries>("series");
-  for (const auto& [column, unit] : {std::pair{"t", "s"}, std::pair{"surface_velocity", "m/s"},
-                                     std::pair{"bed_shear_stress", "Pa"}, std::pair{"iterations", "1"}})
-    series_->addColumn(column, unit);
 }
 
 TimeStepLimit Fluid1D::timeStepLimit() const {
@@ -189,6 +208,11 @@ double Fluid1D::bedShearStress() const {
 
 void Fluid1D::initialize(RunContext&) {
   if (hasInput("exchange")) exchange_ = &input<DragExchange>("exchange");
+  if (!hasInput("scene")) return;
+  scene_ = &input<BedScene>("scene");
+  if (!scene_->settled) throw std::logic_error("fluid_1d '" + name() + "': schedule the bed stage before the fluid");
+  buildGrid(scene_->fixed_bottom, scene_->water_depth);
+  log().info("fluid domain [{:.4g}, {:.4g}] m, {} cells", scene_->fixed_bottom, scene_->water_depth, cells_);
 }
 
 void Fluid1D::beginCouplingPeriod() {
@@ -265,6 +289,7 @@ void Fluid1D::finalize(RunContext& context) {
     summary["largest_momentum_imbalance"] = largest_imbalance_;
   }
   if (average_.samples() == 0) return;
+  if (scene_) summary["theta_reynolds"] = reynoldsShields(average_.mean(3));
   OutputStore& output = context.output();
   output.writeDoubles(group_ + "/z", p.grid.centres(), "m");
   output.writeDoubles(group_ + "/u_fluid", average_.mean(0), "m/s");
@@ -273,6 +298,13 @@ void Fluid1D::finalize(RunContext& context) {
   output.writeDoubles(group_ + "/reynolds_stress", facesToCentres(average_.mean(3)), "Pa");
   output.writeDoubles(group_ + "/fluid_shear_stress", facesToCentres(average_.mean(4)), "Pa");
   output.flush();
+}
+
+// YADE's diagnostic Shields number max_z R_xz / ((rho_p - rho_f) g cos(a) d_l).
+double Fluid1D::reynoldsShields(const std::vector<double>& reynolds_stress) const {
+  const double largest = *std::max_element(reynolds_stress.begin(), reynolds_stress.end());
+  return largest / ((scene_->density - scene_->fluid_density) * scene_->gravity * std::cos(std::atan(scene_->slope)) *
+                    scene_->d_large);
 }
 
 void registerStageFluid1D(Registrar& registrar) { registerType<Fluid1D>(registrar); }

@@ -24,6 +24,8 @@
 // paper's; schedule it every step or every few), over that time, in steps of
 // at most `fluid_time_step` (1e-5 s by default).
 //
+// Domain: [bottom, free_surface], or with the `scene` input of a bedload bed
+// [fixed bottom, h_w] (h_w from the Shields number), built once the bed is settled.
 // Grid: `n_cells` cells, uniform or stretched geometrically with the top cell
 // `stretching` times the bottom one (fine near the bed).
 // Outputs: `fluid` (the profile), `series` (t, surface velocity, bed shear
@@ -32,12 +34,14 @@
 // turbulent; faces averaged to the centres) and phi_fluid (the phi it saw).
 // Summary: bed_shear_stress, driving_stress rho g sin(a) int (1 - phi) dz, surface_velocity;
 // coupled: drag_momentum_to_grains, drag_momentum_from_fluid and the largest
-// relative imbalance of the ledger over the coupling steps.
+// relative imbalance of the ledger over the coupling steps; with a scene, theta_reynolds
+// = max_z <R_xz> / ((rho_p - rho_f) g cos(a) d_l) (YADE's Shields number, a diagnostic).
 #pragma once
 
 #include <memory>
 
 #include "bedload/core/registry.hpp"
+#include "bedload/data/bed_scene.hpp"
 #include "bedload/data/drag_exchange.hpp"
 #include "bedload/data/fluid_profile.hpp"
 #include "bedload/data/profiles.hpp"
@@ -54,6 +58,7 @@ class Fluid1D : public Node {
   static Ports ports();
   explicit Fluid1D(const ParamSet& params);
 
+  void connected() override;
   void initialize(RunContext& context) override;
   void execute(RunContext& context) override;
   void finalize(RunContext& context) override;
@@ -66,6 +71,8 @@ class Fluid1D : public Node {
   double bedShearStress() const;
 
  private:
+  void buildGrid(double bottom, double free_surface);
+  double reynoldsShields(const std::vector<double>& reynolds_stress) const;
   void updateTurbulence(const std::vector<double>& velocity);
   void beginCouplingPeriod();
   void endFluidStep(double dt);
@@ -75,6 +82,7 @@ class Fluid1D : public Node {
   std::shared_ptr<FluidProfile> profile_;
   std::shared_ptr<TimeSeries> series_;
   DragExchange* exchange_ = nullptr;
+  const BedScene* scene_ = nullptr;
   std::vector<double> drag_rate_, drag_source_, seen_velocity_;  // per unit area: beta, beta u^seen - G / (A T)
   std::vector<double> period_correction_;  // correction added per cell in this coupling period (N s)
   double ledger_to_grains_ = 0.0;   // momentum given and owed to the grains at the last coupling step
@@ -84,6 +92,9 @@ class Fluid1D : public Node {
   double pending_time_ = 0.0;  // simulated time since the last solve
   int max_iterations_;
   std::string group_;
+  std::size_t cells_;
+  double stretching_, initial_velocity_;
+  bool domain_given_;  // bottom and free_surface set (else from the scene)
   std::vector<double> shear_rate_;  // du/dz at the faces
   std::vector<double> face_solid_fraction_;
   ProfileAverage average_;  // of velocity, solid fraction, eddy viscosity, Reynolds and total shear stress

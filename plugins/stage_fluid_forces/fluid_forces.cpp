@@ -45,7 +45,6 @@ void FluidForces::initialize(RunContext&) {
   particles_ = &input<Particles>("particles");
   fluid_ = &input<FluidProfile>("fluid");
   exchange_->area = particles_->box.area();
-  exchange_->resize(fluid_->grid.cells());
   const Eigen::Vector3d gravity = slopeGravity(gravity_, slope_);
   buoyancy_per_volume_ = full_buoyancy_ ? Eigen::Vector3d(-fluid_->density * gravity)
                                         : Eigen::Vector3d(0.0, 0.0, -fluid_->density * gravity.z());
@@ -74,6 +73,8 @@ void FluidForces::computeShares() {
 void FluidForces::execute(RunContext& context) {
   const double dt = context.nodeTimeStep();
   Particles& p = *particles_;
+  // The fluid may build its grid in its own initialize (from a bed scene), after this one.
+  if (exchange_->solid_fraction.size() != fluid_->grid.cells()) exchange_->resize(fluid_->grid.cells());
   computeShares();
   const std::size_t n = p.size();
   speed_.resize(n), diameter_.resize(n), phi_.resize(n), beta_.resize(n);

@@ -172,7 +172,7 @@ components:
   bed: {kind: stage, type: granular_bed, params: {n_small_layers: 0.0, n_large_layers: 3.0, domain_length_x: 0.03, domain_length_y: 0.03}}
   forces: {kind: stage, type: fluid_forces, params: {drag: drag}}
   dem: {kind: stage, type: dem, params: {contact_law: contacts, slope: 0.1}}
-  fluid: {kind: stage, type: fluid_1d, params: {turbulence: mixing, free_surface: 0.06, n_cells: 100, fluid_time_step: 1.0e-3}}
+  fluid: {kind: stage, type: fluid_1d, params: {turbulence: mixing, bottom: 0.0, free_surface: 0.06, n_cells: 100, fluid_time_step: 1.0e-3}}
 graph:
   - {from: bed.particles, to: dem.particles}
   - {from: bed.particles, to: forces.particles}

@@ -3,10 +3,17 @@
 theta = 0.2: free surface 4.5 cm, 10 s, averaged from 3 s) must balance, in
 every slice from the top of the fixed bottom (z >= 6 mm) to the surface,
     fluid shear + grain shear = integral_z^h (rho_f (1 - phi) + rho_p phi) g sin(a) dz'
-within 3 % (PHYSICS section 5), with the grain shear's contact part spread by
+within 3 % (PHYSICS section 5), and through the bed (where the grains above weigh
+more than 5 % of the whole)
+    P^p(z) = integral_z^h (rho_p - rho_f) phi g cos(a) dz',
+    tau^p(z) = integral_z^h (rho_p phi g sin(a) + n<f_x>) dz'
+within 3 % each, and the step of P^p from one slice to the next equal to the
+buoyant weight between their centres to 1 % of the bed-bottom pressure (the
+kinetic plus contact stress is continuous across slice edges). The contact part is spread by
 the volume shares of the spheres (`contact_spreading: volume`, the partition
-consistent with volume-weighted loads; the branch spreading is off by up to
-16 % within a grain of the bed surface). The momentum ledger must balance
+consistent with volume-weighted loads). The paper's branch spreading fails all
+four checks here (measured: total shear -7.9 %, P^p -13.7 %, tau^p +12 %,
+slice step 1.9 %, within a grain of the bed surface). The momentum ledger must balance
 to 1e-11 at every coupling step. Perturbations that fail: full buoyancy in
 place of the bed-normal one, dropping the kinetic stress, the fluid's driving
 weight off by 4 %.
@@ -25,6 +32,11 @@ SETTINGS = ["end_time=10", "average_start=3", "fluid.free_surface=0.045", "fluid
             "stress.z_top=0.045", "stress.contact_spreading=volume", "fluid.fluid_time_step=1.0e-3"]
 
 
+def above_of(per_slice):
+    """Integral from each slice centre to the top of a per-slice load (half of its own slice)."""
+    return np.cumsum(per_slice[::-1])[::-1] - 0.5 * per_slice
+
+
 def main():
     bedload, workflow = sys.argv[1], sys.argv[2]
     with tempfile.TemporaryDirectory() as folder:
@@ -38,21 +50,43 @@ def main():
             resolved = json.loads(f["/meta/workflow"][()])
             z, phi = f["/profiles/z"][:], f["/profiles/phi_fluid"][:]
             fluid_shear, grain_shear = f["/profiles/fluid_shear_stress"][:], f["/profiles/tau_p"][:]
+            pressure, drag = f["/profiles/pressure_p"][:], f["/profiles/drag_x"][:]
+            grains = f["/profiles/phi"][:]
     params = resolved["components"]["fluid"]["params"]
     rho_f = params["fluid_density"]
     rho_p = resolved["components"]["bed"]["params"]["density"]
     drive = params["gravity"] * np.sin(np.arctan(params["slope"]))
     h = z[1] - z[0]
     weight = (rho_f * (1 - phi) + rho_p * phi) * drive * h
-    above = np.cumsum(weight[::-1])[::-1] - 0.5 * weight
+    above = above_of(weight)
     checked = z >= 6e-3
     ratio = (fluid_shear + grain_shear)[checked] / above[checked]
     print(f"(fluid + grain shear) / weight above, {checked.sum()} slices: {ratio.min():.4f} .. {ratio.max():.4f}")
+    slope = np.arctan(params["slope"])
+    buoyant_weight = (rho_p - rho_f) * grains * params["gravity"] * np.cos(slope) * h
+    driving = (rho_p * grains * params["gravity"] * np.sin(slope) + drag) * h
+    in_bed = checked & (above_of(buoyant_weight) > 0.05 * buoyant_weight.sum())
+    pressure_ratio = pressure[in_bed] / above_of(buoyant_weight)[in_bed]
+    tau_ratio = grain_shear[in_bed] / above_of(driving)[in_bed]
+    print(f"P^p / buoyant weight above, {in_bed.sum()} slices: {pressure_ratio.min():.4f} .. {pressure_ratio.max():.4f}")
+    print(f"tau^p / (weight + drag) above: {tau_ratio.min():.4f} .. {tau_ratio.max():.4f}")
+    # Continuity across slice edges: the step of P^p between neighbouring slices is the
+    # buoyant weight between their centres, to 1 % of the pressure at the bottom of the bed.
+    steps = pressure[:-1] - pressure[1:]
+    expected = 0.5 * (buoyant_weight[:-1] + buoyant_weight[1:])
+    edges = in_bed[:-1] & in_bed[1:]
+    jump = np.max(np.abs(steps - expected)[edges]) / pressure[in_bed].max()
+    print(f"largest departure of a slice-to-slice step of P^p from the weight between: {100 * jump:.3f} % of P_bottom")
     print(f"ledger: largest relative imbalance {summary['largest_momentum_imbalance']:.3g}")
     problems = []
     if np.any(np.abs(ratio - 1.0) > 0.03):
         worst = np.argmax(np.abs(ratio - 1.0))
         problems.append(f"momentum balance off by {100 * (ratio[worst] - 1):.1f} % at z = {z[checked][worst]:.4f} m")
+    for name, values in (("P^p", pressure_ratio), ("tau^p", tau_ratio)):
+        if np.any(np.abs(values - 1.0) > 0.03):
+            problems.append(f"{name} departs from the integrated load by {100 * np.max(np.abs(values - 1.0)):.1f} %")
+    if jump > 0.01:
+        problems.append(f"P^p jumps across a slice edge by {100 * jump:.2f} % of P_bottom beyond the weight")
     if not summary["largest_momentum_imbalance"] < 1e-11:
         problems.append("the drag momentum ledger does not balance")
     if problems:

@@ -12,6 +12,8 @@ import tempfile
 
 import h5py
 
+# Smaller boxes for the paper-sized scenes, so that settling their beds stays cheap here.
+SETTINGS = {"bidisperse_bedload.yaml": ["domain_length=10"], "monodisperse_reference.yaml": ["domain_length=10"]}
 RUN_KEYS = ["workflow", "version", "seed", "threads", "wall_seconds", "simulated_time", "steps", "n_particles",
             "particle_steps_per_second"]
 
@@ -26,8 +28,9 @@ def main():
             continue
         with tempfile.TemporaryDirectory() as out:
             out = pathlib.Path(out)
-            subprocess.run([bedload, "run", str(workflow), "--out", str(out), "--until", "0.01", "--threads", "2"],
-                           check=True, capture_output=True)
+            settings = [argument for setting in SETTINGS.get(workflow.name, []) for argument in ("--set", setting)]
+            subprocess.run([bedload, "run", str(workflow), "--out", str(out), "--until", "0.01", "--threads", "2"] +
+                           settings, check=True, capture_output=True)
             summary = json.loads((out / "summary.json").read_text())
             missing = [key for key in RUN_KEYS if key not in summary]
             with h5py.File(out / "profiles.h5", "r") as h5:

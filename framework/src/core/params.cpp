@@ -97,6 +97,10 @@ ParamSpecBuilder& ParamSpecBuilder::defaultValue(ParamValue value) {
   spec_.default_value = std::move(value);
   return *this;
 }
+ParamSpecBuilder& ParamSpecBuilder::optional() {
+  spec_.optional = true;
+  return *this;
+}
 ParamSpecBuilder& ParamSpecBuilder::atLeast(double bound) {
   spec_.min = bound;
   spec_.min_exclusive = false;

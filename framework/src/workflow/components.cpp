@@ -80,7 +80,7 @@ class ParamValidator {
         all_valid &= validateWritten(spec, params[spec.name]);
       else if (spec.default_value)
         instance_.params.set(spec.name, *spec.default_value);
-      else
+      else if (spec.required())
         all_valid &= reportMissing(spec);
     }
     if (all_valid) runCrossChecks(decl, params);

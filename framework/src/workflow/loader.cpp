@@ -2,6 +2,9 @@
 #include <regex>
 #include <sstream>
 
+#include <fmt/format.h>
+
+#include "expression.hpp"
 #include "loader_context.hpp"
 
 namespace bedload {
@@ -29,31 +32,66 @@ void LoaderContext::checkKeys(const YAML::Node& map, const std::string& path, co
     if (!map[key]) error(map, path.empty() ? key : path, "missing required key '" + key + "'");
 }
 
+const WorkflowParameter* LoaderContext::findParameter(const std::string& name) const {
+  for (const auto& parameter : workflow_.parameters)
+    if (parameter.name == name) return &parameter;
+  return nullptr;
+}
+
+std::string LoaderContext::unknownParameterMessage(const std::string& name) const {
+  const auto names = workflow_.parameterNames();
+  return "unknown workflow parameter '" + name + "'" + didYouMean(name, names) + "; declared parameters: " +
+         joinNames(names);
+}
+
 ResolvedNode LoaderContext::substitute(const YAML::Node& node, const std::string& path) {
   static const std::regex whole(R"(^\$\{([A-Za-z_][A-Za-z0-9_]*)\}$)");
+  static const std::regex expression(R"(^\$\{(.*)\}$)");
   std::smatch match;
-  if (!node.IsScalar() || !std::regex_match(node.Scalar(), match, whole)) return {node, ""};
-  const std::string name = match[1];
-  for (const auto& parameter : workflow_.parameters) {
-    if (parameter.name != name) continue;
-    const std::string value_text = parameter.value.IsScalar() ? parameter.value.Scalar() : describeNode(parameter.value);
-    return {parameter.value, " (from parameter '" + name + "' = " + value_text +
-                                 (parameter.overridden ? ", set on the command line)" : ")")};
+  if (!node.IsScalar()) return {node, ""};
+  if (std::regex_match(node.Scalar(), match, whole)) {
+    const std::string name = match[1];
+    if (const auto* parameter = findParameter(name)) {
+      const std::string value_text = parameter->value.IsScalar() ? parameter->value.Scalar() : describeNode(parameter->value);
+      return {parameter->value, " (from parameter '" + name + "' = " + value_text +
+                                    (parameter->overridden ? ", set on the command line)" : ")")};
+    }
+    error(node, path, unknownParameterMessage(name));
+    return {YAML::Node(YAML::NodeType::Undefined), ""};
   }
-  const auto names = workflow_.parameterNames();
-  error(node, path,
-        "unknown workflow parameter '" + name + "'" + didYouMean(name, names) +
-            "; declared parameters: " + joinNames(names));
-  return {YAML::Node(YAML::NodeType::Undefined), ""};
+  if (!std::regex_match(node.Scalar(), match, expression)) return {node, ""};
+  return evaluate(node, match[1], path);
+}
+
+// `${expression}`: arithmetic on numeric workflow parameters.
+ResolvedNode LoaderContext::evaluate(const YAML::Node& node, const std::string& text, const std::string& path) {
+  const NameLookup lookup = [this](const std::string& name, std::string& message) -> std::optional<double> {
+    const auto* parameter = findParameter(name);
+    if (!parameter) {
+      message = unknownParameterMessage(name);
+      return std::nullopt;
+    }
+    const auto value = scalarAsDouble(parameter->value);
+    if (!value) message = "parameter '" + name + "' = " + describeNode(parameter->value) + " is not a number";
+    return value;
+  };
+  std::string message;
+  const auto value = evaluateExpression(text, lookup, message);
+  if (!value) {
+    error(node, path, "in ${" + text + "}: " + message);
+    return {YAML::Node(YAML::NodeType::Undefined), ""};
+  }
+  return {YAML::Node(fmt::format("{:.17g}", *value)), " (from ${" + text + "} = " + fmt::format("{:.6g}", *value) + ")"};
 }
 
 namespace {
 
 const std::vector<std::string> kTopLevelKeys = {"format", "name",     "description", "parameters", "plugins",
-                                                "components", "graph", "schedule",   "run"};
+                                                "components", "graph", "schedule",   "run",       "extends"};
 
+// Parses the file context.fileName() names; problems are reported there.
 std::optional<YAML::Node> parseDocument(LoaderContext& context) {
-  std::ifstream in(context.file());
+  std::ifstream in(context.fileName());
   if (!in) {
     context.diagnostics().add({context.fileName(), 0, 0}, "", "cannot read the workflow file");
     return std::nullopt;
@@ -67,6 +105,51 @@ std::optional<YAML::Node> parseDocument(LoaderContext& context) {
                               "YAML syntax error: " + e.msg);
     return std::nullopt;
   }
+}
+
+const std::vector<std::string> kDerivedKeys = {"format", "extends", "name", "description", "parameters"};
+
+// `extends: BASE.yaml` (same folder): the base workflow with other defaults of its
+// parameters, and its own name and description. The rest is read from the base,
+// and problems there are reported in the base file.
+std::optional<YAML::Node> extendBase(LoaderContext& context, const YAML::Node& derived) {
+  context.checkKeys(derived, "", kDerivedKeys, {"format", "extends"});
+  const YAML::Node extends = derived["extends"];
+  if (!extends.IsScalar()) {
+    context.error(extends, "extends", "expected the file name of the base workflow, got " + describeNode(extends));
+    return std::nullopt;
+  }
+  const std::string derived_name = context.fileName();
+  context.setFileName((context.file().parent_path() / extends.Scalar()).string());
+  auto base = parseDocument(context);
+  if (base && (!base->IsMap() || (*base)["extends"])) {
+    context.error(*base, "", "a base workflow must be a mapping without `extends` of its own");
+    base.reset();
+  }
+  if (!base) return std::nullopt;
+  const YAML::Node parameters = derived["parameters"];
+  if (parameters && parameters.IsMap()) {
+    for (const auto& item : parameters) {
+      const std::string name = item.first.Scalar();
+      if ((*base)["parameters"][name]) {
+        (*base)["parameters"][name] = item.second;
+        continue;
+      }
+      std::vector<std::string> names;
+      for (const auto& declared : (*base)["parameters"]) names.push_back(declared.first.Scalar());
+      context.diagnostics().add(locationOf(item.first, derived_name), joinPath("parameters", name),
+                                "the base workflow declares no parameter '" + name + "'" + didYouMean(name, names) +
+                                    "; its parameters: " + joinNames(names));
+    }
+  } else if (parameters) {
+    context.diagnostics().add(locationOf(parameters, derived_name), "parameters",
+                              "expected a mapping of the base's parameter names to {default, unit, doc}");
+  }
+  for (const char* key : {"name", "description"}) {
+    if (derived[key]) (*base)[key] = derived[key];
+    else base->remove(key);
+  }
+  return base;
 }
 
 void readEnvelope(LoaderContext& context, const YAML::Node& root) {
@@ -136,7 +219,9 @@ Workflow loadWorkflow(const std::filesystem::path& file, const std::vector<Overr
     context.error(*root, "", "a workflow must be a mapping with keys " + joinNames(detail::kTopLevelKeys));
     root.reset();
   }
+  if (root && (*root)["extends"]) root = detail::extendBase(context, *root);
   if (!root) throw InputError(context.diagnostics().items());
+  context.diagnostics().throwIfAny();
 
   context.workflow().file = file;
   try {

@@ -35,13 +35,18 @@ class LoaderContext {
   // Reports keys of `map` not in `allowed` (with "did you mean") and missing `required` keys.
   void checkKeys(const YAML::Node& map, const std::string& path, const std::vector<std::string>& allowed,
                  const std::vector<std::string>& required);
-  // `${name}` references to workflow parameters, replaced by their values.
+  // `${name}` references to workflow parameters, replaced by their values, and
+  // `${expression}` arithmetic on numeric ones (see expression.hpp).
   ResolvedNode substitute(const YAML::Node& node, const std::string& path);
 
   // Component parameter overrides from --set COMPONENT.PARAM=VALUE, by component.
   std::map<std::string, std::map<std::string, YAML::Node>> component_overrides;
 
  private:
+  const WorkflowParameter* findParameter(const std::string& name) const;
+  std::string unknownParameterMessage(const std::string& name) const;
+  ResolvedNode evaluate(const YAML::Node& node, const std::string& text, const std::string& path);
+
   std::filesystem::path file_;
   std::string file_name_;
   Registry& registry_;

@@ -35,14 +35,15 @@ struct BEDLOAD_API ParamSpec {
   ParamType type = ParamType::Double;
   std::string unit;  // SI unit, "1" for dimensionless, empty for non-numeric
   std::string doc;
-  std::optional<ParamValue> default_value;  // no default means required
+  std::optional<ParamValue> default_value;  // no default means required, unless optional
+  bool optional = false;                    // may be left out; the component sees !has(name)
   std::optional<double> min, max;           // applies to numbers and to each list element
   bool min_exclusive = false;
   bool max_exclusive = false;
   std::vector<std::string> choices;  // for ParamType::Choice
   std::optional<Kind> reference_kind;  // for ParamType::Reference
 
-  bool required() const { return !default_value.has_value(); }
+  bool required() const { return !default_value.has_value() && !optional; }
   // Empty when the value is in range, else the reason.
   std::string rangeViolation(const ParamValue& value) const;
   std::string rangeText() const;  // e.g. "(0, 1]" or "one of a, b"
@@ -54,6 +55,8 @@ class BEDLOAD_API ParamSpecBuilder {
   explicit ParamSpecBuilder(ParamSpec& spec) : spec_(spec) {}
   ParamSpecBuilder& unit(std::string unit);
   ParamSpecBuilder& defaultValue(ParamValue value);
+  // No default and not required: for a value another source (an input port) may give.
+  ParamSpecBuilder& optional();
   ParamSpecBuilder& atLeast(double bound);
   ParamSpecBuilder& greaterThan(double bound);
   ParamSpecBuilder& atMost(double bound);

@@ -1,0 +1,44 @@
+// The geometry and forcing of a bedload scene (port type "bed_scene"), stated
+// by the stage that prepares the bed (Chassagne et al. 2020, sec. II):
+//
+//   z = 0 is the top of the settled bed at rest; the rough fixed bottom lies
+//   at z = fixed_bottom (about -H); the free surface at z = h_w, with
+//   h_w = theta (rho_p / rho_f - 1) d_l / sin(a) for the Shields number theta
+//   on d_l; the interface between the large and the small grains at rest at
+//   z_i = -N_l d_l.
+//
+// The fluid spans [fixed_bottom, h_w]; profiles and the dimensionless numbers
+// read d_l and the densities from here. The geometry is known once the bed
+// has settled (the producer's initialize), so consumers read it in theirs.
+#pragma once
+
+#include <cmath>
+#include <string_view>
+
+#include "bedload/core/component.hpp"
+#include "bedload/core/export.hpp"
+
+namespace bedload {
+
+class BEDLOAD_API BedScene : public PortData {
+ public:
+  static constexpr std::string_view type_name = "bed_scene";
+  std::string_view typeName() const override { return type_name; }
+
+  double theta = 0.0;            // Shields number on d_l
+  double water_depth = 0.0;      // h_w above z = 0 (m)
+  double fixed_bottom = 0.0;     // z of the base of the rough fixed bottom (m)
+  double bed_height = 0.0;       // H = N_s d_s + N_l d_l (m)
+  double interface_depth = 0.0;  // z_i = -N_l d_l (m)
+  double d_small = 0.0, d_large = 0.0;  // (m)
+  double density = 0.0, fluid_density = 0.0;  // rho_p, rho_f (kg/m^3)
+  double gravity = 0.0, slope = 0.0;          // |g| (m/s^2), tan(a)
+  bool settled = false;          // the geometry is final (set in the producer's initialize)
+
+  // h_w of a Shields number: theta (rho_p / rho_f - 1) d / sin(a).
+  static double waterDepth(double theta, double density_ratio, double diameter, double slope) {
+    return theta * (density_ratio - 1.0) * diameter / std::sin(std::atan(slope));
+  }
+};
+
+}  // namespace bedload

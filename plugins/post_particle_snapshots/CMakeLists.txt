@@ -1,0 +1,1 @@
+bedload_add_plugin(post_particle_snapshots SOURCES particle_snapshots.cpp ENTRY entry.cpp)

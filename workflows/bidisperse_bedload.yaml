@@ -1,0 +1,118 @@
+# yaml-language-server: $schema=../schemas/workflow.schema.json
+#
+# The paper's bidisperse bedload scene (Chassagne et al. 2020): N_l layers of
+# large grains (d_l = 6 mm) over small ones (d_s = 3 mm) on a rough fixed
+# bottom, bed height H = 8.5 / 10.5 / 16.5 d_l by theta, in a periodic box of
+# domain_length x domain_length d_s on a 10 % slope, under a turbulent flow
+# whose depth above the bed top sets the Shields number theta on d_l.
+# Physics: spring-dashpot contacts (e = 0.5 with the clipping, mu_g = 0.4,
+# k_n = 1e4 P_max d), Dallavalle drag with Richardson-Zaki hindrance,
+# buoyancy normal to the bed, Li & Sawamoto mixing length; the fluid is
+# solved every 1e-2 s in steps of 1e-5 s on the slices' grid, so every
+# profile in profiles.h5 shares /profiles/z (z = 0 at the bed top at rest).
+# Protocol: spin-up, then time averages over average_time (the paper: 20 s
+# then 280 s). Settled beds are cached in ../bed_cache and reused by any run
+# with the same bed (a sweep over theta settles each bed height once).
+#   bedload run workflows/bidisperse_bedload.yaml --set theta=0.45 --set n_large_layers=2
+format: bedload-workflow/1
+name: bidisperse_bedload
+description: the paper's bidisperse bedload scene, large grains over small under a turbulent flow
+parameters:
+  theta: {default: 0.45, unit: "1", doc: Shields number on d_large (sets the water depth h_w)}
+  n_large_layers: {default: 2.0, unit: "1", doc: layers of large grains over the small ones (N_l)}
+  mixture: {default: bidisperse, doc: "bidisperse, or monodisperse: the reference, all large with the same H"}
+  d_small: {default: 3.0e-3, unit: m, doc: small diameter}
+  d_large: {default: 6.0e-3, unit: m, doc: large diameter}
+  domain_length: {default: 30.0, unit: "1", doc: box length in x and y in units of d_small}
+  spinup_time: {default: 20.0, unit: s, doc: simulated time before the averages start}
+  average_time: {default: 280.0, unit: s, doc: simulated time of the averages}
+  n_cells: {default: 300, unit: "1", doc: cells of the fluid grid and slices of the profiles}
+  sample_steps: {default: 200, unit: "1", doc: DEM steps between profile samples}
+  snapshot_interval: {default: 1.0, unit: s, doc: simulated time between particle snapshots}
+  seed: {default: 1, unit: "1", doc: random seed of the bed}
+plugins: [averager_slices, contact_spring_dashpot, drag_dallavalle, post_particle_snapshots, post_surface_diameter,
+          post_transport_rate, stage_bedload_bed, stage_dem, stage_fluid_1d, stage_fluid_forces, turbulence_mixing_length]
+components:
+  contacts:
+    kind: contact_law
+    type: linear_spring_dashpot
+    params: {restitution: 0.5, friction: 0.4, stiffness_rule: rigid_grain, stiffness_ratio: 1.0e4}
+  drag:
+    kind: drag_closure
+    type: dallavalle_richardson_zaki
+  mixing:
+    kind: turbulence_model
+    type: li_sawamoto
+  bed:
+    kind: stage
+    type: bedload_bed
+    params:
+      contact_law: contacts
+      mixture: ${mixture}
+      theta: ${theta}
+      n_large_layers: ${n_large_layers}
+      d_small: ${d_small}
+      d_large: ${d_large}
+      domain_length: ${domain_length}
+      slope: 0.1
+  forces:
+    kind: stage
+    type: fluid_forces
+    params: {drag: drag, slope: 0.1}
+  dem:
+    kind: stage
+    type: dem
+    params: {contact_law: contacts, slope: 0.1, sample_interval: 0.01}
+  fluid:
+    kind: stage
+    type: fluid_1d
+    params: {turbulence: mixing, n_cells: "${n_cells}", slope: 0.1, average_start: "${spinup_time}"}
+  slices:
+    kind: averager
+    type: volume_slices
+    params: {average_start: "${spinup_time}"}
+  stress:  # contacts spread by volume shares: P^p and tau^p then balance the volume-weighted loads
+    kind: averager
+    type: granular_stress
+    params: {average_start: "${spinup_time}", contact_spreading: volume}
+  transport:
+    kind: post_processor
+    type: transport_rate
+    params: {d_large: "${d_large}", average_start: "${spinup_time}"}
+  surface:
+    kind: post_processor
+    type: surface_diameter
+    params: {d_small: "${d_small}", d_large: "${d_large}", average_start: "${spinup_time}"}
+  snapshots:
+    kind: post_processor
+    type: vtk_snapshots
+    params: {interval: "${snapshot_interval}"}
+  series_writer:
+    kind: post_processor
+    type: series_writer
+graph:
+  - {from: bed.particles, to: dem.particles}
+  - {from: bed.particles, to: forces.particles}
+  - {from: bed.scene, to: fluid.scene}
+  - {from: fluid.fluid, to: forces.fluid, lag: 1}
+  - {from: forces.exchange, to: fluid.exchange}
+  - {from: dem.particles, to: slices.particles}
+  - {from: fluid.fluid, to: slices.fluid}
+  - {from: dem.particles, to: stress.particles}
+  - {from: dem.contacts, to: stress.contacts}
+  - {from: fluid.fluid, to: stress.fluid}
+  - {from: slices.profiles, to: transport.profiles}
+  - {from: dem.series, to: transport.dem_series}
+  - {from: slices.profiles, to: surface.profiles}
+  - {from: dem.particles, to: snapshots.particles}
+  - {from: transport.series, to: series_writer.series}
+schedule:
+  - {at: start, run: [bed]}
+  - {every: 1, run: [forces, dem, fluid]}
+  - {every: "${sample_steps}", run: [slices, stress, transport, surface]}
+  - {every: 100, run: [snapshots]}
+  - {every: 5000, run: [series_writer]}
+run:
+  time_step: auto
+  end_time: "${spinup_time + average_time}"
+  seed: ${seed}

@@ -1,0 +1,13 @@
+# yaml-language-server: $schema=../schemas/workflow.schema.json
+#
+# The paper's monodisperse reference: bidisperse_bedload.yaml with every mobile
+# grain large (d_l = 6 mm) and the same bed height H(theta), over the same
+# rough bottom of fixed small spheres. The additional transport of a mixture
+# is measured against this run at the same theta.
+#   bedload run workflows/monodisperse_reference.yaml --set theta=0.45
+format: bedload-workflow/1
+extends: bidisperse_bedload.yaml
+name: monodisperse_reference
+description: the paper's monodisperse reference scene, all grains large
+parameters:
+  mixture: {default: monodisperse, doc: "all mobile grains large, with the bed height of the bidisperse runs"}
