@@ -73,7 +73,10 @@ set_tests_properties(workflows.invalid_corpus workflows.swap_closure workflows.s
 add_test(NAME slow.dry_incline
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_dry_incline.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows/dry_incline.yaml)
-set_tests_properties(slow.dry_incline PROPERTIES LABELS slow TIMEOUT 1800)
+add_test(NAME slow.monodisperse_transport
+         COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_monodisperse.py ${BEDLOAD_EXE}
+                 ${PROJECT_SOURCE_DIR}/workflows/monodisperse_reference.yaml)
+set_tests_properties(slow.dry_incline slow.monodisperse_transport PROPERTIES LABELS slow TIMEOUT 3600)
 add_test(NAME install.out_of_tree_plugin
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/out_of_tree_plugin.sh ${PROJECT_SOURCE_DIR}
                  ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_test)

@@ -81,6 +81,22 @@ void printType(const TypeInfo& info) {
   }
 }
 
+// The results a reader looks for first, when the run has them (bedload scenes).
+void printHeadline(const nlohmann::json& summary, const std::filesystem::path& out_dir) {
+  const auto number = [&summary](const char* key) {
+    return summary.contains(key) && summary[key].is_number() ? fmt::format("{:.4g}", summary[key].get<double>()) : "-";
+  };
+  if (summary.contains("theta"))
+    fmt::print("theta = {} (theta_reynolds = {}), Q_s* = {} +- {} (Q_s = {} m^2/s), dbar_surf = {}\n", number("theta"),
+               number("theta_reynolds"), number("qs_star"), number("qs_star_stderr"), number("qs"), number("dsurf_bar"));
+  fmt::print("results: {} and {}\n", (out_dir / "summary.json").string(), (out_dir / "profiles.h5").string());
+  if (summary.contains("snapshots"))
+    fmt::print("particle snapshots (ParaView): {}\n", summary["snapshots"].get<std::string>());
+  if (summary.contains("theta"))
+    fmt::print("profile plots: /usr/bin/python3 tools/plot_profiles {}  (PNGs in {})\n", out_dir.string(),
+               (out_dir / "plots").string());
+}
+
 }  // namespace
 
 Registry fullRegistry() {
@@ -127,6 +143,7 @@ int runCommand(const RunArguments& arguments) {
     }
     log->info("done: {} steps in {:.3g} s wall; results in {}", result.summary["steps"].get<std::int64_t>(),
               result.summary["wall_seconds"].get<double>(), options.out_dir.string());
+    printHeadline(result.summary, options.out_dir);
     return static_cast<int>(kSuccess);
   });
 }

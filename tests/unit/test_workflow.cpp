@@ -94,6 +94,26 @@ TEST_F(WorkflowTest, BadSetValuesAreReported) {
   EXPECT_FALSE(diagnostics.empty());
 }
 
+TEST_F(WorkflowTest, ArithmeticOnParametersFollowsPrecedence) {
+  const std::string text = replace(replace(kValid, "end_time: 1.0e-3", R"(end_time: "${(start + 3) * 1.0e-3 / 4 - -2e-3}")"),
+                                   "start: \"${start}\"", "start: \"${start * 2 - 1}\"");
+  const Workflow workflow = load(text, {"start=9"});
+  EXPECT_DOUBLE_EQ(workflow.run.end_time, 12 * 1.0e-3 / 4 + 2e-3) << "(9 + 3) 1e-3 / 4 + 2e-3";
+  EXPECT_EQ(workflow.find("count")->params.getInt("start"), 17) << "an integer parameter from an expression";
+  EXPECT_TRUE(mentions(problems(replace(kValid, "end_time: 1.0e-3", R"(end_time: "${start / (start - 5)}")")),
+                       "division by zero"));
+}
+
+TEST_F(WorkflowTest, ExtendsChangesOnlyParameterDefaults) {
+  dir_.write("base.yaml", kValid);
+  const Workflow workflow = load(kHeader + "extends: base.yaml\nname: derived\nparameters:\n  start: {default: 11}\n");
+  EXPECT_EQ(workflow.name, "derived");
+  EXPECT_EQ(workflow.find("count")->params.getInt("start"), 11);
+  EXPECT_EQ(workflow.components.size(), 2u) << "the base's components";
+  EXPECT_TRUE(mentions(problems(kHeader + "extends: base.yaml\nparameters:\n  strat: {default: 1}\n"), "did you mean 'start'"));
+  EXPECT_TRUE(mentions(problems(kHeader + "extends: missing.yaml\n"), "cannot read the workflow file"));
+}
+
 TEST_F(WorkflowTest, UnknownKeyHasLocationAndSuggestion) {
   const auto found = problems(replace(kValid, "params: {start", "parms: {start"));
   ASSERT_FALSE(found.empty());

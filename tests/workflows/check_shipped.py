@@ -1,14 +1,19 @@
 #!/usr/bin/python3
 """Every shipped workflow passes `bedload check`, and the run folder of a
 short run holds summary.json (with the keys every run reports) and
-profiles.h5 with the resolved workflow, versions, seed and threads in /meta/.
+profiles.h5 with the resolved workflow, versions, seed and threads in /meta/;
+particle snapshots, where a workflow writes them, are a .pvd index of VTU
+files whose binary arrays hold one value per particle.
 Usage: check_shipped.py BEDLOAD WORKFLOW_DIR
 """
+import base64
 import json
 import pathlib
+import struct
 import subprocess
 import sys
 import tempfile
+from xml.etree import ElementTree
 
 import h5py
 
@@ -16,6 +21,27 @@ import h5py
 SETTINGS = {"bidisperse_bedload.yaml": ["domain_length=10"], "monodisperse_reference.yaml": ["domain_length=10"]}
 RUN_KEYS = ["workflow", "version", "seed", "threads", "wall_seconds", "simulated_time", "steps", "n_particles",
             "particle_steps_per_second"]
+
+
+def snapshot_problems(out):
+    """The .pvd index lists VTU files whose arrays decode to one value (or vector) per point."""
+    index = out / "snapshots" / "particles.pvd"
+    if not index.exists():
+        return []
+    problems = []
+    datasets = ElementTree.parse(index).getroot().findall("./Collection/DataSet")
+    if not datasets:
+        problems.append("particles.pvd lists no snapshot")
+    for dataset in datasets:
+        piece = ElementTree.parse(index.parent / dataset.get("file")).getroot().find("./UnstructuredGrid/Piece")
+        points = int(piece.get("NumberOfPoints"))
+        for array in piece.iter("DataArray"):
+            raw = base64.b64decode(array.text)
+            size, = struct.unpack("<Q", raw[:8])
+            width = {"Float64": 8, "Int64": 8, "Int32": 4, "UInt8": 1}[array.get("type")]
+            if size != len(raw) - 8 or size != points * width * int(array.get("NumberOfComponents")):
+                problems.append(f"{dataset.get('file')}: array {array.get('Name')} holds {size} bytes for {points} points")
+    return problems
 
 
 def main():
@@ -36,7 +62,10 @@ def main():
             with h5py.File(out / "profiles.h5", "r") as h5:
                 meta = {key: h5["meta"][key][()] for key in ("workflow", "version", "seed", "threads", "git_revision")}
             resolved = json.loads(meta["workflow"])
-            if missing or summary["threads"] != 2 or meta["threads"] != 2 or resolved["name"] != summary["workflow"]:
+            snapshots = snapshot_problems(out)
+            if snapshots:
+                failures.append(f"{workflow.name}: " + "; ".join(snapshots))
+            elif missing or summary["threads"] != 2 or meta["threads"] != 2 or resolved["name"] != summary["workflow"]:
                 failures.append(f"{workflow.name}: outputs incomplete (missing {missing}, meta {meta.keys()})")
             else:
                 passed += 1

@@ -254,7 +254,7 @@ void readRunSettings(LoaderContext& context, const YAML::Node& root) {
     const auto resolved = context.substitute(node, "run.time_step");
     const auto value = scalarAsDouble(resolved.node);
     const bool is_auto = resolved.node.IsScalar() && resolved.node.Scalar() == "auto";
-    if (!is_auto && (!value || !(*value > 0.0)))
+    if (resolved.node.IsDefined() && !is_auto && (!value || !(*value > 0.0)))  // undefined: reported already
       context.error(node, "run.time_step", "expected auto or a time step > 0 s, got " + describeNode(resolved.node) + resolved.origin);
     settings.auto_time_step = is_auto;
     if (value) settings.time_step = *value;
@@ -262,16 +262,16 @@ void readRunSettings(LoaderContext& context, const YAML::Node& root) {
   if (const auto node = run["end_time"]) {
     const auto resolved = context.substitute(node, "run.end_time");
     const auto value = scalarAsDouble(resolved.node);
-    if (!value || !(*value > 0.0))
+    if (value && *value > 0.0) settings.end_time = *value;
+    else if (resolved.node.IsDefined())
       context.error(node, "run.end_time", "expected a simulated time > 0 s, got " + describeNode(resolved.node) + resolved.origin);
-    else settings.end_time = *value;
   }
   if (const auto node = run["seed"]) {
     const auto resolved = context.substitute(node, "run.seed");
     const auto value = scalarAsInt(resolved.node);
-    if (!value || *value < 0)
+    if (value && *value >= 0) settings.seed = static_cast<std::uint64_t>(*value);
+    else if (resolved.node.IsDefined())
       context.error(node, "run.seed", "expected a whole number >= 0, got " + describeNode(resolved.node) + resolved.origin);
-    else settings.seed = static_cast<std::uint64_t>(*value);
   }
 }
 
