@@ -3,6 +3,7 @@ set(BEDLOAD_PLUGINS
     averager_slices
     contact_spring_dashpot
     post_particle_snapshots
+    post_predictive_model
     post_surface_diameter
     post_transport_rate
     drag_dallavalle

@@ -86,13 +86,18 @@ void printHeadline(const nlohmann::json& summary, const std::filesystem::path& o
   const auto number = [&summary](const char* key) {
     return summary.contains(key) && summary[key].is_number() ? fmt::format("{:.4g}", summary[key].get<double>()) : "-";
   };
-  if (summary.contains("theta"))
+  const bool bedload = summary.contains("qs_star");
+  if (bedload)
     fmt::print("theta = {} (theta_reynolds = {}), Q_s* = {} +- {} (Q_s = {} m^2/s), dbar_surf = {}\n", number("theta"),
                number("theta_reynolds"), number("qs_star"), number("qs_star_stderr"), number("qs"), number("dsurf_bar"));
+  if (summary.contains("delta_q_star"))
+    fmt::print("theta = {}: Delta Q* = {}, Delta v = {} sqrt(g d_l), z_1 = {} m, z_i = {} m{}\n", number("theta"),
+               number("delta_q_star"), number("delta_v_over_sqrt_g_dl"), number("z_1"), number("z_i"),
+               summary.value("model_note", std::string()).empty() ? "" : " (" + summary["model_note"].get<std::string>() + ")");
   fmt::print("results: {} and {}\n", (out_dir / "summary.json").string(), (out_dir / "profiles.h5").string());
   if (summary.contains("snapshots"))
     fmt::print("particle snapshots (ParaView): {}\n", summary["snapshots"].get<std::string>());
-  if (summary.contains("theta"))
+  if (bedload)
     fmt::print("profile plots: /usr/bin/python3 tools/plot_profiles {}  (PNGs in {})\n", out_dir.string(),
                (out_dir / "plots").string());
 }
