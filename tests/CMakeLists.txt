@@ -64,11 +64,15 @@ add_test(NAME workflows.binary_collision
 add_test(NAME workflows.coupled_balance
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_coupled_balance.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows/coupled_bed.yaml)
+add_test(NAME workflows.additional_transport
+         COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_additional_transport.py ${BEDLOAD_EXE}
+                 ${PROJECT_SOURCE_DIR}/workflows)
 add_test(NAME workflows.transport_rate
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_transport_rate.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows/coupled_bed.yaml)
 set_tests_properties(workflows.invalid_corpus workflows.swap_closure workflows.shipped_run_check schemas.up_to_date
                      workflows.binary_collision workflows.coupled_balance workflows.transport_rate
+                     workflows.additional_transport
                      PROPERTIES LABELS workflows)
 # Slow checks: ctest --test-dir build -L slow
 add_test(NAME slow.dry_incline

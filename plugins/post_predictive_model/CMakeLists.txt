@@ -1,1 +1,1 @@
-bedload_add_plugin(post_predictive_model SOURCES quadrature.cpp mobility_model.cpp predictive_mobility.cpp ENTRY entry.cpp)
+bedload_add_plugin(post_predictive_model SOURCES quadrature.cpp mobility_model.cpp predictive_mobility.cpp additional_transport.cpp mobility_comparison.cpp ENTRY entry.cpp)

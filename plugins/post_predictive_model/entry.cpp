@@ -1,4 +1,14 @@
 #include "bedload/core/plugin_api.hpp"
+#include "mobility_comparison.hpp"
 #include "predictive_mobility.hpp"
 
-BEDLOAD_PLUGIN("post_predictive_model", "1.0.0", bedload::plugins::registerPredictiveMobility)
+namespace bedload::plugins {
+
+void registerMobilityAnalysis(Registrar& registrar) {
+  registerPredictiveMobility(registrar);
+  registerMobilityComparison(registrar);
+}
+
+}  // namespace bedload::plugins
+
+BEDLOAD_PLUGIN("post_predictive_model", "1.0.0", bedload::plugins::registerMobilityAnalysis)

@@ -1,12 +1,14 @@
 // The paper's predictive model (plugins/post_predictive_model): against an
 // independent fine double trapezoid, the paper's own number, and the model's
 // limits (r = 1, interface below z_1, interface above z_2), convergence in the
-// quadrature tolerance, and monotonicity in theta and N_l.
+// quadrature tolerance, and monotonicity in theta and N_l; Delta Q from DEM
+// profiles on synthetic profiles with a closed-form answer.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
+#include "post_predictive_model/additional_transport.hpp"
 #include "post_predictive_model/mobility_model.hpp"
 #include "post_predictive_model/quadrature.hpp"
 
@@ -108,6 +110,35 @@ TEST(PredictiveModel, GrowsWithThetaAndFallsWithLayers) {
     EXPECT_LT(delta_q, previous) << layers;
     previous = delta_q;
   }
+}
+
+// Step concentration phi_0 below z = 0, linear velocity a (z - z_0) above z_0 = -5 mm, and a
+// mixture that slips by dv above z_i = -2 mm (on slices of 0.1 mm, edges at z_0, z_i and 0):
+//   Delta v = dv,  Delta Q1 = (r - 1) phi_0 a (z_i - z_0)^2 / 2,  Delta Q2 = dv phi_0 (0 - z_i).
+TEST(AdditionalTransport, ClosedFormOnSyntheticProfiles) {
+  const double phi_0 = 0.6, a = 40.0, z_0 = -5e-3, z_i = -2e-3, dv = 0.03, ratio = 2.0, h = 1e-4;
+  TransportProfiles reference, mixture;
+  for (int k = 0; k < 200; ++k) {
+    const double z = -0.01 + (k + 0.5) * h;
+    const double velocity = z > z_0 ? a * (z - z_0) : 0.0;
+    reference.z.push_back(z);
+    reference.phi.push_back(z < 0.0 ? phi_0 : 0.0);
+    reference.vx.push_back(velocity);
+    mixture.z.push_back(z);
+    mixture.phi.push_back(reference.phi.back());
+    mixture.vx.push_back(z > z_i ? velocity + dv : 0.5 * velocity);  // below z_i: anything
+  }
+  const ProfileTransport result = additionalTransportFromProfiles(reference, mixture, z_i, ratio);
+  EXPECT_NEAR(result.delta_v, dv, 1e-14);
+  EXPECT_NEAR(result.delta_q1, (ratio - 1.0) * phi_0 * a * (z_i - z_0) * (z_i - z_0) / 2.0, 1e-15);
+  EXPECT_NEAR(result.delta_q2, dv * phi_0 * (0.0 - z_i), 1e-15);
+  EXPECT_NEAR(result.delta_q, result.delta_q1 + result.delta_q2, 1e-18);
+}
+
+TEST(AdditionalTransport, SliceIntegralCountsTheStraddlingSliceByItsShare) {
+  const std::vector<double> z = {0.5, 1.5, 2.5}, values = {1.0, 10.0, 100.0};
+  EXPECT_DOUBLE_EQ(sliceIntegral(z, values, 1.25, 2.5), 0.75 * 10.0 + 0.5 * 100.0);
+  EXPECT_DOUBLE_EQ(sliceIntegral(z, values, -1e300, 1e300), 111.0);
 }
 
 }  // namespace

@@ -19,6 +19,8 @@ import h5py
 
 # Smaller boxes for the paper-sized scenes, so that settling their beds stays cheap here.
 SETTINGS = {"bidisperse_bedload.yaml": ["domain_length=10"], "monodisperse_reference.yaml": ["domain_length=10"]}
+# Workflows that read finished runs: checked here, run in their own test (check_additional_transport.py).
+CHECK_ONLY = {"additional_transport.yaml"}
 RUN_KEYS = ["workflow", "version", "seed", "threads", "wall_seconds", "simulated_time", "steps", "n_particles",
             "particle_steps_per_second"]
 
@@ -51,6 +53,9 @@ def main():
         check = subprocess.run([bedload, "check", str(workflow)], capture_output=True, text=True)
         if check.returncode != 0:
             failures.append(f"{workflow.name}: check failed: {check.stderr}")
+            continue
+        if workflow.name in CHECK_ONLY:
+            passed += 1
             continue
         with tempfile.TemporaryDirectory() as out:
             out = pathlib.Path(out)

@@ -2,6 +2,7 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace bedload {
@@ -137,5 +138,28 @@ void OutputStore::appendDoubles(const std::string& path, const std::vector<doubl
 }
 
 void OutputStore::flush() { check(H5Fflush(handle_, H5F_SCOPE_GLOBAL), "flush " + file_.string()); }
+
+std::vector<double> readDoubles(const std::filesystem::path& file, const std::string& path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const hid_t handle = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (handle < 0) throw std::runtime_error("cannot open " + file.string() + " (not an HDF5 file of a finished run?)");
+  std::vector<double> values;
+  std::string problem;
+  if (!exists(handle, path)) {
+    problem = file.string() + " has no dataset " + path;
+  } else {
+    const hid_t dataset = H5Dopen2(handle, path.c_str(), H5P_DEFAULT);
+    const hid_t space = H5Dget_space(dataset);
+    const hssize_t count = H5Sget_simple_extent_npoints(space);
+    values.resize(static_cast<std::size_t>(std::max<hssize_t>(count, 0)));
+    if (H5Dread(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+      problem = "cannot read " + path + " of " + file.string();
+    H5Sclose(space);
+    H5Dclose(dataset);
+  }
+  H5Fclose(handle);
+  if (!problem.empty()) throw std::runtime_error(problem);
+  return values;
+}
 
 }  // namespace bedload

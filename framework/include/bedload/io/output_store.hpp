@@ -38,4 +38,8 @@ class BEDLOAD_API OutputStore {
   std::map<std::string, std::int64_t> growing_;  // open appendable datasets
 };
 
+// The 1-D double dataset `path` of a finished run's HDF5 file (e.g. /profiles/vx);
+// throws std::runtime_error naming the file and the dataset when either is missing.
+BEDLOAD_API std::vector<double> readDoubles(const std::filesystem::path& file, const std::string& path);
+
 }  // namespace bedload
