@@ -52,7 +52,7 @@ target_link_libraries(bedload_framework
   PRIVATE HDF5::HDF5)
 bedload_set_warnings(bedload_framework)
 
-add_executable(bedload app/main.cpp app/commands.cpp app/schema.cpp)
+add_executable(bedload app/main.cpp app/commands.cpp app/schema.cpp app/campaign.cpp app/campaign_table.cpp)
 target_link_libraries(bedload PRIVATE bedload_framework CLI11::CLI11)
 set_target_properties(bedload PROPERTIES BUILD_RPATH "${CMAKE_BINARY_DIR}/lib")
 bedload_set_warnings(bedload)

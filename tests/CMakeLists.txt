@@ -8,6 +8,8 @@ add_executable(bedload_tests
   unit/test_params.cpp
   unit/test_workflow.cpp
   unit/test_registry.cpp
+  unit/test_regime_map.cpp
+  ${PROJECT_SOURCE_DIR}/framework/app/campaign_table.cpp
   plugins/test_drag_closures.cpp
   plugins/test_plugin_loader.cpp
   plugins/test_surface_diameter.cpp
@@ -21,7 +23,8 @@ add_executable(bedload_tests
   support/temp_files.cpp
   support/dem_scenes.cpp
   support/runs.cpp)
-target_include_directories(bedload_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/plugins)
+target_include_directories(bedload_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/plugins
+                           ${PROJECT_SOURCE_DIR}/framework/app)
 target_link_libraries(bedload_tests PRIVATE bedload::framework GTest::gtest_main
   drag_dallavalle_objects drag_stokes_objects stage_settling_sphere_objects test_nodes_objects
   contact_spring_dashpot_objects stage_dem_objects stage_binary_collision_objects stage_granular_bed_objects
@@ -67,12 +70,15 @@ add_test(NAME workflows.coupled_balance
 add_test(NAME workflows.additional_transport
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_additional_transport.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows)
+add_test(NAME workflows.campaign
+         COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_campaign.py ${BEDLOAD_EXE}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/workflows/campaigns)
 add_test(NAME workflows.transport_rate
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_transport_rate.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows/coupled_bed.yaml)
 set_tests_properties(workflows.invalid_corpus workflows.swap_closure workflows.shipped_run_check schemas.up_to_date
                      workflows.binary_collision workflows.coupled_balance workflows.transport_rate
-                     workflows.additional_transport
+                     workflows.additional_transport workflows.campaign
                      PROPERTIES LABELS workflows)
 # Slow checks: ctest --test-dir build -L slow
 add_test(NAME slow.dry_incline

@@ -14,13 +14,13 @@
 
 namespace bedload::app {
 
-namespace {
-
 Registry builtinRegistry() {
   Registry registry;
   registerBuiltinTypes(registry);
   return registry;
 }
+
+namespace {
 
 // Runs `body`, mapping the framework's exceptions to exit codes and messages.
 template <class Body>

@@ -27,6 +27,8 @@ int checkCommand(const RunArguments& arguments);
 int pluginsCommand(bool as_json);
 int schemaCommand(const std::filesystem::path& out_dir);
 
+// Registry with the built-in types only (a workflow loads the plugins it lists).
+Registry builtinRegistry();
 // Registry with the built-in types and every plugin library in the search path.
 Registry fullRegistry();
 // JSON description of every registered type (`bedload plugins --json`).

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bedload/version.hpp"
+#include "campaign.hpp"
 #include "commands.hpp"
 
 namespace {
@@ -38,6 +39,13 @@ int main(int argc, char** argv) {
   auto* schema = cli.add_subcommand("schema", "write the JSON Schemas of the workflow format and every type");
   schema->add_option("--out", schema_dir, "folder to write to")->required();
 
+  bedload::app::CampaignArguments campaign_arguments;
+  auto* campaign = cli.add_subcommand("campaign", "run a sweep of cases, their references and analysis (resumable)");
+  campaign->add_option("campaign", campaign_arguments.file, "campaign YAML file")->required()->check(CLI::ExistingFile);
+  campaign->add_option("--out", campaign_arguments.out_dir, "campaign folder (default runs/<campaign name>/)");
+  campaign->add_option("--threads", campaign_arguments.threads, "thread budget shared by the cases")
+      ->check(CLI::Range(1, 1024));
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -47,5 +55,6 @@ int main(int argc, char** argv) {
   if (*run) return bedload::app::runCommand(run_arguments);
   if (*check) return bedload::app::checkCommand(check_arguments);
   if (*plugins) return bedload::app::pluginsCommand(as_json);
+  if (*campaign) return bedload::app::campaignCommand(campaign_arguments);
   return bedload::app::schemaCommand(schema_dir);
 }

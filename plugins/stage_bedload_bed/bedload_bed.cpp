@@ -11,6 +11,8 @@
 #include <random>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "bedload/dem/engine.hpp"
 #include "bedload/dem/slice_volumes.hpp"
 #include "bedload/runtime/run_context.hpp"
@@ -229,7 +231,7 @@ bool BedloadBed::load(const std::filesystem::path& file) {
 // Written to a temporary file and renamed, so a stopped run never leaves half a bed.
 void BedloadBed::save(const std::filesystem::path& file) const {
   std::filesystem::create_directories(file.parent_path());
-  const auto temporary = file.string() + ".tmp";
+  const auto temporary = file.string() + ".tmp" + std::to_string(getpid());  // concurrent runs may settle the same bed
   {
     std::ofstream out(temporary, std::ios::binary);
     const std::uint64_t count = particles_->size();

@@ -1,0 +1,54 @@
+#!/usr/bin/python3
+"""`bedload campaign` on a tiny sweep (campaigns/tiny.yaml: two theta at N_l = 2
+and their references): every case completes and the table has a row per
+mixture; after a case is made unfinished (its summary removed), a second call
+runs that case only and gives the same table, byte for byte; with references
+that fail (campaigns/tiny_failing_reference.yaml) the mixtures still run and
+their rows say failed, naming the reference and its cause.
+
+usage: check_campaign.py BEDLOAD CAMPAIGN_DIR"""
+import csv
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+
+def campaign(bedload, spec, out):
+    result = subprocess.run([bedload, "campaign", str(spec), "--out", str(out), "--threads", "2"], capture_output=True,
+                            text=True)
+    return result.returncode, result.stdout + result.stderr
+
+
+def main():
+    bedload, campaigns = sys.argv[1], Path(sys.argv[2])
+    problems = []
+    with tempfile.TemporaryDirectory() as folder:
+        out = Path(folder) / "tiny"
+        code, log = campaign(bedload, campaigns / "tiny.yaml", out)
+        table = (out / "campaign.csv").read_text()
+        rows = list(csv.DictReader(table.splitlines()))
+        print(table)
+        if code != 0 or [row["status"] for row in rows] != ["completed", "completed"]:
+            problems.append(f"first call: exit {code}, statuses {[row['status'] for row in rows]}\n{log}")
+        (out / "cases" / "theta0.45_nl2" / "summary.json").unlink()
+        code, log = campaign(bedload, campaigns / "tiny.yaml", out)
+        if "3 finished already, 1 to run" not in log or "case theta0.45_nl2: started" not in log:
+            problems.append(f"the restart did not run exactly the unfinished case:\n{log}")
+        if (out / "campaign.csv").read_text() != table:
+            problems.append("the restarted campaign gives another table")
+
+        out = Path(folder) / "failing"
+        code, log = campaign(bedload, campaigns / "tiny_failing_reference.yaml", out)
+        rows = list(csv.DictReader((out / "campaign.csv").read_text().splitlines()))
+        mixtures_done = all((out / "cases" / row["case"] / "summary.json").exists() for row in rows)
+        if not rows or not mixtures_done or any(row["status"] != "failed" or "reference_theta" not in row["message"]
+                                                or "overlap" not in row["message"] for row in rows):
+            problems.append(f"failed references not recorded: {rows}\n{log}")
+        else:
+            print("failed case recorded as:", rows[0]["message"])
+    if problems:
+        raise SystemExit("\n".join(problems))
+
+
+main()
