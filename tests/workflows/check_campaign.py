@@ -4,7 +4,8 @@ and their references): every case completes and the table has a row per
 mixture; after a case is made unfinished (its summary removed), a second call
 runs that case only and gives the same table, byte for byte; with references
 that fail (campaigns/tiny_failing_reference.yaml) the mixtures still run and
-their rows say failed, naming the reference and its cause.
+their rows say failed, naming the reference and its cause. tools/plot_campaign
+draws the table's figures.
 
 usage: check_campaign.py BEDLOAD CAMPAIGN_DIR"""
 import csv
@@ -12,6 +13,8 @@ import subprocess
 import sys
 import tempfile
 from pathlib import Path
+
+TOOLS = Path(__file__).resolve().parents[2] / "tools"
 
 
 def campaign(bedload, spec, out):
@@ -31,6 +34,9 @@ def main():
         print(table)
         if code != 0 or [row["status"] for row in rows] != ["completed", "completed"]:
             problems.append(f"first call: exit {code}, statuses {[row['status'] for row in rows]}\n{log}")
+        plots = subprocess.run([sys.executable, str(TOOLS / "plot_campaign"), str(out)], capture_output=True, text=True)
+        if plots.returncode != 0 or not (out / "plots" / "regimes.png").exists():
+            problems.append(f"plot_campaign failed: {plots.stderr}")
         (out / "cases" / "theta0.45_nl2" / "summary.json").unlink()
         code, log = campaign(bedload, campaigns / "tiny.yaml", out)
         if "3 finished already, 1 to run" not in log or "case theta0.45_nl2: started" not in log:

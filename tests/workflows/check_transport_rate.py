@@ -2,7 +2,8 @@
 """Q_s of the coupled_bed workflow (transport_rate, the mean of its series from
 average_start on) must equal the integral of the time-averaged per-class
 transport profiles sum_c integral q_s,c dz of profiles.h5 to rounding (1e-12),
-and Q_s* must be Q_s / sqrt((rho_p/rho_f - 1) g d_l^3).
+and Q_s* must be Q_s / sqrt((rho_p/rho_f - 1) g d_l^3); tools/plot_profiles draws
+the run's figures.
 
 usage: check_transport_rate.py BEDLOAD WORKFLOW"""
 import json
@@ -22,6 +23,10 @@ def main():
         subprocess.run([bedload, "run", workflow, "--set", "end_time=0.6", "--set", "average_start=0.2", "--out",
                         str(out)], check=True, capture_output=True)
         summary = json.loads((out / "summary.json").read_text())
+        plots = subprocess.run([sys.executable, str(Path(__file__).resolve().parents[2] / "tools" / "plot_profiles"),
+                                str(out)], capture_output=True, text=True)
+        if plots.returncode != 0 or not (out / "plots" / "friction.png").exists():
+            raise SystemExit(f"plot_profiles failed: {plots.stderr}")
         with h5py.File(out / "profiles.h5", "r") as f:
             z = f["/profiles/z"][:]
             profile_rate = sum(f["/profiles/" + name][:].sum() for name in f["/profiles"] if name.startswith("qs_"))
