@@ -53,6 +53,8 @@ def validate_workflows(schema_dir, workflow_dir):
     validator = jsonschema.Draft7Validator(envelope, resolver=resolver)
     problems, count = [], 0
     for workflow in sorted(workflow_dir.glob("*.yaml")):
+        if "format: bedload-campaign/1" in workflow.read_text():
+            continue  # a campaign, not a workflow (tested by check_campaign.py)
         count += 1
         if not workflow.read_text().startswith("# yaml-language-server: $schema="):
             problems.append(f"{workflow.name}: missing the yaml-language-server schema header")

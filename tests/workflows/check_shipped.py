@@ -50,6 +50,8 @@ def main():
     bedload, workflow_dir = sys.argv[1], pathlib.Path(sys.argv[2])
     failures, passed = [], 0
     for workflow in sorted(workflow_dir.glob("*.yaml")):
+        if "format: bedload-campaign/1" in workflow.read_text():
+            continue  # a campaign, not a workflow (tested by check_campaign.py)
         check = subprocess.run([bedload, "check", str(workflow)], capture_output=True, text=True)
         if check.returncode != 0:
             failures.append(f"{workflow.name}: check failed: {check.stderr}")
