@@ -43,21 +43,14 @@ ParamDecl MobilityComparison::validParams() {
   decl.addDouble("slope", "tan(a) of both runs (for the predictive model)").unit("1").defaultValue(0.1).greaterThan(0.0);
   decl.addDouble("density_ratio", "rho_p / rho_f of both runs").unit("1").defaultValue(2.5).greaterThan(1.0);
   decl.addDouble("gravity", "|g|").unit("m/s^2").defaultValue(9.81).greaterThan(0.0);
-  decl.addDouble("mu_1", "mu(I) static friction").unit("1").defaultValue(0.35).greaterThan(0.0);
-  decl.addDouble("mu_2", "mu(I) friction at large I").unit("1").defaultValue(0.97).greaterThan(0.0);
-  decl.addDouble("inertial_0", "mu(I) constant I_0").unit("1").defaultValue(0.69).greaterThan(0.0);
-  decl.addDouble("phi_max", "solid fraction of the model's idealised bed").unit("1").defaultValue(0.61).greaterThan(0.0)
-      .lessThan(0.75);
-  decl.addDouble("tolerance", "relative tolerance of the model's quadrature").unit("1").defaultValue(1.0e-10)
-      .greaterThan(0.0).lessThan(1.0e-2);
+  declareModelParams(decl);
   return decl;
 }
 
 MobilityComparison::MobilityComparison(const ParamSet& params)
     : mixture_run_(params.getString("mixture_run")),
       reference_run_(params.getString("reference_run")),
-      rheology_{params.getDouble("mu_1"), params.getDouble("mu_2"), params.getDouble("inertial_0"),
-                params.getDouble("phi_max")},
+      rheology_(rheologyOf(params)),
       slope_(params.getDouble("slope")),
       density_ratio_(params.getDouble("density_ratio")),
       gravity_(params.getDouble("gravity")),

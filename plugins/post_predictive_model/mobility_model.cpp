@@ -7,6 +7,20 @@
 
 namespace bedload::plugins {
 
+void declareModelParams(ParamDecl& decl) {
+  decl.addDouble("mu_1", "mu(I) static friction").unit("1").defaultValue(0.35).greaterThan(0.0);
+  decl.addDouble("mu_2", "mu(I) friction at large I").unit("1").defaultValue(0.97).greaterThan(0.0);
+  decl.addDouble("inertial_0", "mu(I) constant I_0").unit("1").defaultValue(0.69).greaterThan(0.0);
+  decl.addDouble("phi_max", "solid fraction of the idealised bed").unit("1").defaultValue(0.61).greaterThan(0.0)
+      .lessThan(0.75);
+  decl.addDouble("tolerance", "relative tolerance of the quadrature").unit("1").defaultValue(1.0e-10).greaterThan(0.0)
+      .lessThan(1.0e-2);
+}
+
+MobilityRheology rheologyOf(const ParamSet& params) {
+  return {params.getDouble("mu_1"), params.getDouble("mu_2"), params.getDouble("inertial_0"), params.getDouble("phi_max")};
+}
+
 MobilityModel::MobilityModel(const MobilityScene& scene, const MobilityRheology& rheology)
     : scene_(scene), rheology_(rheology) {
   const double angle = std::atan(scene.slope), g = scene.gravity, phi = rheology.phi_max;

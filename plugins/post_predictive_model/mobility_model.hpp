@@ -22,6 +22,8 @@
 
 #include <string>
 
+#include "bedload/core/params.hpp"
+
 namespace bedload::plugins {
 
 struct MobilityScene {
@@ -43,6 +45,10 @@ struct MobilityPrediction {
   double delta_q1 = 0.0, delta_q2 = 0.0, delta_q = 0.0, delta_q_star = 0.0;
   int evaluations = 0;  // integrand calls of the quadrature
 };
+
+// The parameters mu_1, mu_2, inertial_0, phi_max and tolerance (the paper's defaults), and their values.
+void declareModelParams(ParamDecl& decl);
+MobilityRheology rheologyOf(const ParamSet& params);
 
 class MobilityModel {
  public:

@@ -23,10 +23,6 @@ MobilityScene sceneOf(const ParamSet& params) {
   return scene;
 }
 
-MobilityRheology rheologyOf(const ParamSet& params) {
-  return {params.getDouble("mu_1"), params.getDouble("mu_2"), params.getDouble("inertial_0"), params.getDouble("phi_max")};
-}
-
 void checkModel(const ParamSet& params, std::vector<ParamIssue>& issues) {
   if (params.getDouble("d_small") > params.getDouble("d_large"))
     issues.push_back({"d_small", "d_small must not exceed d_large"});
@@ -62,13 +58,7 @@ ParamDecl PredictiveMobility::validParams() {
   decl.addDouble("density", "grain density rho_p").unit("kg/m^3").defaultValue(2500.0).greaterThan(0.0);
   decl.addDouble("fluid_density", "rho_f").unit("kg/m^3").defaultValue(1000.0).greaterThan(0.0);
   decl.addDouble("gravity", "|g|").unit("m/s^2").defaultValue(9.81).greaterThan(0.0);
-  decl.addDouble("mu_1", "mu(I) static friction").unit("1").defaultValue(0.35).greaterThan(0.0);
-  decl.addDouble("mu_2", "mu(I) friction at large I").unit("1").defaultValue(0.97).greaterThan(0.0);
-  decl.addDouble("inertial_0", "mu(I) constant I_0").unit("1").defaultValue(0.69).greaterThan(0.0);
-  decl.addDouble("phi_max", "solid fraction of the idealised bed").unit("1").defaultValue(0.61).greaterThan(0.0)
-      .lessThan(0.75);
-  decl.addDouble("tolerance", "relative tolerance of the quadrature").unit("1").defaultValue(1.0e-10).greaterThan(0.0)
-      .lessThan(1.0e-2);
+  declareModelParams(decl);
   decl.addDouble("bed_height", "depth of the written profile, in d_large").unit("1").defaultValue(8.5).greaterThan(0.0);
   decl.addInt("profile_points", "points of the written profile").unit("1").defaultValue(400).atLeast(2);
   decl.addDoubleList("theta_list", "grid: Shields numbers (with n_large_layers_list)").unit("1")
