@@ -72,7 +72,7 @@ add_test(NAME workflows.additional_transport
                  ${PROJECT_SOURCE_DIR}/workflows)
 add_test(NAME workflows.campaign
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_campaign.py ${BEDLOAD_EXE}
-                 ${CMAKE_CURRENT_SOURCE_DIR}/workflows/campaigns)
+                 ${PROJECT_SOURCE_DIR}/workflows ${CMAKE_CURRENT_SOURCE_DIR}/workflows/campaigns)
 add_test(NAME workflows.transport_rate
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_transport_rate.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows/coupled_bed.yaml)

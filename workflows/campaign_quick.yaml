@@ -1,14 +1,15 @@
-# A tiny campaign of the quickstart scene (10 d_s box): two Shields numbers,
-# two bed compositions, and the monodisperse reference of each theta; about
-# 10 minutes on 2 cores. The table is runs/campaign_quick/campaign.csv.
-#   bedload campaign workflows/campaign_quick.yaml --threads 2
+# A tiny campaign of the quickstart scene in a 9 d_s box: two Shields numbers
+# at N_l = 2 and the monodisperse reference of each, 0.5 s of spin-up and 1 s
+# of averaging: a few minutes on 2 cores. The campaign test runs it shorter
+# still (`--set spinup_time=0.05 --set average_time=0.1`).
+#   bedload campaign workflows/campaign_quick.yaml --threads 2 && tools/plot_campaign runs/campaign_quick
 format: bedload-campaign/1
 name: campaign_quick
 workflow: quickstart.yaml
-set: {spinup_time: 1.0, average_time: 1.0}
+set: {spinup_time: 0.5, average_time: 1.0, domain_length: 9.0, snapshot_interval: 10.0, sample_steps: 50}
 grid:
   theta: [0.3, 0.45]
-  n_large_layers: [1, 2]
+  n_large_layers: [2]
 reference: {mixture: monodisperse}
 threads_per_case: 1
 regimes: {mixed_surface_below: 0.95, model_error_percent: 10, creeping_gap: 1.0}

@@ -393,6 +393,7 @@ class CampaignRunner {
 int campaignCommand(const CampaignArguments& arguments) {
   try {
     CampaignSpec spec = SpecReader(arguments.file).read();
+    spec.common_sets.insert(spec.common_sets.end(), arguments.overrides.begin(), arguments.overrides.end());
     const auto out = arguments.out_dir.empty() ? std::filesystem::path("runs") / spec.name : arguments.out_dir;
     struct sigaction action {};
     action.sa_handler = onStopSignal;  // no SA_RESTART: waitpid returns, and the cases are told to stop

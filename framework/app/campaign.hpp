@@ -12,6 +12,7 @@
 //   threads_per_case: 1
 //   regimes: {mixed_surface_below: 0.95, model_error_percent: 10, creeping_gap: 1.0}
 //
+// `bedload campaign FILE --set NAME=VALUE` adds an override to every case (after `set:`).
 // Each case runs `bedload run WORKFLOW --set ...` in <out>/cases/<case>/ (beds
 // cached in <out>/cases/bed_cache, shared by all cases); up to
 // threads / threads_per_case cases at once. A case whose summary.json says
@@ -26,11 +27,14 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace bedload::app {
 
 struct CampaignArguments {
   std::filesystem::path file;
+  std::vector<std::string> overrides;  // --set NAME=VALUE for every case, after the file's `set:`
   std::filesystem::path out_dir;  // empty: runs/<campaign name>/
   int threads = 1;
 };

@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   bedload::app::CampaignArguments campaign_arguments;
   auto* campaign = cli.add_subcommand("campaign", "run a sweep of cases, their references and analysis (resumable)");
   campaign->add_option("campaign", campaign_arguments.file, "campaign YAML file")->required()->check(CLI::ExistingFile);
+  campaign->add_option("--set", campaign_arguments.overrides, "override NAME=VALUE (or COMPONENT.PARAM=VALUE) in every case");
   campaign->add_option("--out", campaign_arguments.out_dir, "campaign folder (default runs/<campaign name>/)");
   campaign->add_option("--threads", campaign_arguments.threads, "thread budget shared by the cases")
       ->check(CLI::Range(1, 1024));

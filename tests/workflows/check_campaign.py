@@ -1,13 +1,13 @@
 #!/usr/bin/python3
-"""`bedload campaign` on a tiny sweep (campaigns/tiny.yaml: two theta at N_l = 2
-and their references): every case completes and the table has a row per
+"""`bedload campaign` on workflows/campaign_quick.yaml (two theta at N_l = 2 and
+their references), shortened to 0.15 s a case with --set: every case completes and the table has a row per
 mixture; after a case is made unfinished (its summary removed), a second call
 runs that case only and gives the same table, byte for byte; with references
 that fail (campaigns/tiny_failing_reference.yaml) the mixtures still run and
 their rows say failed, naming the reference and its cause. tools/plot_campaign
 draws the table's figures.
 
-usage: check_campaign.py BEDLOAD CAMPAIGN_DIR"""
+usage: check_campaign.py BEDLOAD WORKFLOW_DIR CAMPAIGN_DIR"""
 import csv
 import subprocess
 import sys
@@ -17,18 +17,21 @@ from pathlib import Path
 TOOLS = Path(__file__).resolve().parents[2] / "tools"
 
 
-def campaign(bedload, spec, out):
-    result = subprocess.run([bedload, "campaign", str(spec), "--out", str(out), "--threads", "2"], capture_output=True,
-                            text=True)
+SHORT = ["--set", "spinup_time=0.05", "--set", "average_time=0.1"]
+
+
+def campaign(bedload, spec, out, settings=()):
+    result = subprocess.run([bedload, "campaign", str(spec), "--out", str(out), "--threads", "2", *settings],
+                            capture_output=True, text=True)
     return result.returncode, result.stdout + result.stderr
 
 
 def main():
-    bedload, campaigns = sys.argv[1], Path(sys.argv[2])
+    bedload, workflows, campaigns = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])
     problems = []
     with tempfile.TemporaryDirectory() as folder:
-        out = Path(folder) / "tiny"
-        code, log = campaign(bedload, campaigns / "tiny.yaml", out)
+        out = Path(folder) / "quick"
+        code, log = campaign(bedload, workflows / "campaign_quick.yaml", out, SHORT)
         table = (out / "campaign.csv").read_text()
         rows = list(csv.DictReader(table.splitlines()))
         print(table)
@@ -38,7 +41,7 @@ def main():
         if plots.returncode != 0 or not (out / "plots" / "regimes.png").exists():
             problems.append(f"plot_campaign failed: {plots.stderr}")
         (out / "cases" / "theta0.45_nl2" / "summary.json").unlink()
-        code, log = campaign(bedload, campaigns / "tiny.yaml", out)
+        code, log = campaign(bedload, workflows / "campaign_quick.yaml", out, SHORT)
         if "3 finished already, 1 to run" not in log or "case theta0.45_nl2: started" not in log:
             problems.append(f"the restart did not run exactly the unfinished case:\n{log}")
         if (out / "campaign.csv").read_text() != table:

@@ -1,4 +1,4 @@
-# As tiny.yaml, but the references stop at once (an overlap limit below the
+# A campaign_quick-like sweep whose references stop at once (an overlap limit below the
 # settled bed's): their mixtures are recorded as failed, with the message.
 format: bedload-campaign/1
 name: tiny_failing_reference
