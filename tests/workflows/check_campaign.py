@@ -1,14 +1,17 @@
 #!/usr/bin/python3
 """`bedload campaign` on workflows/campaign_quick.yaml (two theta at N_l = 2 and
-their references), shortened to 0.15 s a case with --set: every case completes and the table has a row per
-mixture; after a case is made unfinished (its summary removed), a second call
-runs that case only and gives the same table, byte for byte; with references
-that fail (campaigns/tiny_failing_reference.yaml) the mixtures still run and
-their rows say failed, naming the reference and its cause. tools/plot_campaign
-draws the table's figures.
+their references), shortened to 0.15 s a case with --set: every case completes
+and the table has a row per mixture; a second campaign stopped (SIGTERM) once
+its first case has completed, then run again, runs only the unfinished cases
+and gives the same table, byte for byte; with references that fail
+(campaigns/tiny_failing_reference.yaml) the mixtures still run and their rows
+say failed, naming the reference and its cause. tools/plot_campaign draws the
+table's figures.
 
 usage: check_campaign.py BEDLOAD WORKFLOW_DIR CAMPAIGN_DIR"""
 import csv
+import re
+import signal
 import subprocess
 import sys
 import tempfile
@@ -26,6 +29,21 @@ def campaign(bedload, spec, out, settings=()):
     return result.returncode, result.stdout + result.stderr
 
 
+def stop_after_first_case(bedload, spec, out):
+    """Starts the campaign, stops it (SIGTERM) once a case has completed; the case's name and the exit code."""
+    process = subprocess.Popen([bedload, "campaign", str(spec), "--out", str(out), "--threads", "2", *SHORT],
+                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    first = None
+    for line in process.stdout:
+        match = re.search(r"case (\S+): completed", line)
+        if match:
+            first = match.group(1)
+            process.send_signal(signal.SIGTERM)
+            break
+    process.communicate()
+    return first, process.returncode
+
+
 def main():
     bedload, workflows, campaigns = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])
     problems = []
@@ -40,12 +58,15 @@ def main():
         plots = subprocess.run([sys.executable, str(TOOLS / "plot_campaign"), str(out)], capture_output=True, text=True)
         if plots.returncode != 0 or not (out / "plots" / "regimes.png").exists():
             problems.append(f"plot_campaign failed: {plots.stderr}")
-        (out / "cases" / "theta0.45_nl2" / "summary.json").unlink()
-        code, log = campaign(bedload, workflows / "campaign_quick.yaml", out, SHORT)
-        if "3 finished already, 1 to run" not in log or "case theta0.45_nl2: started" not in log:
-            problems.append(f"the restart did not run exactly the unfinished case:\n{log}")
-        if (out / "campaign.csv").read_text() != table:
-            problems.append("the restarted campaign gives another table")
+        stopped = Path(folder) / "stopped"
+        first_completed, code = stop_after_first_case(bedload, workflows / "campaign_quick.yaml", stopped)
+        code_again, log = campaign(bedload, workflows / "campaign_quick.yaml", stopped, SHORT)
+        done_before = re.search(r"(\d+) finished already, (\d+) to run", log)
+        print(f"stopped after {first_completed} (exit {code}); the restart: {done_before.group(0) if done_before else log}")
+        if code == 0 or not done_before or not 1 <= int(done_before.group(1)) < 4 or f"case {first_completed}: started" in log:
+            problems.append(f"the restart did not run exactly the unfinished cases:\n{log}")
+        if code_again != 0 or (stopped / "campaign.csv").read_text() != table:
+            problems.append("the stopped and restarted campaign gives another table than the uninterrupted one")
 
         out = Path(folder) / "failing"
         code, log = campaign(bedload, campaigns / "tiny_failing_reference.yaml", out)
