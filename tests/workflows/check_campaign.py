@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""`bedload campaign` on workflows/campaign_quick.yaml (two theta at N_l = 2 and
-their references), shortened to 0.15 s a case with --set: every case completes
+"""`bedload campaign` on workflows/campaign_quick.yaml (two theta at N_l = 2, two
+size ratios, and their references), shortened to 0.15 s a case with --set: every case completes
 and the table has a row per mixture; a second campaign stopped (SIGTERM) once
 its first case has completed, then run again, runs only the unfinished cases
 and gives the same table, byte for byte; with references that fail
@@ -53,17 +53,17 @@ def main():
         table = (out / "campaign.csv").read_text()
         rows = list(csv.DictReader(table.splitlines()))
         print(table)
-        if code != 0 or [row["status"] for row in rows] != ["completed", "completed"]:
+        if code != 0 or [row["status"] for row in rows] != ["completed"] * 4:
             problems.append(f"first call: exit {code}, statuses {[row['status'] for row in rows]}\n{log}")
         plots = subprocess.run([sys.executable, str(TOOLS / "plot_campaign"), str(out)], capture_output=True, text=True)
-        if plots.returncode != 0 or not (out / "plots" / "regimes.png").exists():
+        if plots.returncode != 0 or not (out / "plots" / "size_ratio.png").exists():
             problems.append(f"plot_campaign failed: {plots.stderr}")
         stopped = Path(folder) / "stopped"
         first_completed, code = stop_after_first_case(bedload, workflows / "campaign_quick.yaml", stopped)
         code_again, log = campaign(bedload, workflows / "campaign_quick.yaml", stopped, SHORT)
         done_before = re.search(r"(\d+) finished already, (\d+) to run", log)
         print(f"stopped after {first_completed} (exit {code}); the restart: {done_before.group(0) if done_before else log}")
-        if code == 0 or not done_before or not 1 <= int(done_before.group(1)) < 4 or f"case {first_completed}: started" in log:
+        if code == 0 or not done_before or not 1 <= int(done_before.group(1)) < 8 or f"case {first_completed}: started" in log:
             problems.append(f"the restart did not run exactly the unfinished cases:\n{log}")
         if code_again != 0 or (stopped / "campaign.csv").read_text() != table:
             problems.append("the stopped and restarted campaign gives another table than the uninterrupted one")
