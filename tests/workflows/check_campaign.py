@@ -11,6 +11,7 @@ table's figures.
 usage: check_campaign.py BEDLOAD WORKFLOW_DIR CAMPAIGN_DIR"""
 import csv
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -21,6 +22,8 @@ TOOLS = Path(__file__).resolve().parents[2] / "tools"
 
 
 SHORT = ["--set", "spinup_time=0.05", "--set", "average_time=0.1"]
+BEDS = tempfile.mkdtemp(prefix="bedload_campaign_beds_")  # one bed cache for the three campaigns (absolute path)
+SHARED_BEDS = ["--set", f"bed.cache_folder={BEDS}"]
 
 
 def campaign(bedload, spec, out, settings=()):
@@ -31,7 +34,8 @@ def campaign(bedload, spec, out, settings=()):
 
 def stop_after_first_case(bedload, spec, out):
     """Starts the campaign, stops it (SIGTERM) once a case has completed; the case's name and the exit code."""
-    process = subprocess.Popen([bedload, "campaign", str(spec), "--out", str(out), "--threads", "2", *SHORT],
+    process = subprocess.Popen([bedload, "campaign", str(spec), "--out", str(out), "--threads", "2", *SHORT,
+                                *SHARED_BEDS],
                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     first = None
     for line in process.stdout:
@@ -49,7 +53,7 @@ def main():
     problems = []
     with tempfile.TemporaryDirectory() as folder:
         out = Path(folder) / "quick"
-        code, log = campaign(bedload, workflows / "campaign_quick.yaml", out, SHORT)
+        code, log = campaign(bedload, workflows / "campaign_quick.yaml", out, SHORT + SHARED_BEDS)
         table = (out / "campaign.csv").read_text()
         rows = list(csv.DictReader(table.splitlines()))
         print(table)
@@ -60,7 +64,7 @@ def main():
             problems.append(f"plot_campaign failed: {plots.stderr}")
         stopped = Path(folder) / "stopped"
         first_completed, code = stop_after_first_case(bedload, workflows / "campaign_quick.yaml", stopped)
-        code_again, log = campaign(bedload, workflows / "campaign_quick.yaml", stopped, SHORT)
+        code_again, log = campaign(bedload, workflows / "campaign_quick.yaml", stopped, SHORT + SHARED_BEDS)
         done_before = re.search(r"(\d+) finished already, (\d+) to run", log)
         print(f"stopped after {first_completed} (exit {code}); the restart: {done_before.group(0) if done_before else log}")
         if code == 0 or not done_before or not 1 <= int(done_before.group(1)) < 8 or f"case {first_completed}: started" in log:
@@ -69,7 +73,7 @@ def main():
             problems.append("the stopped and restarted campaign gives another table than the uninterrupted one")
 
         out = Path(folder) / "failing"
-        code, log = campaign(bedload, campaigns / "tiny_failing_reference.yaml", out)
+        code, log = campaign(bedload, campaigns / "tiny_failing_reference.yaml", out, SHARED_BEDS)
         rows = list(csv.DictReader((out / "campaign.csv").read_text().splitlines()))
         mixtures_done = all((out / "cases" / row["case"] / "summary.json").exists() for row in rows)
         if not rows or not mixtures_done or any(row["status"] != "failed" or "reference_theta" not in row["message"]
@@ -77,6 +81,7 @@ def main():
             problems.append(f"failed references not recorded: {rows}\n{log}")
         else:
             print("failed case recorded as:", rows[0]["message"])
+    shutil.rmtree(BEDS, ignore_errors=True)
     if problems:
         raise SystemExit("\n".join(problems))
 
