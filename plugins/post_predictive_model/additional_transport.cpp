@@ -1,5 +1,7 @@
 #include "additional_transport.hpp"
 
+#include "bedload/data/grid_1d.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -7,12 +9,11 @@ namespace bedload::plugins {
 
 namespace {
 
-double linearAt(const std::vector<double>& z, const std::vector<double>& values, double at) {
-  if (at <= z.front()) return values.front();
-  if (at >= z.back()) return values.back();
-  const auto upper = static_cast<std::size_t>(std::upper_bound(z.begin(), z.end(), at) - z.begin());
-  const double t = (at - z[upper - 1]) / (z[upper] - z[upper - 1]);
-  return (1.0 - t) * values[upper - 1] + t * values[upper];
+// The uniform grid whose cell centres are the slice centres z.
+Grid1D gridOfCentres(const std::vector<double>& z) {
+  if (z.size() < 2) throw std::invalid_argument("profiles need at least two slices");
+  const double h = z[1] - z[0];
+  return Grid1D::uniform(z.front() - 0.5 * h, z.back() + 0.5 * h, z.size());
 }
 
 }  // namespace
@@ -31,9 +32,10 @@ double sliceIntegral(const std::vector<double>& z, const std::vector<double>& va
 ProfileTransport additionalTransportFromProfiles(const TransportProfiles& reference, const TransportProfiles& mixture,
                                                  double z_i, double size_ratio) {
   const std::size_t n = reference.z.size();
+  const Grid1D mixture_grid = gridOfCentres(mixture.z);
   std::vector<double> slip_flux(n), flux(n);
   for (std::size_t k = 0; k < n; ++k) {
-    const double mixture_velocity = linearAt(mixture.z, mixture.vx, reference.z[k]);
+    const double mixture_velocity = mixture_grid.interpolate(mixture.vx, reference.z[k]);
     slip_flux[k] = reference.phi[k] * (mixture_velocity - reference.vx[k]);
     flux[k] = reference.phi[k] * reference.vx[k];
   }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "bedload/data/bed_scene.hpp"
 #include "quadrature.hpp"
 
 namespace bedload::plugins {
@@ -26,8 +27,8 @@ MobilityModel::MobilityModel(const MobilityScene& scene, const MobilityRheology&
   const double angle = std::atan(scene.slope), g = scene.gravity, phi = rheology.phi_max;
   weight_ = (scene.density - scene.fluid_density) * phi * g * std::cos(angle);
   drive_ = (scene.density * phi + (1.0 - phi) * scene.fluid_density) * g * std::sin(angle);
-  const double water_depth = scene.theta * (scene.density / scene.fluid_density - 1.0) * scene.d_large / std::sin(angle);
-  surface_stress_ = scene.fluid_density * g * std::sin(angle) * water_depth;
+  water_depth_ = BedScene::waterDepth(scene.theta, scene.density / scene.fluid_density, scene.d_large, scene.slope);
+  surface_stress_ = scene.fluid_density * g * std::sin(angle) * water_depth_;
 }
 
 double MobilityModel::pressure(double z) const { return -weight_ * z; }
@@ -50,8 +51,7 @@ double MobilityModel::velocity(double z, double tolerance) const {
 
 MobilityPrediction MobilityModel::predict(double tolerance) const {
   MobilityPrediction p;
-  const double angle = std::atan(scene_.slope);
-  p.water_depth = surface_stress_ / (scene_.fluid_density * scene_.gravity * std::sin(angle));
+  p.water_depth = water_depth_;
   p.z_1 = depthOfFriction(rheology_.mu_1);
   p.z_2 = depthOfFriction(rheology_.mu_2);
   p.z_i = -scene_.n_large_layers * scene_.d_large;

@@ -65,6 +65,7 @@ class MobilityModel {
  private:
   MobilityScene scene_;
   MobilityRheology rheology_;
+  double water_depth_;                      // h_w
   double weight_, drive_, surface_stress_;  // B, A, a of the header
 };
 
