@@ -22,10 +22,13 @@ add_library(bedload_framework SHARED
   src/data/profiles.cpp
   src/data/grid_1d.cpp
   src/data/drag_exchange.cpp
+  src/data/fluid_profile.cpp
   src/dem/neighbour_list.cpp
   src/dem/engine.cpp
   src/dem/packing.cpp
   src/io/output_store.cpp
+  src/io/state_archive.cpp
+  src/io/checkpoint.cpp
   src/workflow/yaml_values.cpp
   src/workflow/loader.cpp
   src/workflow/parameters.cpp

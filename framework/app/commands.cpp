@@ -9,6 +9,7 @@
 #include "bedload/core/diagnostics.hpp"
 #include "bedload/core/logging.hpp"
 #include "bedload/core/plugin_loader.hpp"
+#include "bedload/io/checkpoint.hpp"
 #include "bedload/runtime/simulation.hpp"
 #include "bedload/workflow/yaml_values.hpp"
 
@@ -35,6 +36,9 @@ int guarded(Body&& body) {
   } catch (const SimulationError& e) {
     std::cerr << "simulation failed: " << e.what() << '\n';
     return kSimulationFailed;
+  } catch (const CheckpointError& e) {
+    std::cerr << "cannot restart: " << e.what() << "\nnothing was run.\n";
+    return kInvalidInput;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';
     return kOtherError;
@@ -132,9 +136,13 @@ int runCommand(const RunArguments& arguments) {
     Registry registry = builtinRegistry();
     Workflow workflow = load(arguments, registry);
     RunOptions options;
-    options.out_dir = arguments.out_dir.empty() ? std::filesystem::path("runs") / workflow.name : arguments.out_dir;
+    if (!arguments.restart.empty()) options.restart = checkpointPath(arguments.restart);
+    options.out_dir = !arguments.out_dir.empty()   ? arguments.out_dir
+                      : !options.restart.empty() ? options.restart.parent_path()
+                                                 : std::filesystem::path("runs") / workflow.name;
     options.threads = arguments.threads;
     options.until = arguments.until;
+    options.checkpoint_every = arguments.checkpoint_every;
     const RunResult result = runWorkflow(workflow, options);
     auto log = componentLogger("bedload");
     if (result.status == RunStatus::Failed) {
@@ -142,9 +150,10 @@ int runCommand(const RunArguments& arguments) {
                 << '\n';
       return static_cast<int>(kSimulationFailed);
     }
-    if (result.status == RunStatus::Interrupted) {
-      std::cerr << result.message << "; outputs so far are in " << options.out_dir.string() << '\n';
-      return static_cast<int>(kOtherError);
+    if (result.status == RunStatus::Interrupted) {  // a clean stop: continue it with --restart
+      std::cerr << result.message << "; outputs so far are in " << options.out_dir.string() << "; continue with: bedload run "
+                << arguments.workflow.string() << " --restart " << options.out_dir.string() << '\n';
+      return static_cast<int>(kSuccess);
     }
     log->info("done: {} steps in {:.3g} s wall; results in {}", result.summary["steps"].get<std::int64_t>(),
               result.summary["wall_seconds"].get<double>(), options.out_dir.string());

@@ -20,6 +20,8 @@ struct RunArguments {
   std::filesystem::path out_dir;  // empty: runs/<workflow name>/
   int threads = 1;
   std::optional<double> until;
+  std::optional<double> checkpoint_every;
+  std::filesystem::path restart;  // a run folder or a checkpoint file
 };
 
 int runCommand(const RunArguments& arguments);

@@ -26,6 +26,11 @@ int main(int argc, char** argv) {
   run->add_option("--out", run_arguments.out_dir, "run folder (default runs/<workflow name>/)");
   run->add_option("--threads", run_arguments.threads, "threads to use")->check(CLI::Range(1, 1024));
   run->add_option("--until", run_arguments.until, "stop at this simulated time (s)")->check(CLI::PositiveNumber);
+  run->add_option("--checkpoint-every", run_arguments.checkpoint_every,
+                  "write checkpoint.h5 every this many simulated seconds (also written at the end and on SIGINT/SIGTERM)")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--restart", run_arguments.restart, "continue from a checkpoint: a run folder or a checkpoint file")
+      ->check(CLI::ExistingPath);
 
   bedload::app::RunArguments check_arguments;
   auto* check = cli.add_subcommand("check", "validate a workflow without running it (exit 0 valid, 2 invalid)");

@@ -1,3 +1,4 @@
+#include "bedload/io/state_archive.hpp"
 #include "slice_averager.hpp"
 
 #include <spdlog/spdlog.h>
@@ -135,6 +136,10 @@ void SliceAverager::execute(RunContext& context) {
   sample();
   if (context.time() + 1e-12 >= average_start_) average_.add(*profiles_);
 }
+
+void SliceAverager::saveState(const StateWriter& out) const { average_.save(out.group("average")); }
+
+void SliceAverager::restoreState(const StateReader& in, RunContext&) { average_.restore(in.group("average")); }
 
 void SliceAverager::finalize(RunContext& context) {
   context.summary()[name() + "_samples"] = average_.samples();

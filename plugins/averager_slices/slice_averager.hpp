@@ -56,6 +56,8 @@ class SliceAverager : public Node {
   void initialize(RunContext& context) override;
   void execute(RunContext& context) override;
   void finalize(RunContext& context) override;
+  void saveState(const StateWriter& out) const override;
+  void restoreState(const StateReader& in, RunContext& context) override;
 
  protected:
   // Fills profiles() for the current state.

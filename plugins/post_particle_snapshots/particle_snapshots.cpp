@@ -1,3 +1,4 @@
+#include "bedload/io/state_archive.hpp"
 #include "particle_snapshots.hpp"
 
 #include <spdlog/spdlog.h>
@@ -53,6 +54,12 @@ ParamDecl ParticleSnapshots::validParams() {
   return decl;
 }
 
+namespace {
+
+std::string snapshotName(std::size_t index) { return fmt::format("particles_{:05d}.vtu", index); }
+
+}  // namespace
+
 Ports ParticleSnapshots::ports() { return Ports().input<Particles>("particles", "the spheres"); }
 
 ParticleSnapshots::ParticleSnapshots(const ParamSet& params)
@@ -68,11 +75,27 @@ void ParticleSnapshots::initialize(RunContext& context) {
 
 void ParticleSnapshots::execute(RunContext& context) {
   if (context.time() + 1e-9 * interval_ < next_time_) return;
-  const std::string file = fmt::format("particles_{:05d}.vtu", written_.size());
+  const std::string file = snapshotName(written_.size());
   writeVtu(input<Particles>("particles"), include_fixed_, folder_ / file);
   written_.emplace_back(context.time(), file);
   writeIndex();
   next_time_ = context.time() + interval_;
+}
+
+void ParticleSnapshots::saveState(const StateWriter& out) const {
+  std::vector<double> times;
+  for (const auto& [time, file] : written_) times.push_back(time);
+  out.put("times", times);
+  out.put("next_time", next_time_);
+}
+
+void ParticleSnapshots::restoreState(const StateReader& in, RunContext&) {
+  std::vector<double> times;
+  in.get("times", times);
+  written_.clear();
+  for (const double time : times) written_.emplace_back(time, snapshotName(written_.size()));
+  next_time_ = in.getDouble("next_time");
+  writeIndex();
 }
 
 void ParticleSnapshots::finalize(RunContext& context) {

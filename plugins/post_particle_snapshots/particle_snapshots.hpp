@@ -29,6 +29,9 @@ class ParticleSnapshots : public Node {
   void initialize(RunContext& context) override;
   void execute(RunContext& context) override;
   void finalize(RunContext& context) override;
+  // The snapshots written so far; restoring rewrites the index to them (later files are rewritten as the run goes).
+  void saveState(const StateWriter& out) const override;
+  void restoreState(const StateReader& in, RunContext& context) override;
 
   // Writes one snapshot of `particles` to `file`.
   static void writeVtu(const Particles& particles, bool include_fixed, const std::filesystem::path& file);

@@ -1,3 +1,4 @@
+#include "bedload/io/state_archive.hpp"
 #include "surface_diameter.hpp"
 
 #include <algorithm>
@@ -66,6 +67,16 @@ void SurfaceDiameter::finalize(RunContext& context) {
   const double d = surfaceDiameter();
   context.summary()["dsurf"] = d;
   context.summary()["dsurf_bar"] = (d - d_small_) / (d_large_ - d_small_);
+}
+
+void SurfaceDiameter::saveState(const StateWriter& out) const {
+  out.put("small_integral", small_integral_);
+  out.put("large_integral", large_integral_);
+}
+
+void SurfaceDiameter::restoreState(const StateReader& in, RunContext&) {
+  small_integral_ = in.getDouble("small_integral");
+  large_integral_ = in.getDouble("large_integral");
 }
 
 void registerSurfaceDiameter(Registrar& registrar) { registerType<SurfaceDiameter>(registrar); }

@@ -23,6 +23,8 @@ class SurfaceDiameter : public Node {
 
   void execute(RunContext& context) override;
   void finalize(RunContext& context) override;
+  void saveState(const StateWriter& out) const override;
+  void restoreState(const StateReader& in, RunContext& context) override;
 
   // d_surf from the integrals of phi_s and phi_l above z = 0.
   double surfaceDiameter() const;

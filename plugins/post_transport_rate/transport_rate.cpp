@@ -1,3 +1,4 @@
+#include "bedload/io/state_archive.hpp"
 #include "transport_rate.hpp"
 
 #include <cmath>
@@ -79,6 +80,10 @@ void TransportRate::finalize(RunContext& context) {
   const double variance = std::max(0.0, (sum_squares / m - block_mean * block_mean) * m / (m - 1.0));
   summary["qs_star_stderr"] = std::sqrt(variance / m) * scale_;
 }
+
+void TransportRate::saveState(const StateWriter& out) const { out.put("averaged", averaged_); }
+
+void TransportRate::restoreState(const StateReader& in, RunContext&) { in.get("averaged", averaged_); }
 
 void registerTransportRate(Registrar& registrar) { registerType<TransportRate>(registrar); }
 

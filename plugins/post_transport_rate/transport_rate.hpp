@@ -30,6 +30,8 @@ class TransportRate : public Node {
   void connected() override;
   void execute(RunContext& context) override;
   void finalize(RunContext& context) override;
+  void saveState(const StateWriter& out) const override;
+  void restoreState(const StateReader& in, RunContext& context) override;
 
  private:
   double scale_, average_start_;

@@ -1,3 +1,4 @@
+#include "bedload/io/state_archive.hpp"
 #include "dem_stage.hpp"
 
 #include <spdlog/spdlog.h>
@@ -97,6 +98,18 @@ void DemStage::finalize(RunContext& context) {
   summary["steps_per_contact"] = contact_time_ / context.timeStep();
   summary["max_overlap_ratio"] = largest_overlap_ratio_;
   if (engine_) summary["neighbour_rebuilds"] = engine_->neighbours().rebuildCount();
+}
+
+void DemStage::saveState(const StateWriter& out) const {
+  out.put("next_sample", next_sample_);
+  out.put("largest_overlap_ratio", largest_overlap_ratio_);
+  engine_->save(out.group("engine"));
+}
+
+void DemStage::restoreState(const StateReader& in, RunContext&) {
+  next_sample_ = in.getDouble("next_sample");
+  largest_overlap_ratio_ = in.getDouble("largest_overlap_ratio");
+  engine_->restore(in.group("engine"));
 }
 
 void registerStageDem(Registrar& registrar) { registerType<DemStage>(registrar); }

@@ -1,3 +1,4 @@
+#include "bedload/io/state_archive.hpp"
 #include "fluid_1d.hpp"
 
 #include <spdlog/spdlog.h>
@@ -305,6 +306,42 @@ double Fluid1D::reynoldsShields(const std::vector<double>& reynolds_stress) cons
   const double largest = *std::max_element(reynolds_stress.begin(), reynolds_stress.end());
   return largest / ((scene_->density - scene_->fluid_density) * scene_->gravity * std::cos(std::atan(scene_->slope)) *
                     scene_->d_large);
+}
+
+namespace {
+
+// Visits the members a later coupling step depends on (one list for saving and restoring).
+template <class Visit>
+void forEachStateVector(Visit&& visit, auto& drag_rate, auto& drag_source, auto& seen_velocity, auto& period_correction,
+                        auto& shear_rate, auto& face_solid_fraction) {
+  visit("drag_rate", drag_rate);
+  visit("drag_source", drag_source);
+  visit("seen_velocity", seen_velocity);
+  visit("period_correction", period_correction);
+  visit("shear_rate", shear_rate);
+  visit("face_solid_fraction", face_solid_fraction);
+}
+
+}  // namespace
+
+void Fluid1D::saveState(const StateWriter& out) const {
+  forEachStateVector([&out](const char* name, const auto& values) { out.put(name, values); }, drag_rate_, drag_source_,
+                     seen_velocity_, period_correction_, shear_rate_, face_solid_fraction_);
+  out.put("ledger_to_grains", ledger_to_grains_);
+  out.put("largest_imbalance", largest_imbalance_);
+  out.put("pending_time", pending_time_);
+  out.put("last_iterations", static_cast<std::int64_t>(last_iterations_));
+  average_.save(out.group("average"));
+}
+
+void Fluid1D::restoreState(const StateReader& in, RunContext&) {
+  forEachStateVector([&in](const char* name, auto& values) { in.get(name, values); }, drag_rate_, drag_source_,
+                     seen_velocity_, period_correction_, shear_rate_, face_solid_fraction_);
+  ledger_to_grains_ = in.getDouble("ledger_to_grains");
+  largest_imbalance_ = in.getDouble("largest_imbalance");
+  pending_time_ = in.getDouble("pending_time");
+  last_iterations_ = static_cast<int>(in.getInt("last_iterations"));
+  average_.restore(in.group("average"));
 }
 
 void registerStageFluid1D(Registrar& registrar) { registerType<Fluid1D>(registrar); }

@@ -62,6 +62,8 @@ class Fluid1D : public Node {
   void initialize(RunContext& context) override;
   void execute(RunContext& context) override;
   void finalize(RunContext& context) override;
+  void saveState(const StateWriter& out) const override;
+  void restoreState(const StateReader& in, RunContext& context) override;
   TimeStepLimit timeStepLimit() const override;
 
   const FluidProfile& profile() const { return *profile_; }

@@ -3,6 +3,7 @@
 // each call so that an early stop leaves every row written so far readable.
 #include "bedload/core/registry.hpp"
 #include "bedload/data/time_series.hpp"
+#include "bedload/io/state_archive.hpp"
 #include "bedload/runtime/run_context.hpp"
 
 namespace bedload {
@@ -25,15 +26,23 @@ class SeriesWriter : public Node {
 
   void execute(RunContext& context) override { writeNewRows(context); }
   void finalize(RunContext& context) override { writeNewRows(context); }
+  void saveState(const StateWriter& out) const override { out.put("written", static_cast<std::int64_t>(written_)); }
+  // The restarted run's file starts empty: the rows written before the checkpoint go back in, no more.
+  void restoreState(const StateReader& in, RunContext& context) override {
+    const auto written = static_cast<std::size_t>(in.getInt("written"));
+    written_ = 0;
+    if (written > 0) writeRows(context, written);
+  }
 
  private:
-  void writeNewRows(RunContext& context) {
-    const auto& series = input<TimeSeries>("series");
-    const std::size_t rows = series.rows();
+  void writeNewRows(RunContext& context) { writeRows(context, input<TimeSeries>("series").rows()); }
+
+  // Appends rows [written_, rows).
+  void writeRows(RunContext& context, std::size_t rows) {
     if (rows == written_ && written_ != 0) return;
-    for (const auto& column : series.columns()) {
+    for (const auto& column : input<TimeSeries>("series").columns()) {
       const std::vector<double> fresh(column.values.begin() + static_cast<std::ptrdiff_t>(written_),
-                                      column.values.end());
+                                      column.values.begin() + static_cast<std::ptrdiff_t>(rows));
       context.output().appendDoubles(group_ + "/" + column.name, fresh, column.unit);
     }
     context.output().flush();

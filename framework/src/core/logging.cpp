@@ -50,10 +50,10 @@ std::shared_ptr<spdlog::logger> componentLogger(const std::string& name) {
   return logger;
 }
 
-void logToFile(const std::filesystem::path& file) {
+void logToFile(const std::filesystem::path& file, bool append) {
   auto& s = state();
   std::lock_guard lock(s.mutex);
-  s.file = std::make_shared<spdlog::sinks::basic_file_sink_mt>(file.string(), true);
+  s.file = std::make_shared<spdlog::sinks::basic_file_sink_mt>(file.string(), !append);
   s.file->set_pattern("%Y-%m-%d %H:%M:%S.%e [%l] %n: %v");
   s.file->set_level(spdlog::level::debug);
   for (auto& [name, logger] : s.loggers) s.applySinks(*logger);

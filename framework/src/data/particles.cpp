@@ -4,6 +4,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "bedload/io/state_archive.hpp"
+
 namespace bedload {
 
 namespace {
@@ -74,6 +76,41 @@ void Particles::wrapIntoBox() {
     position(0, i) = wrap(position(0, i), box.length_x);
     position(1, i) = wrap(position(1, i), box.length_y);
   }
+}
+
+namespace {
+
+// Visits every per-particle array with its name (one list for saving and restoring).
+template <class Self, class Visit>
+void forEachArray(Self& p, Visit&& visit) {
+  visit("position", p.position);
+  visit("velocity", p.velocity);
+  visit("angular_velocity", p.angular_velocity);
+  visit("force", p.force);
+  visit("torque", p.torque);
+  visit("external_force", p.external_force);
+  visit("external_torque", p.external_torque);
+  visit("fluid_drag", p.fluid_drag);
+  visit("radius", p.radius);
+  visit("mass", p.mass);
+  visit("inverse_mass", p.inverse_mass);
+  visit("inverse_inertia", p.inverse_inertia);
+  visit("class_index", p.class_index);
+  visit("fixed", p.fixed);
+  visit("id", p.id);
+}
+
+}  // namespace
+
+void Particles::saveState(const StateWriter& out) const {
+  forEachArray(*this, [&out](const char* name, const auto& values) { out.put(name, values); });
+}
+
+void Particles::restoreState(const StateReader& in) {
+  std::vector<std::int64_t> stored_id;
+  in.get("id", stored_id);
+  in.expectSize("particles", stored_id.size(), size());
+  forEachArray(*this, [&in](const char* name, auto& values) { in.get(name, values); });
 }
 
 }  // namespace bedload

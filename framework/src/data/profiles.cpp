@@ -1,5 +1,7 @@
 #include "bedload/data/profiles.hpp"
 
+#include "bedload/io/state_archive.hpp"
+
 namespace bedload {
 
 std::size_t Profiles::addColumn(std::string name, std::string unit) {
@@ -32,6 +34,26 @@ std::vector<double> ProfileAverage::mean(std::size_t column) const {
   const double weight = samples_ == 0 ? 0.0 : 1.0 / static_cast<double>(samples_);
   for (double& value : values) value *= weight;
   return values;
+}
+
+void Profiles::saveState(const StateWriter& out) const {
+  for (const auto& column : columns_) out.put(column.name, column.values);
+}
+
+void Profiles::restoreState(const StateReader& in) {
+  for (auto& column : columns_) in.get(column.name, column.values);
+}
+
+void ProfileAverage::save(const StateWriter& out) const {
+  out.put("samples", static_cast<std::int64_t>(samples_));
+  out.put("columns", static_cast<std::int64_t>(sums_.size()));
+  for (std::size_t c = 0; c < sums_.size(); ++c) out.put("sum_" + std::to_string(c), sums_[c]);
+}
+
+void ProfileAverage::restore(const StateReader& in) {
+  samples_ = static_cast<std::size_t>(in.getInt("samples"));
+  sums_.resize(static_cast<std::size_t>(in.getInt("columns")));
+  for (std::size_t c = 0; c < sums_.size(); ++c) in.get("sum_" + std::to_string(c), sums_[c]);
 }
 
 }  // namespace bedload

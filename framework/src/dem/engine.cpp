@@ -148,6 +148,26 @@ void DemEngine::checkState(std::int64_t step_index) const {
   }
 }
 
+void DemEngine::save(const StateWriter& out) const {
+  neighbours_.save(out.group("neighbours"));
+  const StateWriter statistics = out.group("statistics");
+  statistics.put("touching", static_cast<std::int64_t>(statistics_.touching));
+  statistics.put("max_overlap_ratio", statistics_.max_overlap_ratio);
+  statistics.put("max_overlap_particle", static_cast<std::int64_t>(statistics_.max_overlap_particle));
+  statistics.put("max_overlap", statistics_.max_overlap);
+  statistics.put("elastic_energy", statistics_.elastic_energy);
+}
+
+void DemEngine::restore(const StateReader& in) {
+  neighbours_.restore(in.group("neighbours"));
+  const StateReader statistics = in.group("statistics");
+  statistics_.touching = static_cast<std::size_t>(statistics.getInt("touching"));
+  statistics_.max_overlap_ratio = statistics.getDouble("max_overlap_ratio");
+  statistics_.max_overlap_particle = static_cast<std::int32_t>(statistics.getInt("max_overlap_particle"));
+  statistics_.max_overlap = statistics.getDouble("max_overlap");
+  statistics_.elastic_energy = statistics.getDouble("elastic_energy");
+}
+
 double DemEngine::gravitationalEnergy() const {
   const Particles& p = particles_;
   double energy = 0.0;

@@ -195,6 +195,44 @@ void NeighbourList::findPairs(const Particles& p, ContactPairs& out) const {
   }
 }
 
+void NeighbourList::save(const StateWriter& out) const {
+  // The matrices grow by doubling: only the first size() columns are contacts.
+  const auto listed = [](const Eigen::Matrix3Xd& values, std::size_t count) -> Eigen::Matrix3Xd {
+    return values.leftCols(static_cast<Eigen::Index>(count));
+  };
+  const StateWriter pairs = out.group("pairs");
+  pairs.put("first", pairs_.first);
+  pairs.put("second", pairs_.second);
+  pairs.put("shift_x", pairs_.shift_x);
+  pairs.put("shift_y", pairs_.shift_y);
+  pairs.put("tangential", listed(pairs_.tangential, pairs_.size()));
+  pairs.put("force", listed(pairs_.force, pairs_.size()));
+  const StateWriter walls = out.group("walls");
+  walls.put("particle", walls_.particle);
+  walls.put("wall", walls_.wall);
+  walls.put("tangential", listed(walls_.tangential, walls_.size()));
+  walls.put("force", listed(walls_.force, walls_.size()));
+  out.put("reference_position", reference_position_);
+  out.put("rebuilds", rebuilds_);
+}
+
+void NeighbourList::restore(const StateReader& in) {
+  const StateReader pairs = in.group("pairs");
+  pairs.get("first", pairs_.first);
+  pairs.get("second", pairs_.second);
+  pairs.get("shift_x", pairs_.shift_x);
+  pairs.get("shift_y", pairs_.shift_y);
+  pairs.get("tangential", pairs_.tangential);
+  pairs.get("force", pairs_.force);
+  const StateReader walls = in.group("walls");
+  walls.get("particle", walls_.particle);
+  walls.get("wall", walls_.wall);
+  walls.get("tangential", walls_.tangential);
+  walls.get("force", walls_.force);
+  in.get("reference_position", reference_position_);
+  rebuilds_ = in.getInt("rebuilds");
+}
+
 void NeighbourList::findWallContacts(const Particles& p, WallContacts& out) const {
   for (std::size_t w = 0; w < p.walls.size(); ++w) {
     const Wall& wall = p.walls[w];

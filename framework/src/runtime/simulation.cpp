@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "bedload/core/logging.hpp"
+#include "bedload/io/checkpoint.hpp"
 #include "bedload/runtime/run_context.hpp"
 #include "bedload/version.hpp"
 
@@ -51,8 +52,8 @@ double secondsSince(Clock::time_point start) {
 // Progress as a live line on a terminal, as periodic log lines otherwise.
 class Progress {
  public:
-  Progress(std::int64_t total_steps, double end_time)
-      : total_steps_(total_steps), end_time_(end_time), terminal_(isatty(STDERR_FILENO) != 0),
+  Progress(std::int64_t total_steps, double end_time, std::int64_t first_step)
+      : total_steps_(total_steps), first_step_(first_step), end_time_(end_time), terminal_(isatty(STDERR_FILENO) != 0),
         log_(componentLogger("bedload.run")), start_(Clock::now()), last_(start_) {}
 
   void update(std::int64_t step, double time) {
@@ -61,7 +62,7 @@ class Progress {
     if (since_last < (terminal_ ? 0.5 : 30.0)) return;
     last_ = Clock::now();
     const double elapsed = secondsSince(start_);
-    const double rate = static_cast<double>(step) / std::max(elapsed, 1e-9);
+    const double rate = static_cast<double>(step - first_step_) / std::max(elapsed, 1e-9);
     const double remaining = static_cast<double>(total_steps_ - step) / std::max(rate, 1e-9);
     if (terminal_)
       fmt::print(stderr, "\r  t = {:.4g} / {:.4g} s   {:.0f} steps/s   {:.0f} s left   ", time, end_time_, rate, remaining);
@@ -74,7 +75,7 @@ class Progress {
   }
 
  private:
-  std::int64_t total_steps_;
+  std::int64_t total_steps_, first_step_;
   double end_time_;
   bool terminal_;
   std::shared_ptr<spdlog::logger> log_;
@@ -132,10 +133,24 @@ const char* statusName(RunStatus status) {
   return "?";
 }
 
+// The workflow record a restart must match: what decides the steps
+// (components, graph, schedule, time step, seed, plugin versions), not the end
+// time, the parameters that feed it, or where the files are.
+nlohmann::json restartRecord(nlohmann::json resolved) {
+  for (const char* key : {"file", "parameters", "name"}) resolved.erase(key);
+  resolved["run"].erase("end_time");
+  resolved["run"].erase("time_step_reason");
+  for (auto& plugin : resolved["plugins"]) plugin.erase("file");
+  return resolved;
+}
+
+// Next multiple of `every` after `time` (a checkpoint is due when the clock reaches it).
+double nextMultiple(double time, double every) { return (std::floor(time / every + 1e-9) + 1.0) * every; }
+
 class Runner {
  public:
-  Runner(Workflow& workflow, const RunOptions& options)
-      : workflow_(workflow), options_(options), output_(options.out_dir / "profiles.h5"),
+  Runner(Workflow& workflow, const RunOptions& options, const CheckpointFile* restart)
+      : workflow_(workflow), options_(options), restart_(restart), output_(options.out_dir / "profiles.h5"),
         context_(workflow.run.time_step, workflow.run.seed, options.threads, options.out_dir, output_),
         log_(componentLogger("bedload.run")) {}
 
@@ -153,11 +168,13 @@ class Runner {
       if (g_stop_signal != 0) {
         result.status = RunStatus::Interrupted;
         result.message = "interrupted by signal " + std::to_string(g_stop_signal.load()) + " at step " +
-                         std::to_string(context_.step()) + ", t = " + std::to_string(context_.time()) + " s";
+                         std::to_string(context_.step()) + ", t = " + std::to_string(context_.time()) +
+                         " s; checkpoint written to " + checkpointFile().string();
       }
     } catch (const SimulationError& e) {
       result.status = RunStatus::Failed;
-      result.message = e.what();
+      result.message = fmt::format("step {}, t = {:.6g} s: {}", context_.step(), context_.time(), e.what());
+      saveFailedCheckpoint(result.message);
     }
     finalizeAll(result);
     result.summary = summary(result, secondsSince(start));
@@ -167,13 +184,22 @@ class Runner {
   }
 
  private:
+  std::filesystem::path checkpointFile() const { return options_.out_dir / "checkpoint.h5"; }
+
   void stepThrough(std::int64_t total_steps, double end_time) {
     for (const auto& name : workflow_.nodesInGraphOrder()) asNode(workflow_, name)->initialize(context_);
-    runOnce(nodesAt(workflow_, ScheduleEntry::When::Start));
-    const auto every = nodesAt(workflow_, ScheduleEntry::When::Every);
-    Progress progress(total_steps, end_time);
-    const auto loop_start = Clock::now();
     std::int64_t step = 0;
+    if (restart_ != nullptr) {
+      step = restoreAll(*restart_);
+    } else {
+      runOnce(nodesAt(workflow_, ScheduleEntry::When::Start));
+    }
+    first_step_ = step;
+    const auto every = nodesAt(workflow_, ScheduleEntry::When::Every);
+    Progress progress(total_steps, end_time, first_step_);
+    const auto loop_start = Clock::now();
+    double next_checkpoint =
+        options_.checkpoint_every ? nextMultiple(context_.time(), *options_.checkpoint_every) : HUGE_VAL;
     for (; step < total_steps && g_stop_signal == 0; ++step) {
       context_.advanceTo(step);
       for (const auto& scheduled : every) {
@@ -182,11 +208,16 @@ class Runner {
         scheduled.node->execute(context_);
       }
       progress.update(step, context_.time());
+      if (static_cast<double>(step + 1) * workflow_.run.time_step >= next_checkpoint * (1.0 - 1e-12)) {
+        saveCheckpoint(step + 1);
+        next_checkpoint = nextMultiple(static_cast<double>(step + 1) * workflow_.run.time_step, *options_.checkpoint_every);
+      }
     }
     progress.finish();
     stepping_seconds_ = secondsSince(loop_start);
     context_.advanceTo(step);
     steps_done_ = step;
+    saveCheckpoint(step);
     if (g_stop_signal == 0) runOnce(nodesAt(workflow_, ScheduleEntry::When::End));
   }
 
@@ -194,6 +225,73 @@ class Runner {
   void runOnce(const std::vector<ScheduledNode>& nodes) {
     context_.setNodeTimeStep(0.0);
     for (const auto& scheduled : nodes) scheduled.node->execute(context_);
+  }
+
+  CheckpointHeader checkpointHeader(std::int64_t step) const {
+    CheckpointHeader header;
+    header.version = kVersion;
+    header.git_revision = kGitRevision;
+    header.step = step;
+    header.time = static_cast<double>(step) * workflow_.run.time_step;
+    header.threads = options_.threads;
+    header.seed = workflow_.run.seed;
+    header.workflow = workflow_.resolved();
+    header.summary = context_.summary();
+    return header;
+  }
+
+  // The data of every port, then every node's own state, under /nodes/<name>/.
+  void saveState(const StateWriter& root) const {
+    const StateWriter nodes = root.group("nodes");
+    for (const auto& name : workflow_.nodesInGraphOrder()) {
+      const Node* node = asNode(workflow_, name);
+      const StateWriter group = nodes.group(name);
+      const StateWriter ports = group.group("ports");
+      for (const auto& [port, data] : node->providedOutputs()) data->saveState(ports.group(port));
+      node->saveState(group.group("state"));
+    }
+  }
+
+  // A checkpoint that cannot be written (disk full) is reported; the run goes on.
+  void saveCheckpoint(std::int64_t step) {
+    try {
+      writeCheckpoint(checkpointFile(), checkpointHeader(step), [this](const StateWriter& root) { saveState(root); });
+      log_->info("checkpoint at step {}, t = {:.6g} s: {}", step, static_cast<double>(step) * workflow_.run.time_step,
+                 checkpointFile().string());
+    } catch (const std::exception& e) {
+      log_->error("could not write the checkpoint at step {}: {}", step, e.what());
+    }
+  }
+
+  // The state as the failure left it, for inspection; checkpoint.h5 stays the last good one.
+  void saveFailedCheckpoint(const std::string& message) {
+    const auto file = options_.out_dir / "checkpoint_failed.h5";
+    CheckpointHeader header = checkpointHeader(context_.step());
+    header.failed = true;
+    header.message = message;
+    try {
+      writeCheckpoint(file, header, [this](const StateWriter& root) { saveState(root); });
+      log_->error("state at the failure written to {} (marked failed)", file.string());
+    } catch (const std::exception& e) {
+      log_->error("could not write {}: {}", file.string(), e.what());
+    }
+  }
+
+  // Restores ports, then nodes (whose restore may read their inputs); returns the next step.
+  std::int64_t restoreAll(const CheckpointFile& checkpoint) {
+    const StateReader nodes = checkpoint.root().group("nodes");
+    const auto order = workflow_.nodesInGraphOrder();
+    for (const auto& name : order) {
+      const StateReader ports = nodes.group(name).group("ports");
+      for (const auto& [port, data] : asNode(workflow_, name)->providedOutputs()) data->restoreState(ports.group(port));
+    }
+    const CheckpointHeader& header = checkpoint.header();
+    context_.advanceTo(header.step);
+    context_.summary() = header.summary;
+    for (const auto& name : order) asNode(workflow_, name)->restoreState(nodes.group(name).group("state"), context_);
+    output_.writeInt("/meta/restarted_at_step", header.step);
+    log_->info("restarted from {} at step {}, t = {:.6g} s", checkpoint.file().string(), header.step, header.time);
+    return header.step;
   }
 
   // Every node finalises, even after a failure, so that its outputs are complete.
@@ -214,19 +312,22 @@ class Runner {
   nlohmann::json summary(const RunResult& result, double wall_seconds) const {
     nlohmann::json summary = context_.summary();
     const std::size_t particles = particleCount(workflow_);
+    const std::int64_t stepped = steps_done_ - first_step_;
     summary["workflow"] = workflow_.name;
     summary["version"] = kVersion;
     summary["git_revision"] = kGitRevision;
     summary["seed"] = workflow_.run.seed;
     summary["threads"] = options_.threads;
-    summary["wall_seconds"] = wall_seconds;
+    summary["wall_seconds"] = wall_seconds;  // of this run (since the restart, for a restarted one)
     summary["simulated_time"] = context_.time();
     summary["time_step"] = workflow_.run.time_step;
     summary["steps"] = steps_done_;
     summary["n_particles"] = particles;
     summary["stepping_seconds"] = stepping_seconds_;  // the time loop alone, without set-up and finalising
     summary["particle_steps_per_second"] =
-        static_cast<double>(particles) * static_cast<double>(steps_done_) / std::max(stepping_seconds_, 1e-9);
+        static_cast<double>(particles) * static_cast<double>(stepped) / std::max(stepping_seconds_, 1e-9);
+    if (restart_ != nullptr) summary["restarted_at_step"] = first_step_;
+    summary["checkpoint"] = checkpointFile().string();
     summary["status"] = statusName(result.status);
     if (!result.message.empty()) summary["message"] = result.message;
     return summary;
@@ -234,9 +335,11 @@ class Runner {
 
   Workflow& workflow_;
   const RunOptions& options_;
+  const CheckpointFile* restart_;
   OutputStore output_;
   RunContext context_;
   std::shared_ptr<spdlog::logger> log_;
+  std::int64_t first_step_ = 0;
   std::int64_t steps_done_ = 0;
   double stepping_seconds_ = 0.0;
 };
@@ -247,15 +350,48 @@ std::int64_t stepCount(double end_time, double time_step) {
   return static_cast<std::int64_t>(std::ceil(end_time / time_step - 1e-9));
 }
 
+std::string restartProblem(const Workflow& workflow, const std::filesystem::path& file, const RunOptions& options) {
+  const CheckpointFile checkpoint(file);
+  const CheckpointHeader& header = checkpoint.header();
+  if (header.failed)
+    return "checkpoint " + file.string() + " holds the state at a failure (" + header.message +
+           "), for inspection; restart from the last good checkpoint, checkpoint.h5 in the run folder";
+  const auto patch = nlohmann::json::diff(restartRecord(header.workflow), restartRecord(workflow.resolved()));
+  if (!patch.empty())
+    return "the workflow differs from the one checkpoint " + file.string() + " was written by, at " +
+           patch.front().value("path", std::string("/")) + " (" + std::to_string(patch.size()) +
+           " difference(s)); a restart must run the same components, graph, schedule, time step and seed";
+  const auto folder = std::filesystem::weakly_canonical(file).parent_path();
+  if (folder != std::filesystem::weakly_canonical(options.out_dir))
+    return "a restart continues in the checkpoint's run folder " + folder.string() + ", not in " +
+           options.out_dir.string();
+  const double end_time = options.until.value_or(workflow.run.end_time);
+  if (header.time >= end_time * (1.0 - 1e-12))
+    return "checkpoint " + file.string() + " is at t = " + std::to_string(header.time) +
+           " s, already at or past the end time " + std::to_string(end_time) + " s (extend the run with --until)";
+  return "";
+}
+
 RunResult runWorkflow(Workflow& workflow, const RunOptions& options) {
+  std::optional<CheckpointFile> restart;
+  if (!options.restart.empty()) {
+    if (const std::string problem = restartProblem(workflow, options.restart, options); !problem.empty())
+      throw CheckpointError(problem);
+    restart.emplace(options.restart);
+  }
   std::filesystem::create_directories(options.out_dir);
-  logToFile(options.out_dir / "run.log");
+  logToFile(options.out_dir / "run.log", restart.has_value());
 #ifdef _OPENMP
   omp_set_num_threads(options.threads);
 #endif
+  if (restart && restart->header().threads != options.threads)
+    componentLogger("bedload.run")
+        ->warn("the checkpoint was written with {} thread(s), this run uses {}: the sums of contact forces go in "
+               "another order, so the results are not bit-identical to the uninterrupted run",
+               restart->header().threads, options.threads);
   writeJsonAtomically(options.out_dir / "resolved_workflow.json", workflow.resolved());
   SignalGuard signals;
-  RunResult result = Runner(workflow, options).run();
+  RunResult result = Runner(workflow, options, restart ? &*restart : nullptr).run();
   closeLogFile();
   return result;
 }

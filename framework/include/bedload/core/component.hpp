@@ -49,10 +49,16 @@ class BEDLOAD_API Closure : public Component {};
 
 // Data exchanged through ports. Each concrete type names itself with a static
 // `type_name`, which is the port type checked by the graph.
+class StateWriter;
+class StateReader;
+
 class BEDLOAD_API PortData {
  public:
   virtual ~PortData();
   virtual std::string_view typeName() const = 0;
+  // Checkpoint: the values later steps depend on (none for data set up before the run).
+  virtual void saveState(const StateWriter&) const {}
+  virtual void restoreState(const StateReader&) {}
 };
 
 struct BEDLOAD_API PortSpec {
@@ -111,6 +117,16 @@ class BEDLOAD_API Node : public Component {
   virtual TimeStepLimit timeStepLimit() const { return {}; }
   // Number of particles the node moves (for particle-steps per second).
   virtual std::size_t particleCount() const { return 0; }
+  // Checkpoint: what later steps depend on that `initialize` does not rebuild
+  // (running sums, sample clocks, the DEM's contacts). A restart initialises
+  // every node as usual, restores the data of the ports, then the nodes in
+  // graph order; `restoreState` may rewrite the node's outputs up to the
+  // checkpoint (the series writer does). The data a node provides through its
+  // ports is saved with the data, not here.
+  virtual void saveState(const StateWriter&) const {}
+  virtual void restoreState(const StateReader&, RunContext&) {}
+  // The data this node provides (not the inputs it forwards).
+  const std::map<std::string, std::shared_ptr<PortData>>& providedOutputs() const { return outputs_; }
 
   std::shared_ptr<PortData> output(const std::string& port) const;
   void connectInput(const std::string& port, std::shared_ptr<PortData> data);

@@ -31,6 +31,8 @@ class BEDLOAD_API DragExchange : public PortData {
 
   void resize(std::size_t cells);
   double pendingCorrection() const;
+  void saveState(const StateWriter& out) const override;
+  void restoreState(const StateReader& in) override;
 };
 
 }  // namespace bedload

@@ -25,6 +25,9 @@ class BEDLOAD_API FluidProfile : public PortData {
   std::vector<double> eddy_viscosity;   // nu_t at the faces (m^2/s)
   std::vector<double> reynolds_stress;  // rho_f (1 - phi) nu_t du/dz at the faces (Pa)
   std::vector<double> shear_stress;     // rho_f (1 - phi) (nu + nu_t) du/dz at the faces (Pa)
+
+  void saveState(const StateWriter& out) const override;
+  void restoreState(const StateReader& in) override;
 };
 
 }  // namespace bedload

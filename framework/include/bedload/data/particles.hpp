@@ -83,6 +83,9 @@ class BEDLOAD_API Particles : public PortData {
   double kineticEnergy() const;
   // Wraps x and y into [0, L).
   void wrapIntoBox();
+  // Every per-particle array; restoring checks the particle count against this scene's.
+  void saveState(const StateWriter& out) const override;
+  void restoreState(const StateReader& in) override;
 };
 
 }  // namespace bedload

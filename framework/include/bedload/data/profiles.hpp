@@ -43,6 +43,9 @@ class BEDLOAD_API Profiles : public PortData {
   const std::vector<Column>& columns() const { return columns_; }
   // The column of that name, or nullptr.
   const Column* find(std::string_view name) const;
+  // The values of the columns (the grid and the columns are set up before the run).
+  void saveState(const StateWriter& out) const override;
+  void restoreState(const StateReader& in) override;
 
  private:
   std::vector<Column> columns_;
@@ -57,6 +60,8 @@ class BEDLOAD_API ProfileAverage {
   std::size_t samples() const { return samples_; }
   // Mean of column `column` over the samples added.
   std::vector<double> mean(std::size_t column) const;
+  void save(const StateWriter& out) const;
+  void restore(const StateReader& in);
 
  private:
   std::vector<std::vector<double>> sums_;

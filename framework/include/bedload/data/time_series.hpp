@@ -28,6 +28,9 @@ class BEDLOAD_API TimeSeries : public PortData {
   void appendRow(const std::vector<double>& row);
   const std::vector<Column>& columns() const { return columns_; }
   std::size_t rows() const { return columns_.empty() ? 0 : columns_.front().values.size(); }
+  // All rows so far, by column name.
+  void saveState(const StateWriter& out) const override;
+  void restoreState(const StateReader& in) override;
 
  private:
   std::vector<Column> columns_;

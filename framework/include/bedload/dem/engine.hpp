@@ -61,6 +61,10 @@ class BEDLOAD_API DemEngine {
   const DemSettings& settings() const { return settings_; }
   // Energy of the mobile grains in gravity, relative to z = 0 (J).
   double gravitationalEnergy() const;
+  // Checkpoint of what the particles do not hold: the neighbour list and the
+  // last contact statistics (after `initialize`, restoring replaces both).
+  void save(const StateWriter& out) const;
+  void restore(const StateReader& in);
 
  private:
   void startKick(double half_dt);

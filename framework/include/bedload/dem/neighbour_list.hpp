@@ -22,6 +22,7 @@
 #include "bedload/core/export.hpp"
 #include "bedload/data/particles.hpp"
 #include "bedload/interfaces/contact_law.hpp"
+#include "bedload/io/state_archive.hpp"
 
 namespace bedload {
 
@@ -41,6 +42,10 @@ class BEDLOAD_API NeighbourList {
   const WallContacts& wallContacts() const { return walls_; }
   double skin() const { return skin_; }
   std::int64_t rebuildCount() const { return rebuilds_; }
+  // Checkpoint: the lists with their history and the positions of the last
+  // build (which decide the next rebuild); the cells are rebuilt with the list.
+  void save(const StateWriter& out) const;
+  void restore(const StateReader& in);
 
  private:
   bool needsRebuild(const Particles& particles) const;

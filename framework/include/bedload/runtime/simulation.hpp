@@ -2,6 +2,14 @@
 // schedule with sub-cycling, finalises, and writes the run folder
 // (summary.json, profiles.h5, resolved_workflow.json, run.log). Outputs are
 // written also when the run fails or is interrupted.
+//
+// Checkpoints (bedload/io/checkpoint.hpp): checkpoint.h5 in the run folder
+// every `checkpoint_every` simulated seconds and whenever the time loop ends
+// (end time, --until, SIGINT/SIGTERM); when the run fails, the state at the
+// failure goes to checkpoint_failed.h5, marked failed, and checkpoint.h5
+// stays the last good one. A restart initialises the nodes as usual, restores
+// every node's state and port data, and continues at the checkpoint's step:
+// bit-identical to the uninterrupted run for the same build and thread count.
 #pragma once
 
 #include <filesystem>
@@ -16,6 +24,8 @@ struct BEDLOAD_API RunOptions {
   std::filesystem::path out_dir;
   int threads = 1;
   std::optional<double> until;  // overrides run.end_time
+  std::optional<double> checkpoint_every;  // simulated seconds between checkpoints
+  std::filesystem::path restart;  // checkpoint file to continue from (empty: a new run)
 };
 
 enum class RunStatus { Completed, Failed, Interrupted };
@@ -29,6 +39,12 @@ struct BEDLOAD_API RunResult {
 // Runs to the end; a SimulationError or interruption (SIGINT/SIGTERM) stops it
 // with the outputs so far intact, reported in the result.
 BEDLOAD_API RunResult runWorkflow(Workflow& workflow, const RunOptions& options);
+
+// The reason the workflow cannot continue from the checkpoint `file` with
+// `options` (another workflow, a failed checkpoint, another run folder), or ""
+// when it can. Throws CheckpointError when the file is not a usable checkpoint.
+BEDLOAD_API std::string restartProblem(const Workflow& workflow, const std::filesystem::path& file,
+                                       const RunOptions& options);
 
 // Number of base steps to reach `end_time` with `time_step`.
 BEDLOAD_API std::int64_t stepCount(double end_time, double time_step);
