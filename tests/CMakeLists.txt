@@ -73,12 +73,19 @@ add_test(NAME workflows.additional_transport
 add_test(NAME workflows.campaign
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_campaign.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows ${CMAKE_CURRENT_SOURCE_DIR}/workflows/campaigns)
+add_test(NAME workflows.restart
+         COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_restart.py ${BEDLOAD_EXE}
+                 ${PROJECT_SOURCE_DIR}/workflows)
+add_test(NAME workflows.failures
+         COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_failures.py ${BEDLOAD_EXE}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/workflows/faults/fault_injection.yaml ${PROJECT_SOURCE_DIR}/workflows
+                 ${CMAKE_CURRENT_BINARY_DIR}/test_plugins)
 add_test(NAME workflows.transport_rate
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_transport_rate.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows/coupled_bed.yaml)
 set_tests_properties(workflows.invalid_corpus workflows.swap_closure workflows.shipped_run_check schemas.up_to_date
                      workflows.binary_collision workflows.coupled_balance workflows.transport_rate
-                     workflows.additional_transport workflows.campaign
+                     workflows.additional_transport workflows.campaign workflows.restart workflows.failures
                      PROPERTIES LABELS workflows)
 # Slow checks: ctest --test-dir build -L slow
 add_test(NAME slow.dry_incline

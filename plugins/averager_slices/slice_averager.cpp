@@ -1,4 +1,3 @@
-#include "bedload/io/state_archive.hpp"
 #include "slice_averager.hpp"
 
 #include <spdlog/spdlog.h>
@@ -9,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "bedload/io/state_archive.hpp"
 #include "bedload/dem/slice_volumes.hpp"
 #include "bedload/runtime/run_context.hpp"
 

@@ -1,4 +1,3 @@
-#include "bedload/io/state_archive.hpp"
 #include "particle_snapshots.hpp"
 
 #include <spdlog/spdlog.h>
@@ -7,6 +6,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "bedload/io/state_archive.hpp"
 #include "bedload/runtime/run_context.hpp"
 
 namespace bedload::plugins {

@@ -1,8 +1,8 @@
-#include "bedload/io/state_archive.hpp"
 #include "surface_diameter.hpp"
 
 #include <algorithm>
 
+#include "bedload/io/state_archive.hpp"
 #include "bedload/runtime/run_context.hpp"
 
 namespace bedload::plugins {

@@ -1,9 +1,9 @@
-#include "bedload/io/state_archive.hpp"
 #include "transport_rate.hpp"
 
 #include <cmath>
 #include <numeric>
 
+#include "bedload/io/state_archive.hpp"
 #include "bedload/runtime/run_context.hpp"
 
 namespace bedload::plugins {

@@ -158,11 +158,12 @@ void BedloadBed::initialize(RunContext& context) {
 }
 
 void BedloadBed::stateFixedBottom() {
-  double lowest = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < particles_->size(); ++i)
-    if (particles_->fixed[i] != 0) lowest = std::min(lowest, particles_->position(2, static_cast<Eigen::Index>(i)));
+  const double lowest = particles_->lowestFixedHeight();
   scene_->fixed_bottom = lowest;
   scene_->settled = true;
+  // A grain below the rough bottom fell through it; one at twice the water depth left the flow.
+  particles_->floor = lowest - bed_.d_large;
+  particles_->ceiling = 2.0 * scene_->water_depth;
   log().info("theta = {:.4g}: h_w = {:.4g} m above the bed top; fixed bottom at z = {:.4g} m, interface z_i = {:.4g} m",
              scene_->theta, scene_->water_depth, lowest, scene_->interface_depth);
 }

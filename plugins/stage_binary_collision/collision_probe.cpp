@@ -3,7 +3,10 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
+#include "bedload/io/state_archive.hpp"
 #include "bedload/runtime/run_context.hpp"
 
 namespace bedload::plugins {
@@ -75,6 +78,40 @@ void CollisionProbe::finalize(RunContext& context) {
   }
   summary["measured_restitution"] = -geometry.relative_velocity.dot(contact_normal_) / approach_speed_;
   summary["contact_duration"] = *end_time_ - *start_time_;
+}
+
+namespace {
+
+// Optional times are stored as NaN when unset.
+double orNan(const std::optional<double>& value) { return value.value_or(std::numeric_limits<double>::quiet_NaN()); }
+std::optional<double> unlessNan(double value) { return std::isnan(value) ? std::nullopt : std::optional<double>(value); }
+
+}  // namespace
+
+void CollisionProbe::saveState(const StateWriter& out) const {
+  for (const auto& [name, value] : {std::pair{"approach_speed", approach_speed_}, std::pair{"max_overlap", max_overlap_},
+                                    std::pair{"previous_overlap", previous_overlap_}, std::pair{"previous_time", previous_time_},
+                                    std::pair{"last_force", last_force_}, std::pair{"before_last_force", before_last_force_},
+                                    std::pair{"last_force_time", last_force_time_}, std::pair{"start_time", orNan(start_time_)},
+                                    std::pair{"end_time", orNan(end_time_)}})
+    out.put(name, value);
+  out.put("contact_normal", std::vector<double>(contact_normal_.data(), contact_normal_.data() + 3));
+}
+
+void CollisionProbe::restoreState(const StateReader& in, RunContext&) {
+  approach_speed_ = in.getDouble("approach_speed");
+  max_overlap_ = in.getDouble("max_overlap");
+  previous_overlap_ = in.getDouble("previous_overlap");
+  previous_time_ = in.getDouble("previous_time");
+  last_force_ = in.getDouble("last_force");
+  before_last_force_ = in.getDouble("before_last_force");
+  last_force_time_ = in.getDouble("last_force_time");
+  start_time_ = unlessNan(in.getDouble("start_time"));
+  end_time_ = unlessNan(in.getDouble("end_time"));
+  std::vector<double> normal;
+  in.get("contact_normal", normal);
+  in.expectSize("normal components", normal.size(), 3);
+  contact_normal_ = Eigen::Vector3d(normal[0], normal[1], normal[2]);
 }
 
 void registerCollisionProbe(Registrar& registrar) { registerType<CollisionProbe>(registrar); }

@@ -29,6 +29,8 @@ class CollisionProbe : public Node {
   void initialize(RunContext& context) override;
   void execute(RunContext& context) override;
   void finalize(RunContext& context) override;
+  void saveState(const StateWriter& out) const override;
+  void restoreState(const StateReader& in, RunContext& context) override;
 
  private:
   struct Geometry {

@@ -1,4 +1,3 @@
-#include "bedload/io/state_archive.hpp"
 #include "dem_stage.hpp"
 
 #include <spdlog/spdlog.h>
@@ -6,6 +5,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "bedload/io/state_archive.hpp"
 #include "bedload/runtime/run_context.hpp"
 
 namespace bedload::plugins {
@@ -21,6 +21,9 @@ ParamDecl DemStage::validParams() {
       .unit("1").defaultValue(0.1).greaterThan(0.0).atMost(kStableContactTimeFraction);
   decl.addDouble("max_overlap_ratio", "stop the run when an overlap exceeds this fraction of the diameter")
       .unit("1").defaultValue(0.25).greaterThan(0.0).atMost(1.0);
+  decl.addDouble("max_step_displacement_ratio", "stop the run when a particle moves more than this fraction of its "
+                                                "diameter in one step")
+      .unit("1").defaultValue(0.1).greaterThan(0.0).atMost(1.0);
   decl.addDouble("sample_interval", "time between rows of the series").unit("s").defaultValue(1.0e-2).greaterThan(0.0);
   return decl;
 }
@@ -40,6 +43,7 @@ DemStage::DemStage(const ParamSet& params)
       sample_interval_(params.getDouble("sample_interval")) {
   settings_.gravity = slopeGravity(params.getDouble("gravity"), params.getDouble("slope"));
   settings_.max_overlap_ratio = params.getDouble("max_overlap_ratio");
+  settings_.max_step_displacement_ratio = params.getDouble("max_step_displacement_ratio");
   forward("particles", "particles");
   contacts_ = provide<ContactNetwork>("contacts");
   series_ = provide<TimeSeries>("series");

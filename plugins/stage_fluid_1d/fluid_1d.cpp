@@ -1,4 +1,3 @@
-#include "bedload/io/state_archive.hpp"
 #include "fluid_1d.hpp"
 
 #include <spdlog/spdlog.h>
@@ -7,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "bedload/io/state_archive.hpp"
 #include "bedload/core/diagnostics.hpp"
 #include "bedload/runtime/run_context.hpp"
 

@@ -70,6 +70,8 @@ void GranularBed::initialize(RunContext& context) {
   log().info("{} small ({:.3g} mm, {} layers) and {} large grains ({:.3g} mm, {} layers) over {} fixed", small,
              1e3 * bed_.d_small, bed_.n_small_layers, large, 1e3 * bed_.d_large, bed_.n_large_layers,
              particles_->size() - small - large);
+  particles_->floor = particles_->lowestFixedHeight() - bed_.d_large;  // below: fell through the rough bottom
+  particles_->ceiling = particles_->floor + 20.0 * bed_.height();       // above: thrown out of the flow
 }
 
 void registerGranularBed(Registrar& registrar) { registerType<GranularBed>(registrar); }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "bedload/io/state_archive.hpp"
 #include "bedload/core/diagnostics.hpp"
 #include "bedload/runtime/run_context.hpp"
 
@@ -123,6 +124,18 @@ void SettlingSphere::finalize(RunContext& context) {
   summary["relaxation_time"] = relaxation_time_;
   summary["settling_reynolds"] = std::abs(velocity_) * diameter_ / fluid_.kinematic_viscosity;
   summary["drag_closure"] = drag_->name();
+}
+
+void SettlingSphere::saveState(const StateWriter& out) const {
+  out.put("velocity", velocity_);
+  out.put("position", position_);
+  out.put("next_sample", next_sample_);
+}
+
+void SettlingSphere::restoreState(const StateReader& in, RunContext&) {
+  velocity_ = in.getDouble("velocity");
+  position_ = in.getDouble("position");
+  next_sample_ = in.getDouble("next_sample");
 }
 
 void registerStageSettlingSphere(Registrar& registrar) { registerType<SettlingSphere>(registrar); }

@@ -32,6 +32,8 @@ class SettlingSphere : public Node {
   void initialize(RunContext& context) override;
   void execute(RunContext& context) override;
   void finalize(RunContext& context) override;
+  void saveState(const StateWriter& out) const override;
+  void restoreState(const StateReader& in, RunContext& context) override;
   TimeStepLimit timeStepLimit() const override;
   std::size_t particleCount() const override { return 1; }
 

@@ -1,5 +1,8 @@
 #include "support/test_types.hpp"
 
+#include <limits>
+
+#include "bedload/data/particles.hpp"
 #include "bedload/data/time_series.hpp"
 #include "bedload/runtime/run_context.hpp"
 
@@ -69,12 +72,43 @@ class OtherSource : public Node {
   void execute(RunContext&) override {}
 };
 
+// Breaks one particle at one step, for the failure-detection tests: a NaN
+// velocity, a jump far above the bed, or a speed that crosses a diameter in a step.
+class FaultInjector : public Node {
+ public:
+  static constexpr Kind kind = Kind::Stage;
+  static constexpr const char* type_name = "fault_injector";
+  static ParamDecl validParams() {
+    ParamDecl decl("sets one particle's state to a fault at one step");
+    decl.addInt("step", "the step to break").defaultValue(std::int64_t{10}).atLeast(0.0);
+    decl.addInt("particle", "index of the particle").defaultValue(std::int64_t{0}).atLeast(0.0);
+    decl.addChoice("fault", {"nan_velocity", "escape", "too_fast"}, "what to do").defaultValue(std::string("nan_velocity"));
+    return decl;
+  }
+  static Ports ports() { return Ports().input<Particles>("particles", "the spheres"); }
+  explicit FaultInjector(const ParamSet& params)
+      : step_(params.getInt("step")), particle_(params.getInt("particle")), fault_(params.getString("fault")) {}
+  void execute(RunContext& context) override {
+    if (context.step() != step_) return;
+    auto& p = input<Particles>("particles");
+    const auto i = static_cast<Eigen::Index>(particle_);
+    if (fault_ == "nan_velocity") p.velocity(0, i) = std::numeric_limits<double>::quiet_NaN();
+    if (fault_ == "escape") p.position(2, i) += 10.0;
+    if (fault_ == "too_fast") p.velocity(2, i) = 1.0e3;
+  }
+
+ private:
+  std::int64_t step_, particle_;
+  std::string fault_;
+};
+
 }  // namespace
 
 void registerTestNodes(Registrar& registrar) {
   registerType<Counter>(registrar);
   registerType<Relay>(registrar);
   registerType<OtherSource>(registrar);
+  registerType<FaultInjector>(registrar);
 }
 
 Registry testRegistry() {

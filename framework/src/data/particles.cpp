@@ -1,6 +1,8 @@
 #include "bedload/data/particles.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -76,6 +78,13 @@ void Particles::wrapIntoBox() {
     position(0, i) = wrap(position(0, i), box.length_x);
     position(1, i) = wrap(position(1, i), box.length_y);
   }
+}
+
+double Particles::lowestFixedHeight() const {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < size(); ++i)
+    if (fixed[i] != 0) lowest = std::min(lowest, position(2, static_cast<Eigen::Index>(i)));
+  return lowest;
 }
 
 namespace {

@@ -60,6 +60,7 @@ void DemEngine::initialize() {
 }
 
 void DemEngine::step(double dt, std::int64_t step_index) {
+  checkFinite(step_index, "at the start of the step (set by another stage or restored)");
   const double half_dt = 0.5 * dt;
   startKick(half_dt);
   drift(dt);
@@ -67,7 +68,7 @@ void DemEngine::step(double dt, std::int64_t step_index) {
   finishKick(half_dt);  // with the old forces: the velocity estimate for the dashpots
   evaluateForces(dt);
   finishKick(half_dt);
-  checkState(step_index);
+  checkState(step_index, dt);
 }
 
 namespace {
@@ -129,23 +130,46 @@ void DemEngine::sumThreadForces() {
   }
 }
 
-void DemEngine::checkState(std::int64_t step_index) const {
+void DemEngine::fail(std::int64_t step_index, Eigen::Index particle, const std::string& what) const {
   const Particles& p = particles_;
-  if (statistics_.max_overlap_ratio > settings_.max_overlap_ratio) {
-    const auto i = static_cast<Eigen::Index>(statistics_.max_overlap_particle);
-    throw SimulationError("DEM step " + std::to_string(step_index) + ": particle " + std::to_string(p.id[static_cast<std::size_t>(i)]) +
-                          " at " + describe(p.position.col(i)) + " overlaps a neighbour by " +
-                          std::to_string(statistics_.max_overlap_ratio) + " of the diameter (limit " +
-                          std::to_string(settings_.max_overlap_ratio) +
-                          "): the time step is too large for the stiffness, or the stiffness too low for the load");
+  throw SimulationError("DEM step " + std::to_string(step_index) + ": particle " +
+                        std::to_string(p.id[static_cast<std::size_t>(particle)]) + " at " +
+                        describe(p.position.col(particle)) + " " + what);
+}
+
+void DemEngine::checkFinite(std::int64_t step_index, const char* when) const {
+  const Particles& p = particles_;
+  const Eigen::Matrix3Xd* arrays[] = {&p.position, &p.velocity, &p.angular_velocity, &p.external_force, &p.external_torque};
+  const char* names[] = {"position", "velocity", "angular velocity", "external (fluid) force", "external torque"};
+  for (std::size_t a = 0; a < std::size(arrays); ++a) {
+    if (arrays[a]->allFinite()) continue;
+    for (Eigen::Index i = 0; i < arrays[a]->cols(); ++i)
+      if (!arrays[a]->col(i).allFinite())
+        fail(step_index, i, std::string("has a non-finite ") + names[a] + " " + describe(arrays[a]->col(i)) + " " + when);
   }
-  if (p.velocity.allFinite() && p.position.allFinite() && p.angular_velocity.allFinite()) return;
+}
+
+void DemEngine::checkState(std::int64_t step_index, double dt) const {
+  const Particles& p = particles_;
+  checkFinite(step_index, "after the step (diverged)");
   for (Eigen::Index i = 0; i < p.position.cols(); ++i) {
-    if (p.velocity.col(i).allFinite() && p.position.col(i).allFinite() && p.angular_velocity.col(i).allFinite()) continue;
-    throw SimulationError("DEM step " + std::to_string(step_index) + ": particle " + std::to_string(p.id[static_cast<std::size_t>(i)]) +
-                          " has a non-finite state: position " + describe(p.position.col(i)) + ", velocity " +
-                          describe(p.velocity.col(i)) + ", force " + describe(p.force.col(i)));
+    const auto k = static_cast<std::size_t>(i);
+    if (p.fixed[k] != 0) continue;
+    const double moved = dt * half_velocity_.col(i).norm() / (2.0 * p.radius[k]);
+    if (moved > settings_.max_step_displacement_ratio)
+      fail(step_index, i, "moved " + std::to_string(moved) + " of its diameter in one step (limit " +
+                              std::to_string(settings_.max_step_displacement_ratio) + "), velocity " +
+                              describe(half_velocity_.col(i)) + " m/s: the run is diverging");
+    const double z = p.position(2, i);
+    if (z < p.floor || z > p.ceiling)
+      fail(step_index, i, "left the domain vertically: z = " + std::to_string(z) + " m is outside [" +
+                              std::to_string(p.floor) + ", " + std::to_string(p.ceiling) + "] m");
   }
+  if (statistics_.max_overlap_ratio > settings_.max_overlap_ratio)
+    fail(step_index, static_cast<Eigen::Index>(statistics_.max_overlap_particle),
+         "overlaps a neighbour by " + std::to_string(statistics_.max_overlap_ratio) + " of the diameter (limit " +
+             std::to_string(settings_.max_overlap_ratio) +
+             "): the time step is too large for the stiffness, or the stiffness too low for the load");
 }
 
 void DemEngine::save(const StateWriter& out) const {

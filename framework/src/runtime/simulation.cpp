@@ -174,6 +174,7 @@ class Runner {
     } catch (const SimulationError& e) {
       result.status = RunStatus::Failed;
       result.message = fmt::format("step {}, t = {:.6g} s: {}", context_.step(), context_.time(), e.what());
+      steps_done_ = context_.step();
       saveFailedCheckpoint(result.message);
     }
     finalizeAll(result);

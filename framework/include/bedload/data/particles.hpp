@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -59,6 +60,10 @@ class BEDLOAD_API Particles : public PortData {
   std::vector<ParticleClass> classes;
   // Largest static granular pressure the contacts carry (Pa), 0 when the scene has none.
   double max_pressure = 0.0;
+  // Heights no mobile particle can reach in a sound run (m): below the rough
+  // bottom, far above the free surface. The DEM stops the run when one does.
+  double floor = -std::numeric_limits<double>::infinity();
+  double ceiling = std::numeric_limits<double>::infinity();
 
   // --- per-particle state, filled when the producing stage initialises ---
   Eigen::Matrix3Xd position, velocity, angular_velocity;
@@ -83,6 +88,8 @@ class BEDLOAD_API Particles : public PortData {
   double kineticEnergy() const;
   // Wraps x and y into [0, L).
   void wrapIntoBox();
+  // Lowest centre of a fixed particle (+infinity without any).
+  double lowestFixedHeight() const;
   // Every per-particle array; restoring checks the particle count against this scene's.
   void saveState(const StateWriter& out) const override;
   void restoreState(const StateReader& in) override;

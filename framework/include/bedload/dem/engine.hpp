@@ -16,8 +16,13 @@
 // the pair list and adds into its own force buffer; the buffers are summed in
 // thread order, so a run is bit-identical for a given thread count.
 //
-// The run stops (SimulationError) on a non-finite state or an overlap above
-// `max_overlap_ratio` of the smaller diameter, naming the step and particle.
+// The run stops (SimulationError), naming the step, the particle, its
+// position and the quantity, on: a non-finite state (checked also before the
+// step, so that a value broken by another stage is blamed on its particle,
+// not on its neighbours), an overlap above `max_overlap_ratio` of the smaller
+// diameter, a particle moving more than `max_step_displacement_ratio` of its
+// diameter in one step, or a mobile particle below `Particles::floor` or above
+// `Particles::ceiling` (escaped from the bed or the flow).
 #pragma once
 
 #include <Eigen/Core>
@@ -36,6 +41,7 @@ struct BEDLOAD_API DemSettings {
   Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
   double skin = 0.0;                // Verlet skin (m)
   double max_overlap_ratio = 0.25;  // stop above this overlap / diameter
+  double max_step_displacement_ratio = 0.1;  // stop when a particle moves more than this of its diameter in one step
 };
 
 // g = magnitude (sin a, 0, -cos a), a = atan(slope).
@@ -72,7 +78,9 @@ class BEDLOAD_API DemEngine {
   void finishKick(double half_dt);
   void evaluateForces(double dt);
   void sumThreadForces();
-  void checkState(std::int64_t step_index) const;
+  void checkFinite(std::int64_t step_index, const char* when) const;
+  void checkState(std::int64_t step_index, double dt) const;
+  [[noreturn]] void fail(std::int64_t step_index, Eigen::Index particle, const std::string& what) const;
 
   Particles& particles_;
   std::shared_ptr<const ContactLaw> law_;
