@@ -37,8 +37,18 @@ void checkBed(const ParamSet& params, std::vector<ParamIssue>& issues) {
   if (params.getDouble("domain_length") * d_s <= 4.0 * d_l)
     issues.push_back({"domain_length", fmt::format("the box (domain_length d_small) must be longer than 4 d_large = {:.4g} m",
                                                    4.0 * d_l)});
-  if (params.getDouble("fluid_density") >= params.getDouble("density"))
+  if (params.getDouble("fluid_density") >= params.getDouble("density")) {
     issues.push_back({"fluid_density", "the grains must be denser than the fluid (fluid_density < density)"});
+    return;
+  }
+  const double water_depth = BedScene::waterDepth(params.getDouble("theta"),
+                                                  params.getDouble("density") / params.getDouble("fluid_density"), d_l,
+                                                  params.getDouble("slope"));
+  if (water_depth < d_l)
+    issues.push_back({"theta", fmt::format("the water depth this theta gives, h_w = {:.3g} m above the bed top, is less "
+                                           "than one large diameter ({:.3g} m): the free surface would lie in the top "
+                                           "layer of grains; raise theta",
+                                           water_depth, d_l)});
 }
 
 // FNV-1a, 64 bits.

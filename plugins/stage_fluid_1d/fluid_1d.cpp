@@ -118,6 +118,18 @@ void Fluid1D::connected() {
   if (domain_given_ == hasInput("scene"))
     throw std::invalid_argument(domain_given_ ? "give the domain either by bottom/free_surface or by the scene input, not both"
                                               : "no fluid domain: set bottom and free_surface, or connect the scene input");
+  if (domain_given_) return;
+  // The bed's slices are the fluid's cells: a cell must not be coarser than a small grain.
+  const BedScene& scene = input<BedScene>("scene");
+  const Grid1D grid = stretchedGrid(-scene.bed_height, scene.water_depth, cells_, stretching_);
+  double coarsest = 0.0;
+  for (std::size_t k = 0; k < grid.cells(); ++k) coarsest = std::max(coarsest, grid.height(k));
+  if (coarsest > scene.d_small)
+    throw std::invalid_argument(fmt::format(
+        "n_cells: {} cells over the bed and the flow (about {:.3g} m) are up to {:.3g} m high, coarser than the small "
+        "diameter d_s = {:.3g} m; the profiles would not resolve the grains: use n_cells >= {}",
+        cells_, scene.water_depth + scene.bed_height, coarsest, scene.d_small,
+        static_cast<std::size_t>(std::ceil(static_cast<double>(cells_) * coarsest / scene.d_small))));
 }
 
 void Fluid1D::buildGrid(double bottom, double free_surface) {

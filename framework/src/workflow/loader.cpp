@@ -89,8 +89,18 @@ namespace {
 const std::vector<std::string> kTopLevelKeys = {"format", "name",     "description", "parameters", "plugins",
                                                 "components", "graph", "schedule",   "run",       "extends"};
 
+constexpr std::uintmax_t kLargestWorkflowBytes = 1u << 20;
+
 // Parses the file context.fileName() names; problems are reported there.
 std::optional<YAML::Node> parseDocument(LoaderContext& context) {
+  std::error_code error;
+  const bool regular = std::filesystem::is_regular_file(context.fileName(), error);
+  if (!regular || std::filesystem::file_size(context.fileName(), error) > kLargestWorkflowBytes) {
+    context.diagnostics().add({context.fileName(), 0, 0}, "",
+                              regular ? "the workflow file is larger than 1 MB: not a workflow"
+                                      : "cannot read the workflow file: not a regular file");
+    return std::nullopt;
+  }
   std::ifstream in(context.fileName());
   if (!in) {
     context.diagnostics().add({context.fileName(), 0, 0}, "", "cannot read the workflow file");
@@ -120,7 +130,12 @@ std::optional<YAML::Node> extendBase(LoaderContext& context, const YAML::Node& d
     return std::nullopt;
   }
   const std::string derived_name = context.fileName();
-  context.setFileName((context.file().parent_path() / extends.Scalar()).string());
+  const auto base_file = context.file().parent_path() / extends.Scalar();
+  if (std::error_code error; !std::filesystem::is_regular_file(base_file, error)) {
+    context.error(extends, "extends", "the base workflow " + base_file.string() + " is not a readable file");
+    return std::nullopt;
+  }
+  context.setFileName(base_file.string());
   auto base = parseDocument(context);
   if (base && (!base->IsMap() || (*base)["extends"])) {
     context.error(*base, "", "a base workflow must be a mapping without `extends` of its own");
