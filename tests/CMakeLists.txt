@@ -95,6 +95,16 @@ add_test(NAME slow.monodisperse_transport
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_monodisperse.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows/monodisperse_reference.yaml)
 set_tests_properties(slow.dry_incline slow.monodisperse_transport PROPERTIES LABELS slow TIMEOUT 3600)
+foreach(case size_ratio_4 theta_1_deep_bed n_large_layers_0.5 theta_0.1)
+  add_test(NAME slow.hard.${case}
+           COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_hard_cases.py ${BEDLOAD_EXE}
+                   ${PROJECT_SOURCE_DIR}/workflows ${case})
+  set_tests_properties(slow.hard.${case} PROPERTIES LABELS slow TIMEOUT 7200)
+endforeach()
+# The libFuzzer run on the workflow loader (its own clang build in build-fuzz/).
+add_test(NAME slow.fuzz_workflow_loader COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh)
+set_tests_properties(slow.fuzz_workflow_loader PROPERTIES LABELS slow TIMEOUT 3600
+                     ENVIRONMENT "FUZZ_BUILD=${CMAKE_BINARY_DIR}/../build-fuzz")
 add_test(NAME install.out_of_tree_plugin
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/out_of_tree_plugin.sh ${PROJECT_SOURCE_DIR}
                  ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_test)

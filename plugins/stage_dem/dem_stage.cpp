@@ -85,6 +85,7 @@ void DemStage::initialize(RunContext& context) {
 void DemStage::execute(RunContext& context) {
   engine_->step(context.nodeTimeStep(), context.step());
   largest_overlap_ratio_ = std::max(largest_overlap_ratio_, engine_->contacts().max_overlap_ratio);
+  largest_overlap_ = std::max(largest_overlap_, engine_->contacts().max_overlap);
   const double time = context.time() + context.nodeTimeStep();
   if (time + 1e-9 * context.nodeTimeStep() >= next_sample_) sample(time);
 }
@@ -100,19 +101,22 @@ void DemStage::finalize(RunContext& context) {
   auto& summary = context.summary();
   summary["contact_time"] = contact_time_;
   summary["steps_per_contact"] = contact_time_ / context.timeStep();
-  summary["max_overlap_ratio"] = largest_overlap_ratio_;
+  summary["max_overlap_ratio"] = largest_overlap_ratio_;  // of the smaller diameter of the pair, over every step
+  summary["largest_overlap"] = largest_overlap_;          // m, over every step
   if (engine_) summary["neighbour_rebuilds"] = engine_->neighbours().rebuildCount();
 }
 
 void DemStage::saveState(const StateWriter& out) const {
   out.put("next_sample", next_sample_);
   out.put("largest_overlap_ratio", largest_overlap_ratio_);
+  out.put("largest_overlap", largest_overlap_);
   engine_->save(out.group("engine"));
 }
 
 void DemStage::restoreState(const StateReader& in, RunContext&) {
   next_sample_ = in.getDouble("next_sample");
   largest_overlap_ratio_ = in.getDouble("largest_overlap_ratio");
+  largest_overlap_ = in.getDouble("largest_overlap");
   engine_->restore(in.group("engine"));
 }
 

@@ -51,7 +51,7 @@ class DemStage : public Node {
   std::shared_ptr<ContactLaw> law_;
   DemSettings settings_;
   double skin_ratio_, time_step_fraction_, sample_interval_;
-  double next_sample_ = 0.0, contact_time_ = 0.0, largest_overlap_ratio_ = 0.0;
+  double next_sample_ = 0.0, contact_time_ = 0.0, largest_overlap_ratio_ = 0.0, largest_overlap_ = 0.0;
   Particles* particles_ = nullptr;
   std::optional<DemEngine> engine_;
   std::shared_ptr<ContactNetwork> contacts_;

@@ -1,0 +1,94 @@
+#!/usr/bin/python3
+"""Hard cases of the bidisperse scene (workflows/bidisperse_bedload.yaml), run
+long enough to flow: each must complete without a failure stop, keep every
+particle (the count of each class and each radius exactly as placed, so the
+volume exactly), keep the largest overlap of any step below 1 % of the small
+diameter, and (above threshold) transport grains.
+
+usage: check_hard_cases.py BEDLOAD WORKFLOW_DIR CASE   (CASE: one of CASES below)"""
+import json
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+CASES = {  # name -> (settings, smallest Q_s* of a flowing case, or None near threshold)
+    "size_ratio_4": (["d_small=1.5e-3", "domain_length=18", "spinup_time=0.3", "average_time=0.3"], 0.05),
+    "theta_1_deep_bed": (["theta=1.0", "domain_length=9", "spinup_time=0.5", "average_time=0.5"], 0.5),
+    "n_large_layers_0.5": (["n_large_layers=0.5", "domain_length=9", "spinup_time=1.0", "average_time=1.0"], 0.1),
+    "theta_0.1": (["theta=0.1", "domain_length=9", "spinup_time=1.0", "average_time=1.0"], None),
+}
+MAX_OVERLAP_OF_SMALL_DIAMETER = 0.01
+
+
+def placed_counts(log):
+    """Grains per class as the bed placed them (run.log)."""
+    match = re.search(r"bed: (\d+) small and (\d+) large grains over (\d+) fixed", log)
+    if not match:
+        sys.exit("FAIL: run.log does not say how many grains the bed placed")
+    small, large, fixed = map(int, match.groups())
+    return {"small": small, "large": large, "fixed": fixed}
+
+
+def final_particles(run_dir):
+    with h5py.File(run_dir / "checkpoint.h5", "r") as h5:
+        p = h5["nodes/bed/ports/particles"]
+        return {key: np.array(p[key][()]) for key in ("radius", "class_index", "id", "fixed", "position")}
+
+
+def main():
+    bedload, workflows, case = sys.argv[1], Path(sys.argv[2]), sys.argv[3]
+    settings, smallest_qs_star = CASES[case]
+    root = Path(tempfile.mkdtemp(prefix=f"bedload_hard_{case}_"))
+    try:
+        out = root / case
+        command = [bedload, "run", str(workflows / "bidisperse_bedload.yaml"), "--threads", "2", "--out", str(out),
+                   "--set", "snapshot_interval=10"] + [a for s in settings for a in ("--set", s)]
+        start = time.time()
+        result = subprocess.run(command, capture_output=True, text=True)
+        wall = time.time() - start
+        if result.returncode != 0:
+            sys.exit(f"FAIL: {case}: exit {result.returncode}:\n{result.stderr[-2000:]}")
+        summary = json.loads((out / "summary.json").read_text())
+        placed = placed_counts((out / "run.log").read_text())
+        final = final_particles(out)
+        d_small, d_large = summary["d_small"], summary["d_large"]
+        problems = []
+        ids = np.sort(final["id"])
+        if not np.array_equal(ids, np.arange(len(ids))):
+            problems.append("particle ids are not 0..N-1 once each")
+        mobile = final["fixed"] == 0
+        small = mobile & (final["radius"] == 0.5 * d_small)
+        large = mobile & (final["radius"] == 0.5 * d_large)
+        counts = {"small": int(small.sum()), "large": int(large.sum()), "fixed": int((~mobile).sum())}
+        if counts != placed or int(mobile.sum()) != counts["small"] + counts["large"]:
+            problems.append(f"particles per class {counts} (radius exactly d/2) != placed {placed}")
+        volume = np.pi / 6 * (counts["small"] * d_small**3 + counts["large"] * d_large**3)
+        overlap = summary["largest_overlap"] / d_small
+        if overlap >= MAX_OVERLAP_OF_SMALL_DIAMETER:
+            problems.append(f"largest overlap {overlap:.4f} d_small >= {MAX_OVERLAP_OF_SMALL_DIAMETER}")
+        qs_star = summary.get("qs_star", float("nan"))
+        if not np.isfinite(qs_star) or qs_star < 0 or (smallest_qs_star is not None and qs_star < smallest_qs_star):
+            problems.append(f"Q_s* = {qs_star} (a flowing case needs >= {smallest_qs_star})")
+        z = final["position"][mobile, 2]
+        print(f"{case}: {summary['n_particles']} mobile spheres, {summary['steps']} steps in {wall:.0f} s "
+              f"({summary['particle_steps_per_second']:.3g} particle-steps/s); status {summary['status']}; "
+              f"per class {counts} = placed; mobile volume {volume:.6g} m^3 kept; largest overlap {overlap:.4f} d_small "
+              f"({summary['max_overlap_ratio']:.4f} of the pair's smaller d); Q_s* = {qs_star:.4g} "
+              f"+- {summary.get('qs_star_stderr', float('nan')):.2g}; theta_reynolds {summary.get('theta_reynolds', 0):.3g}; "
+              f"grains between z = {z.min():.4g} and {z.max():.4g} m (h_w = {summary['h_w']:.4g} m)")
+        if problems:
+            sys.exit(f"FAIL: {case}: " + "; ".join(problems))
+    finally:
+        shutil.rmtree(root, ignore_errors=True)
+    print(f"hard case {case} passed")
+
+
+if __name__ == "__main__":
+    main()
