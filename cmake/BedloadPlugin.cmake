@@ -17,7 +17,9 @@ function(bedload_add_plugin name)
                         CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   add_library(bedload_${name} MODULE ${ARG_ENTRY})
   target_link_libraries(bedload_${name} PRIVATE ${name}_objects bedload::framework)
-  target_link_options(bedload_${name} PRIVATE -Wl,--no-undefined)  # a missing symbol fails the build, not the run
+  if(NOT BEDLOAD_FUZZ)  # the sanitizer runtime is the fuzz executable's
+    target_link_options(bedload_${name} PRIVATE -Wl,--no-undefined)  # a missing symbol fails the build, not the run
+  endif()
   set_target_properties(bedload_${name} PROPERTIES PREFIX "lib" OUTPUT_NAME "bedload_${name}"
                         CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   if(ARG_OUTPUT_DIRECTORY)

@@ -320,25 +320,19 @@ double Fluid1D::reynoldsShields(const std::vector<double>& reynolds_stress) cons
                     scene_->d_large);
 }
 
-namespace {
-
-// Visits the members a later coupling step depends on (one list for saving and restoring).
-template <class Visit>
-void forEachStateVector(Visit&& visit, auto& drag_rate, auto& drag_source, auto& seen_velocity, auto& period_correction,
-                        auto& shear_rate, auto& face_solid_fraction) {
-  visit("drag_rate", drag_rate);
-  visit("drag_source", drag_source);
-  visit("seen_velocity", seen_velocity);
-  visit("period_correction", period_correction);
-  visit("shear_rate", shear_rate);
-  visit("face_solid_fraction", face_solid_fraction);
+// The members a later coupling step depends on (one list for saving and restoring).
+template <class Self, class Visit>
+void Fluid1D::visitStateVectors(Self& self, Visit&& visit) {
+  visit("drag_rate", self.drag_rate_);
+  visit("drag_source", self.drag_source_);
+  visit("seen_velocity", self.seen_velocity_);
+  visit("period_correction", self.period_correction_);
+  visit("shear_rate", self.shear_rate_);
+  visit("face_solid_fraction", self.face_solid_fraction_);
 }
 
-}  // namespace
-
 void Fluid1D::saveState(const StateWriter& out) const {
-  forEachStateVector([&out](const char* name, const auto& values) { out.put(name, values); }, drag_rate_, drag_source_,
-                     seen_velocity_, period_correction_, shear_rate_, face_solid_fraction_);
+  visitStateVectors(*this, [&out](const char* name, const auto& values) { out.put(name, values); });
   out.put("ledger_to_grains", ledger_to_grains_);
   out.put("largest_imbalance", largest_imbalance_);
   out.put("pending_time", pending_time_);
@@ -347,8 +341,7 @@ void Fluid1D::saveState(const StateWriter& out) const {
 }
 
 void Fluid1D::restoreState(const StateReader& in, RunContext&) {
-  forEachStateVector([&in](const char* name, auto& values) { in.get(name, values); }, drag_rate_, drag_source_,
-                     seen_velocity_, period_correction_, shear_rate_, face_solid_fraction_);
+  visitStateVectors(*this, [&in](const char* name, auto& values) { in.get(name, values); });
   ledger_to_grains_ = in.getDouble("ledger_to_grains");
   largest_imbalance_ = in.getDouble("largest_imbalance");
   pending_time_ = in.getDouble("pending_time");

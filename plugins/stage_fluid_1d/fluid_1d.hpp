@@ -79,6 +79,8 @@ class Fluid1D : public Node {
   void beginCouplingPeriod();
   void endFluidStep(double dt);
   void endCouplingPeriod();
+  template <class Self, class Visit>
+  static void visitStateVectors(Self& self, Visit&& visit);
 
   std::shared_ptr<TurbulenceModel> turbulence_;
   std::shared_ptr<FluidProfile> profile_;

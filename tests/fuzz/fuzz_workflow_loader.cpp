@@ -3,6 +3,7 @@
 // the plugins of the build. A bad file must end in InputError (exit 2 of
 // `bedload check`); any other exception, a crash, a sanitizer report or a
 // hang is a finding.
+#include <dlfcn.h>
 #include <unistd.h>
 
 #include <cstdint>
@@ -32,7 +33,20 @@ const std::filesystem::path& workFolder() {
   return folder;
 }
 
+// The loader opens and closes plugin libraries for each workflow; libFuzzer keeps
+// pointers to their coverage counters, so they must never be unmapped.
+void pinPluginLibraries() {
+  const auto folder = std::filesystem::read_symlink("/proc/self/exe").parent_path() / "../lib/bedload/plugins";
+  for (const auto& entry : std::filesystem::directory_iterator(folder))
+    if (entry.path().extension() == ".so") dlopen(entry.path().c_str(), RTLD_NOW | RTLD_NODELETE);
+}
+
 }  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  pinPluginLibraries();
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const auto file = workFolder() / "input.yaml";
