@@ -45,7 +45,7 @@ std::shared_ptr<spdlog::logger> componentLogger(const std::string& name) {
     logger = std::make_shared<spdlog::logger>(name);
     s.applySinks(*logger);
     logger->set_level(spdlog::level::debug);
-    logger->flush_on(spdlog::level::warn);
+    logger->flush_on(spdlog::level::info);  // run.log is whole up to the last line when a run is killed
   }
   return logger;
 }

@@ -144,8 +144,24 @@ nlohmann::json restartRecord(nlohmann::json resolved) {
   return resolved;
 }
 
-// Next multiple of `every` after `time` (a checkpoint is due when the clock reaches it).
-double nextMultiple(double time, double every) { return (std::floor(time / every + 1e-9) + 1.0) * every; }
+// The periodic checkpoints: at each multiple of `every` simulated seconds (none without `every`).
+class CheckpointClock {
+ public:
+  CheckpointClock(std::optional<double> every, double start) : every_(every) { advance(start); }
+  // True once for each multiple that `time` reaches.
+  bool due(double time) {
+    if (!every_ || time < next_ * (1.0 - 1e-12)) return false;
+    advance(time);
+    return true;
+  }
+
+ private:
+  void advance(double time) {
+    if (every_) next_ = (std::floor(time / *every_ + 1e-9) + 1.0) * *every_;
+  }
+  std::optional<double> every_;
+  double next_ = HUGE_VAL;
+};
 
 class Runner {
  public:
@@ -199,8 +215,7 @@ class Runner {
     const auto every = nodesAt(workflow_, ScheduleEntry::When::Every);
     Progress progress(total_steps, end_time, first_step_);
     const auto loop_start = Clock::now();
-    double next_checkpoint =
-        options_.checkpoint_every ? nextMultiple(context_.time(), *options_.checkpoint_every) : HUGE_VAL;
+    CheckpointClock checkpoints(options_.checkpoint_every, context_.time());
     for (; step < total_steps && g_stop_signal == 0; ++step) {
       context_.advanceTo(step);
       for (const auto& scheduled : every) {
@@ -209,10 +224,7 @@ class Runner {
         scheduled.node->execute(context_);
       }
       progress.update(step, context_.time());
-      if (static_cast<double>(step + 1) * workflow_.run.time_step >= next_checkpoint * (1.0 - 1e-12)) {
-        saveCheckpoint(step + 1);
-        next_checkpoint = nextMultiple(static_cast<double>(step + 1) * workflow_.run.time_step, *options_.checkpoint_every);
-      }
+      if (checkpoints.due(static_cast<double>(step + 1) * workflow_.run.time_step)) saveCheckpoint(step + 1);
     }
     progress.finish();
     stepping_seconds_ = secondsSince(loop_start);
