@@ -111,7 +111,7 @@ TEST_F(WorkflowTest, ExtendsChangesOnlyParameterDefaults) {
   EXPECT_EQ(workflow.find("count")->params.getInt("start"), 11);
   EXPECT_EQ(workflow.components.size(), 2u) << "the base's components";
   EXPECT_TRUE(mentions(problems(kHeader + "extends: base.yaml\nparameters:\n  strat: {default: 1}\n"), "did you mean 'start'"));
-  EXPECT_TRUE(mentions(problems(kHeader + "extends: missing.yaml\n"), "cannot read the workflow file"));
+  EXPECT_TRUE(mentions(problems(kHeader + "extends: missing.yaml\n"), "is not a readable file"));
 }
 
 TEST_F(WorkflowTest, UnknownKeyHasLocationAndSuggestion) {
