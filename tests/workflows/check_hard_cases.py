@@ -19,15 +19,15 @@ import h5py
 import numpy as np
 
 CASES = {  # name -> (settings, smallest Q_s* of a flowing case, or None near threshold)
-    # The fluid starts at rest and needs about 1.5 s to carry the grains (theta_reynolds ~ 0.3).
+    # The fluid starts at rest and needs 1 to 2 s to carry the grains (Q_s* still grows at the end).
     # Large grains landing at ~0.5 m/s overlap by v / omega, about 0.5 % of d_l = 2 % of d_s at
     # k_n / (P_max d) = 1e4 (measured 2.1 %); the rigid-grain limit is k_n / (P_max d) >= 1e4, and
     # 6e4 keeps every overlap below 1 % of d_s (2.4 times more steps).
     "size_ratio_4": (["d_small=1.5e-3", "domain_length=18", "spinup_time=1.0", "average_time=0.5",
                       "contacts.stiffness_ratio=6e4"], 0.1),
     "theta_1_deep_bed": (["theta=1.0", "domain_length=9", "spinup_time=2.0", "average_time=1.0"], 0.1),
-    "n_large_layers_0.5": (["n_large_layers=0.5", "domain_length=9", "spinup_time=2.0", "average_time=1.0"], 0.1),
-    "theta_0.1": (["theta=0.1", "domain_length=9", "spinup_time=2.0", "average_time=1.0"], None),
+    "n_large_layers_0.5": (["n_large_layers=0.5", "domain_length=9", "spinup_time=1.0", "average_time=1.0"], 0.1),
+    "theta_0.1": (["theta=0.1", "domain_length=9", "spinup_time=1.0", "average_time=1.0"], None),
 }
 MAX_OVERLAP_OF_SMALL_DIAMETER = 0.01
 
