@@ -108,9 +108,9 @@ void CollisionProbe::restoreState(const StateReader& in, RunContext&) {
   last_force_time_ = in.getDouble("last_force_time");
   start_time_ = unlessNan(in.getDouble("start_time"));
   end_time_ = unlessNan(in.getDouble("end_time"));
+  in.expectLength("contact_normal", "normal components", 3);
   std::vector<double> normal;
   in.get("contact_normal", normal);
-  in.expectSize("normal components", normal.size(), 3);
   contact_normal_ = Eigen::Vector3d(normal[0], normal[1], normal[2]);
 }
 

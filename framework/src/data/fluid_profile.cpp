@@ -22,9 +22,7 @@ void FluidProfile::saveState(const StateWriter& out) const {
 }
 
 void FluidProfile::restoreState(const StateReader& in) {
-  std::vector<double> velocity_stored;
-  in.get("velocity", velocity_stored);
-  in.expectSize("fluid cells", velocity_stored.size(), velocity.size());
+  in.expectLength("velocity", "fluid cells", velocity.size());
   forEachArray(*this, [&in](const char* name, auto& values) { in.get(name, values); });
 }
 

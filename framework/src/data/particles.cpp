@@ -116,9 +116,7 @@ void Particles::saveState(const StateWriter& out) const {
 }
 
 void Particles::restoreState(const StateReader& in) {
-  std::vector<std::int64_t> stored_id;
-  in.get("id", stored_id);
-  in.expectSize("particles", stored_id.size(), size());
+  in.expectLength("id", "particles", size());
   forEachArray(*this, [&in](const char* name, auto& values) { in.get(name, values); });
 }
 

@@ -60,7 +60,7 @@ void DemEngine::initialize() {
 }
 
 void DemEngine::step(double dt, std::int64_t step_index) {
-  checkFinite(step_index, "at the start of the step (set by another stage or restored)");
+  checkFinite(step_index, "at the start of the step (set by another stage or restored)", true);
   const double half_dt = 0.5 * dt;
   startKick(half_dt);
   drift(dt);
@@ -137,11 +137,11 @@ void DemEngine::fail(std::int64_t step_index, Eigen::Index particle, const std::
                         describe(p.position.col(particle)) + " " + what);
 }
 
-void DemEngine::checkFinite(std::int64_t step_index, const char* when) const {
+void DemEngine::checkFinite(std::int64_t step_index, const char* when, bool with_external) const {
   const Particles& p = particles_;
   const Eigen::Matrix3Xd* arrays[] = {&p.position, &p.velocity, &p.angular_velocity, &p.external_force, &p.external_torque};
   const char* names[] = {"position", "velocity", "angular velocity", "external (fluid) force", "external torque"};
-  for (std::size_t a = 0; a < std::size(arrays); ++a) {
+  for (std::size_t a = 0; a < (with_external ? std::size(arrays) : 3); ++a) {
     if (arrays[a]->allFinite()) continue;
     for (Eigen::Index i = 0; i < arrays[a]->cols(); ++i)
       if (!arrays[a]->col(i).allFinite())
@@ -151,7 +151,7 @@ void DemEngine::checkFinite(std::int64_t step_index, const char* when) const {
 
 void DemEngine::checkState(std::int64_t step_index, double dt) const {
   const Particles& p = particles_;
-  checkFinite(step_index, "after the step (diverged)");
+  checkFinite(step_index, "after the step (diverged)", false);  // the step does not change the external arrays
   for (Eigen::Index i = 0; i < p.position.cols(); ++i) {
     const auto k = static_cast<std::size_t>(i);
     if (p.fixed[k] != 0) continue;

@@ -77,8 +77,8 @@ void StateReader::fail(const std::string& message) const {
   throw CheckpointError("checkpoint " + file().string() + ": " + message);
 }
 
-void StateReader::expectSize(const std::string& what, std::size_t found, std::size_t expected) const {
-  if (found != expected)
+void StateReader::expectLength(const std::string& name, const std::string& what, std::size_t expected) const {
+  if (const std::size_t found = rowsOf(name, 1); found != expected)
     fail(path() + " holds " + std::to_string(found) + " " + what + ", this run has " + std::to_string(expected) +
          " (not a checkpoint of this scene)");
 }

@@ -363,8 +363,8 @@ std::int64_t stepCount(double end_time, double time_step) {
   return static_cast<std::int64_t>(std::ceil(end_time / time_step - 1e-9));
 }
 
-std::string restartProblem(const Workflow& workflow, const std::filesystem::path& file, const RunOptions& options) {
-  const CheckpointFile checkpoint(file);
+std::string restartProblem(const Workflow& workflow, const CheckpointFile& checkpoint, const RunOptions& options) {
+  const std::filesystem::path& file = checkpoint.file();
   const CheckpointHeader& header = checkpoint.header();
   if (header.failed)
     return "checkpoint " + file.string() + " holds the state at a failure (" + header.message +
@@ -388,9 +388,9 @@ std::string restartProblem(const Workflow& workflow, const std::filesystem::path
 RunResult runWorkflow(Workflow& workflow, const RunOptions& options) {
   std::optional<CheckpointFile> restart;
   if (!options.restart.empty()) {
-    if (const std::string problem = restartProblem(workflow, options.restart, options); !problem.empty())
+    restart.emplace(options.restart);  // throws CheckpointError for an unusable file
+    if (const std::string problem = restartProblem(workflow, *restart, options); !problem.empty())
       throw CheckpointError(problem);
-    restart.emplace(options.restart);
   }
   std::filesystem::create_directories(options.out_dir);
   logToFile(options.out_dir / "run.log", restart.has_value());

@@ -78,7 +78,8 @@ class BEDLOAD_API DemEngine {
   void finishKick(double half_dt);
   void evaluateForces(double dt);
   void sumThreadForces();
-  void checkFinite(std::int64_t step_index, const char* when) const;
+  // Position, velocity and spin; with `with_external` also the external force and torque.
+  void checkFinite(std::int64_t step_index, const char* when, bool with_external) const;
   void checkState(std::int64_t step_index, double dt) const;
   [[noreturn]] void fail(std::int64_t step_index, Eigen::Index particle, const std::string& what) const;
 

@@ -70,8 +70,9 @@ class BEDLOAD_API StateReader : public StateGroup {
   template <class T>
   void get(const std::string& name, std::vector<T>& values) const;
   void get(const std::string& name, Eigen::Matrix3Xd& values) const;
-  // Throws CheckpointError naming `what` and the checkpoint when `found` differs from `expected`.
-  void expectSize(const std::string& what, std::size_t found, std::size_t expected) const;
+  // Throws CheckpointError naming `what` and the checkpoint when the 1-D array `name`
+  // does not hold `expected` values (checked without reading it).
+  void expectLength(const std::string& name, const std::string& what, std::size_t expected) const;
 
  private:
   // Rows of dataset `name`, checked to have `columns` per row (1: a 1-D array).

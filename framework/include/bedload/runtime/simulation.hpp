@@ -16,6 +16,7 @@
 #include <optional>
 
 #include "bedload/core/export.hpp"
+#include "bedload/io/checkpoint.hpp"
 #include "bedload/workflow/workflow.hpp"
 
 namespace bedload {
@@ -40,10 +41,9 @@ struct BEDLOAD_API RunResult {
 // with the outputs so far intact, reported in the result.
 BEDLOAD_API RunResult runWorkflow(Workflow& workflow, const RunOptions& options);
 
-// The reason the workflow cannot continue from the checkpoint `file` with
-// `options` (another workflow, a failed checkpoint, another run folder), or ""
-// when it can. Throws CheckpointError when the file is not a usable checkpoint.
-BEDLOAD_API std::string restartProblem(const Workflow& workflow, const std::filesystem::path& file,
+// The reason the workflow cannot continue from `checkpoint` with `options`
+// (another workflow, a failed checkpoint, another run folder), or "" when it can.
+BEDLOAD_API std::string restartProblem(const Workflow& workflow, const CheckpointFile& checkpoint,
                                        const RunOptions& options);
 
 // Number of base steps to reach `end_time` with `time_step`.
