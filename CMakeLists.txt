@@ -46,6 +46,15 @@ find_package(spdlog REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+# MPI is optional: with it, `mpirun -n K bedload campaign` spreads the cases over K ranks;
+# without it, `bedload campaign` runs them on one machine.
+option(BEDLOAD_WITH_MPI "Use MPI for campaigns when it is found" ON)
+set(BEDLOAD_HAVE_MPI OFF)
+if(BEDLOAD_WITH_MPI)
+  find_package(MPI COMPONENTS C)
+  set(BEDLOAD_HAVE_MPI ${MPI_C_FOUND})
+endif()
+message(STATUS "bedload: MPI campaigns ${BEDLOAD_HAVE_MPI}")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(BedloadWarnings)

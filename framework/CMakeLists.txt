@@ -55,8 +55,14 @@ target_link_libraries(bedload_framework
   PRIVATE HDF5::HDF5)
 bedload_set_warnings(bedload_framework)
 
-add_executable(bedload app/main.cpp app/commands.cpp app/schema.cpp app/campaign.cpp app/campaign_table.cpp)
+add_executable(bedload app/main.cpp app/commands.cpp app/schema.cpp app/campaign.cpp app/campaign_spec.cpp
+                       app/campaign_table.cpp app/campaign_slurm.cpp app/campaign_mpi.cpp app/case_pool.cpp)
 target_link_libraries(bedload PRIVATE bedload_framework CLI11::CLI11)
+if(BEDLOAD_HAVE_MPI)
+  target_link_libraries(bedload PRIVATE MPI::MPI_C)
+  # The C API only: no C++ bindings to link (OpenMPI, MPICH).
+  target_compile_definitions(bedload PRIVATE BEDLOAD_HAVE_MPI=1 OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+endif()
 set_target_properties(bedload PROPERTIES BUILD_RPATH "${CMAKE_BINARY_DIR}/lib")
 bedload_set_warnings(bedload)
 

@@ -72,7 +72,8 @@ add_test(NAME workflows.additional_transport
                  ${PROJECT_SOURCE_DIR}/workflows)
 add_test(NAME workflows.campaign
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_campaign.py ${BEDLOAD_EXE}
-                 ${PROJECT_SOURCE_DIR}/workflows ${CMAKE_CURRENT_SOURCE_DIR}/workflows/campaigns)
+                 ${PROJECT_SOURCE_DIR}/workflows ${CMAKE_CURRENT_SOURCE_DIR}/workflows/campaigns
+                 "$<$<BOOL:${BEDLOAD_HAVE_MPI}>:${MPIEXEC_EXECUTABLE}>")
 add_test(NAME workflows.restart
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_restart.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows)

@@ -2,22 +2,18 @@
 // 2020, figs. 7-11), its monodisperse references, the analysis of each pair,
 // and one table.
 //
-//   format: bedload-campaign/1
-//   name: campaign_quick
-//   workflow: quickstart.yaml              # relative to the campaign file
-//   set: {average_time: 2.0}               # overrides of every case (NAME or COMPONENT.PARAM)
-//   grid: {theta: [0.3, 0.45], n_large_layers: [1, 2]}
-//   size_ratio: {theta: 0.45, n_large_layers: 2, d_small: [2.4e-3, 4.0e-3]}   # optional, d_large fixed
-//   reference: {mixture: monodisperse}     # what turns a case into its monodisperse reference
-//   threads_per_case: 1
-//   regimes: {mixed_surface_below: 0.95, model_error_percent: 10, creeping_gap: 1.0}
+// The campaign file is described in campaign_spec.hpp.
 //
 // `bedload campaign FILE --set NAME=VALUE` adds an override to every case (after `set:`).
-// Each case runs `bedload run WORKFLOW --set ...` in <out>/cases/<case>/ (beds
-// cached in <out>/cases/bed_cache, shared by all cases); up to
-// threads / threads_per_case cases at once. A case whose summary.json says
-// `completed` is skipped, so a stopped campaign resumes where it stopped; a
-// failed case is recorded with its message and the others go on. Each mixture
+// Each case runs `bedload run WORKFLOW --set ... --resume --checkpoint-every S`
+// in <out>/cases/<case>/ (beds cached in <out>/cases/bed_cache, shared by all
+// cases); up to threads / threads_per_case cases at once, on each rank under
+// `mpirun -n K` (campaign_mpi.hpp). A case whose summary.json says `completed`
+// is skipped and an unfinished one continues from its checkpoint, so a stopped
+// or killed campaign resumes where it stopped; a failed case is recorded with
+// its message and the others go on. `--emit-slurm DIR` writes a SLURM job
+// array of the cases instead (campaign_slurm.hpp) and `--collect` only builds
+// the table from the cases finished so far. Each mixture
 // and its reference are then compared by the `additional_transport`
 // post-processor (<out>/analysis/<case>/), and <out>/campaign.csv and
 // <out>/campaign.h5 gather one row per mixture case: theta, N_l, r, Q_s* and
@@ -36,7 +32,9 @@ struct CampaignArguments {
   std::filesystem::path file;
   std::vector<std::string> overrides;  // --set NAME=VALUE for every case, after the file's `set:`
   std::filesystem::path out_dir;  // empty: runs/<campaign name>/
-  int threads = 1;
+  int threads = 1;  // per rank under MPI
+  std::filesystem::path slurm_dir;  // --emit-slurm: write the job array here, run nothing
+  bool collect = false;  // --collect: analyse the finished cases and write the table, run nothing
 };
 
 int campaignCommand(const CampaignArguments& arguments);

@@ -106,6 +106,35 @@ void printHeadline(const nlohmann::json& summary, const std::filesystem::path& o
                (out_dir / "plots").string());
 }
 
+std::string summaryStatus(const std::filesystem::path& out_dir) {
+  std::ifstream in(out_dir / "summary.json");
+  if (!in) return "";
+  const auto summary = nlohmann::json::parse(in, nullptr, false);
+  return summary.is_object() ? summary.value("status", std::string()) : "";
+}
+
+enum class ResumePoint { Start, Checkpoint, AlreadyCompleted };
+
+// `--resume`: a completed run is left as it is; one with a checkpoint that
+// this build and workflow can continue goes on from it (options.restart);
+// anything else starts afresh in the same folder, saying why.
+ResumePoint resumePoint(const Workflow& workflow, RunOptions& options) {
+  if (summaryStatus(options.out_dir) == "completed") return ResumePoint::AlreadyCompleted;
+  const auto file = options.out_dir / "checkpoint.h5";
+  if (!std::filesystem::exists(file)) return ResumePoint::Start;
+  std::string problem;
+  try {
+    options.restart = file;
+    problem = restartProblem(workflow, CheckpointFile(file), options);
+  } catch (const CheckpointError& e) {
+    problem = e.what();
+  }
+  if (problem.empty()) return ResumePoint::Checkpoint;
+  componentLogger("bedload")->warn("resume: cannot continue from {}: {}; starting afresh", file.string(), problem);
+  options.restart.clear();
+  return ResumePoint::Start;
+}
+
 }  // namespace
 
 Registry fullRegistry() {
@@ -143,6 +172,10 @@ int runCommand(const RunArguments& arguments) {
     options.threads = arguments.threads;
     options.until = arguments.until;
     options.checkpoint_every = arguments.checkpoint_every;
+    if (arguments.resume && resumePoint(workflow, options) == ResumePoint::AlreadyCompleted) {
+      fmt::print("{} has completed (summary.json); nothing to resume\n", options.out_dir.string());
+      return static_cast<int>(kSuccess);
+    }
     const RunResult result = runWorkflow(workflow, options);
     auto log = componentLogger("bedload");
     if (result.status == RunStatus::Failed) {

@@ -22,6 +22,7 @@ struct RunArguments {
   std::optional<double> until;
   std::optional<double> checkpoint_every;
   std::filesystem::path restart;  // a run folder or a checkpoint file
+  bool resume = false;  // continue the run in out_dir from its checkpoint when it can, else start afresh
 };
 
 int runCommand(const RunArguments& arguments);

@@ -29,8 +29,11 @@ int main(int argc, char** argv) {
   run->add_option("--checkpoint-every", run_arguments.checkpoint_every,
                   "write checkpoint.h5 every this many simulated seconds (also written at the end and on SIGINT/SIGTERM)")
       ->check(CLI::PositiveNumber);
-  run->add_option("--restart", run_arguments.restart, "continue from a checkpoint: a run folder or a checkpoint file")
+  auto* restart = run->add_option("--restart", run_arguments.restart, "continue from a checkpoint: a run folder or a checkpoint file")
       ->check(CLI::ExistingPath);
+  run->add_flag("--resume", run_arguments.resume,
+                "continue the run in --out from its checkpoint if it can, leave it if completed, else start afresh")
+      ->excludes(restart);
 
   bedload::app::RunArguments check_arguments;
   auto* check = cli.add_subcommand("check", "validate a workflow without running it (exit 0 valid, 2 invalid)");
@@ -49,8 +52,13 @@ int main(int argc, char** argv) {
   campaign->add_option("campaign", campaign_arguments.file, "campaign YAML file")->required()->check(CLI::ExistingFile);
   campaign->add_option("--set", campaign_arguments.overrides, "override NAME=VALUE (or COMPONENT.PARAM=VALUE) in every case");
   campaign->add_option("--out", campaign_arguments.out_dir, "campaign folder (default runs/<campaign name>/)");
-  campaign->add_option("--threads", campaign_arguments.threads, "thread budget shared by the cases")
+  campaign->add_option("--threads", campaign_arguments.threads, "thread budget shared by the cases (of each rank under mpirun)")
       ->check(CLI::Range(1, 1024));
+  auto* emit_slurm = campaign->add_option("--emit-slurm", campaign_arguments.slurm_dir,
+                                          "write a SLURM job array (one task per case) and the case workflows to DIR; run nothing");
+  campaign->add_flag("--collect", campaign_arguments.collect,
+                     "analyse the cases finished so far and write the table; run nothing")
+      ->excludes(emit_slurm);
 
   try {
     cli.parse(argc, argv);

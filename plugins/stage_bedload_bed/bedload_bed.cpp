@@ -242,7 +242,10 @@ bool BedloadBed::load(const std::filesystem::path& file) {
 // Written to a temporary file and renamed, so a stopped run never leaves half a bed.
 void BedloadBed::save(const std::filesystem::path& file) const {
   std::filesystem::create_directories(file.parent_path());
-  const auto temporary = file.string() + ".tmp" + std::to_string(getpid());  // concurrent runs may settle the same bed
+  // Concurrent runs may settle the same bed, on one machine or on several nodes sharing the folder.
+  char host[256] = {};
+  gethostname(host, sizeof(host) - 1);
+  const auto temporary = file.string() + ".tmp." + host + "." + std::to_string(getpid());
   {
     std::ofstream out(temporary, std::ios::binary);
     const std::uint64_t count = particles_->size();

@@ -114,6 +114,22 @@ TEST_F(WorkflowTest, ExtendsChangesOnlyParameterDefaults) {
   EXPECT_TRUE(mentions(problems(kHeader + "extends: missing.yaml\n"), "is not a readable file"));
 }
 
+// A campaign's case files extend the campaign's workflow, which may itself extend another.
+TEST_F(WorkflowTest, ExtendsChainsApplyTheNearestDefault) {
+  dir_.write("base.yaml", kValid);
+  std::filesystem::create_directories(dir_.path() / "cases");
+  dir_.write("middle.yaml", kHeader + "extends: base.yaml\nname: middle\nparameters:\n  start: {default: 11}\n");
+  dir_.write("cases/top.yaml", kHeader + "extends: ../middle.yaml\nname: top\nparameters:\n  start: {default: 13}\n");
+  Registry registry = test::testRegistry();
+  const Workflow top = loadWorkflow(dir_.path() / "cases" / "top.yaml", {}, registry);
+  EXPECT_EQ(top.name, "top");
+  EXPECT_EQ(top.find("count")->params.getInt("start"), 13) << "the derived file's default wins over the middle's 11";
+  EXPECT_EQ(load(kHeader + "extends: middle.yaml\n").find("count")->params.getInt("start"), 11)
+      << "a default set in the middle reaches through";
+  EXPECT_TRUE(mentions(problems(kHeader + "extends: w.yaml\n"), "more than 8 levels of `extends`"))
+      << "a workflow extending itself";
+}
+
 TEST_F(WorkflowTest, UnknownKeyHasLocationAndSuggestion) {
   const auto found = problems(replace(kValid, "params: {start", "parms: {start"));
   ASSERT_FALSE(found.empty());

@@ -1,21 +1,29 @@
 #!/usr/bin/python3
 """`bedload campaign` on workflows/campaign_quick.yaml (two theta at N_l = 2, two
-size ratios, and their references), shortened to 0.15 s a case with --set: every case completes
-and the table has a row per mixture; a second campaign stopped (SIGTERM) once
-its first case has completed, then run again, runs only the unfinished cases
-and gives the same table, byte for byte; with references that fail
-(campaigns/tiny_failing_reference.yaml) the mixtures still run and their rows
-say failed, naming the reference and its cause. tools/plot_campaign draws the
-table's figures.
+size ratios, and their references), shortened to 0.15 s a case with --set:
+- every case completes and the table has a row per mixture; tools/plot_campaign draws it;
+- with MPI (MPIEXEC given): `mpirun -n 2` gives the same table, byte for byte;
+  the MPI job stopped (SIGTERM to mpirun, as scancel does) once a case has
+  completed, then launched again, runs only the unfinished cases, continues the
+  interrupted ones from their checkpoints and gives the same table (without
+  MPI the same with the campaign on one machine);
+- with references that fail (campaigns/tiny_failing_reference.yaml) the mixtures
+  still run and their rows say failed, naming the reference and its cause;
+- `--emit-slurm DIR` writes scripts that pass `bash -n`, one array task per case,
+  and task 0 run by hand (SLURM_ARRAY_TASK_ID=0) gives the campaign's results
+  for that case; `--collect` rebuilds the same table from the case folders.
 
-usage: check_campaign.py BEDLOAD WORKFLOW_DIR CAMPAIGN_DIR"""
+usage: check_campaign.py BEDLOAD WORKFLOW_DIR CAMPAIGN_DIR [MPIEXEC]"""
 import csv
+import json
+import os
 import re
 import shutil
 import signal
 import subprocess
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 TOOLS = Path(__file__).resolve().parents[2] / "tools"
@@ -26,15 +34,28 @@ BEDS = tempfile.mkdtemp(prefix="bedload_campaign_beds_")  # one bed cache for th
 SHARED_BEDS = ["--set", f"bed.cache_folder={BEDS}"]
 
 
-def campaign(bedload, spec, out, settings=()):
-    result = subprocess.run([bedload, "campaign", str(spec), "--out", str(out), "--threads", "2", *settings],
+def launcher(mpiexec):
+    """The command before `bedload`: two MPI ranks of one thread, or nothing (one process of two threads)."""
+    if not mpiexec:
+        return [], ["--threads", "2"]
+    as_root = ["--allow-run-as-root"] if os.geteuid() == 0 else []
+    return [mpiexec, "-n", "2", "--oversubscribe", *as_root], ["--threads", "1"]
+
+
+def campaign(bedload, spec, out, settings=(), mpiexec=None):
+    before, threads = launcher(mpiexec)
+    started = time.monotonic()
+    result = subprocess.run([*before, bedload, "campaign", str(spec), "--out", str(out), *threads, *settings],
                             capture_output=True, text=True)
+    print(f"campaign {spec.name} {'on 2 MPI ranks' if mpiexec else 'on one machine'}: exit {result.returncode}, "
+          f"{time.monotonic() - started:.1f} s wall")
     return result.returncode, result.stdout + result.stderr
 
 
-def stop_after_first_case(bedload, spec, out):
+def stop_after_first_case(bedload, spec, out, mpiexec=None):
     """Starts the campaign, stops it (SIGTERM) once a case has completed; the case's name and the exit code."""
-    process = subprocess.Popen([bedload, "campaign", str(spec), "--out", str(out), "--threads", "2", *SHORT,
+    before, threads = launcher(mpiexec)
+    process = subprocess.Popen([*before, bedload, "campaign", str(spec), "--out", str(out), *threads, *SHORT,
                                 *SHARED_BEDS],
                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     first = None
@@ -48,12 +69,72 @@ def stop_after_first_case(bedload, spec, out):
     return first, process.returncode
 
 
+def check_resume(bedload, spec, folder, table, mpiexec, problems):
+    """Stops the campaign after its first completed case, launches it again: only the rest runs, the same table."""
+    stopped = Path(folder) / "stopped"
+    first_completed, code = stop_after_first_case(bedload, spec, stopped, mpiexec)
+    code_again, log = campaign(bedload, spec, stopped, SHORT + SHARED_BEDS, mpiexec)
+    done_before = re.search(r"(\d+) finished already, (\d+) to run", log)
+    resumed = re.findall(r"case (\S+): resumed from its checkpoint", log)
+    print(f"stopped after {first_completed} (exit {code}); the relaunch: "
+          f"{done_before.group(0) if done_before else log}; resumed from checkpoints: {resumed}")
+    if code == 0 or not done_before or not 1 <= int(done_before.group(1)) < 8 or f"case {first_completed}: started" in log:
+        problems.append(f"the relaunch did not run exactly the unfinished cases:\n{log}")
+    restarted = [name for name in resumed
+                 if "restarted_at_step" in json.loads((stopped / "cases" / name / "summary.json").read_text())]
+    if not resumed or restarted != resumed:
+        problems.append(f"no interrupted case continued from its checkpoint (resumed {resumed}, restarted {restarted})")
+    if code_again != 0 or (stopped / "campaign.csv").read_text() != table:
+        problems.append("the stopped and relaunched campaign gives another table than the uninterrupted one")
+
+
+def check_slurm(bedload, spec, out, folder, table, problems):
+    """The emitted job array: valid bash, one task per case, task 0 reproduces its case; --collect the table."""
+    slurm = Path(folder) / "slurm"
+    array_out = Path(folder) / "array"
+    emitted = subprocess.run([bedload, "campaign", str(spec), "--out", str(array_out), "--emit-slurm", str(slurm),
+                              *SHORT, *SHARED_BEDS], capture_output=True, text=True)
+    script = (slurm / "campaign.slurm").read_text() if emitted.returncode == 0 else ""
+    cases = sorted(path.name for path in (out / "cases").iterdir() if path.is_dir() and path.name != "bed_cache")
+    tasks = re.findall(r"^  (\d+)\) name='([^']+)'", script, re.MULTILINE)
+    print(f"emit-slurm: exit {emitted.returncode}, {len(tasks)} tasks, {script.count('--array=0-7')} array line")
+    if emitted.returncode != 0 or sorted(name for _, name in tasks) != cases or "#SBATCH --array=0-7" not in script:
+        problems.append(f"the job array does not list one task per case {cases}: {tasks}\n{emitted.stderr}")
+    for name in ("campaign.slurm", "collect.slurm", "submit.sh"):
+        syntax = subprocess.run(["bash", "-n", str(slurm / name)], capture_output=True, text=True)
+        if syntax.returncode != 0:
+            problems.append(f"bash -n {name}: {syntax.stderr}")
+    if not tasks:
+        return
+    environment = dict(os.environ, SLURM_ARRAY_TASK_ID="0")
+    task = subprocess.run(["bash", str(slurm / "campaign.slurm")], env=environment, capture_output=True, text=True)
+    again = subprocess.run(["bash", str(slurm / "campaign.slurm")], env=environment, capture_output=True, text=True)
+    name = tasks[0][1]
+    keys = ("qs_star", "qs_star_stderr", "dsurf_bar", "theta_reynolds", "steps")
+    mine = json.loads((array_out / "cases" / name / "summary.json").read_text()) if task.returncode == 0 else {}
+    theirs = json.loads((out / "cases" / name / "summary.json").read_text())
+    print(f"task 0 ({name}): exit {task.returncode}, {[mine.get(key) for key in keys]}; "
+          f"again: {again.stdout.strip()}")
+    if task.returncode != 0 or any(mine.get(key) != theirs[key] for key in keys):
+        problems.append(f"array task 0 differs from the campaign's case {name}: {task.stderr}")
+    if again.returncode != 0 or "nothing to resume" not in again.stdout:
+        problems.append(f"a second run of a finished task did not leave it alone: {again.stdout}{again.stderr}")
+    collected = Path(folder) / "collected"
+    shutil.copytree(out / "cases", collected / "cases", symlinks=True)
+    code = subprocess.run([bedload, "campaign", str(spec), "--out", str(collected), "--collect"],
+                          capture_output=True, text=True).returncode
+    if code != 0 or (collected / "campaign.csv").read_text() != table:
+        problems.append(f"--collect (exit {code}) gives another table than the campaign")
+
+
 def main():
     bedload, workflows, campaigns = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])
+    mpiexec = sys.argv[4] if len(sys.argv) > 4 and sys.argv[4] else None
+    spec = workflows / "campaign_quick.yaml"
     problems = []
     with tempfile.TemporaryDirectory() as folder:
         out = Path(folder) / "quick"
-        code, log = campaign(bedload, workflows / "campaign_quick.yaml", out, SHORT + SHARED_BEDS)
+        code, log = campaign(bedload, spec, out, SHORT + SHARED_BEDS)
         table = (out / "campaign.csv").read_text()
         rows = list(csv.DictReader(table.splitlines()))
         print(table)
@@ -62,15 +143,12 @@ def main():
         plots = subprocess.run([sys.executable, str(TOOLS / "plot_campaign"), str(out)], capture_output=True, text=True)
         if plots.returncode != 0 or not (out / "plots" / "size_ratio.png").exists():
             problems.append(f"plot_campaign failed: {plots.stderr}")
-        stopped = Path(folder) / "stopped"
-        first_completed, code = stop_after_first_case(bedload, workflows / "campaign_quick.yaml", stopped)
-        code_again, log = campaign(bedload, workflows / "campaign_quick.yaml", stopped, SHORT + SHARED_BEDS)
-        done_before = re.search(r"(\d+) finished already, (\d+) to run", log)
-        print(f"stopped after {first_completed} (exit {code}); the restart: {done_before.group(0) if done_before else log}")
-        if code == 0 or not done_before or not 1 <= int(done_before.group(1)) < 8 or f"case {first_completed}: started" in log:
-            problems.append(f"the restart did not run exactly the unfinished cases:\n{log}")
-        if code_again != 0 or (stopped / "campaign.csv").read_text() != table:
-            problems.append("the stopped and restarted campaign gives another table than the uninterrupted one")
+        if mpiexec:
+            code, log = campaign(bedload, spec, Path(folder) / "mpi", SHORT + SHARED_BEDS, mpiexec)
+            if code != 0 or (Path(folder) / "mpi" / "campaign.csv").read_text() != table:
+                problems.append(f"mpirun -n 2 (exit {code}) gives another table than the campaign on one machine\n{log}")
+        check_resume(bedload, spec, folder, table, mpiexec, problems)
+        check_slurm(bedload, spec, out, folder, table, problems)
 
         out = Path(folder) / "failing"
         code, log = campaign(bedload, campaigns / "tiny_failing_reference.yaml", out, SHARED_BEDS)

@@ -119,10 +119,15 @@ std::optional<YAML::Node> parseDocument(LoaderContext& context) {
 
 const std::vector<std::string> kDerivedKeys = {"format", "extends", "name", "description", "parameters"};
 
-// `extends: BASE.yaml` (same folder): the base workflow with other defaults of its
-// parameters, and its own name and description. The rest is read from the base,
-// and problems there are reported in the base file.
-std::optional<YAML::Node> extendBase(LoaderContext& context, const YAML::Node& derived) {
+constexpr int kMaxExtendsDepth = 8;
+
+// `extends: BASE.yaml` (relative to the derived file): the base workflow with
+// other defaults of its parameters, and its own name and description. The rest
+// is read from the base, and problems there are reported in the base file. A
+// base may extend another (campaign cases extend the campaign's workflow),
+// up to kMaxExtendsDepth levels.
+std::optional<YAML::Node> extendBase(LoaderContext& context, const YAML::Node& derived,
+                                     const std::filesystem::path& derived_file, int depth = 1) {
   context.checkKeys(derived, "", kDerivedKeys, {"format", "extends"});
   const YAML::Node extends = derived["extends"];
   if (!extends.IsScalar()) {
@@ -130,16 +135,25 @@ std::optional<YAML::Node> extendBase(LoaderContext& context, const YAML::Node& d
     return std::nullopt;
   }
   const std::string derived_name = context.fileName();
-  const auto base_file = context.file().parent_path() / extends.Scalar();
+  const auto base_file = derived_file.parent_path() / extends.Scalar();
   if (std::error_code error; !std::filesystem::is_regular_file(base_file, error)) {
     context.error(extends, "extends", "the base workflow " + base_file.string() + " is not a readable file");
     return std::nullopt;
   }
   context.setFileName(base_file.string());
   auto base = parseDocument(context);
-  if (base && (!base->IsMap() || (*base)["extends"])) {
-    context.error(*base, "", "a base workflow must be a mapping without `extends` of its own");
+  if (base && !base->IsMap()) {
+    context.error(*base, "", "a base workflow must be a mapping");
     base.reset();
+  }
+  if (base && (*base)["extends"]) {
+    if (depth < kMaxExtendsDepth) {
+      base = extendBase(context, *base, base_file, depth + 1);
+    } else {
+      context.error((*base)["extends"], "extends",
+                    fmt::format("more than {} levels of `extends` (does a workflow extend itself?)", kMaxExtendsDepth));
+      base.reset();
+    }
   }
   if (!base) return std::nullopt;
   const YAML::Node parameters = derived["parameters"];
@@ -234,7 +248,7 @@ Workflow loadWorkflow(const std::filesystem::path& file, const std::vector<Overr
     context.error(*root, "", "a workflow must be a mapping with keys " + joinNames(detail::kTopLevelKeys));
     root.reset();
   }
-  if (root && (*root)["extends"]) root = detail::extendBase(context, *root);
+  if (root && (*root)["extends"]) root = detail::extendBase(context, *root, file);
   if (!root) throw InputError(context.diagnostics().items());
   context.diagnostics().throwIfAny();
 

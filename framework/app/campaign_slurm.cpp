@@ -1,0 +1,145 @@
+#include "campaign_slurm.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+
+#include "bedload/workflow/workflow.hpp"
+#include "case_pool.hpp"
+#include "commands.hpp"
+
+namespace bedload::app {
+
+namespace {
+
+// A word for bash, in single quotes.
+std::string quoted(const std::string& word) {
+  std::string text = "'";
+  for (const char c : word) text += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return text + "'";
+}
+
+bool isComponentSetting(const std::string& set) { return set.substr(0, set.find('=')).find('.') != std::string::npos; }
+
+// DIR/cases/<case>.yaml: the campaign's workflow with the case's parameter values as defaults.
+void writeCaseWorkflow(const CampaignSpec& spec, const CaseSpec& c, const std::filesystem::path& file) {
+  Diagnostics diagnostics;
+  const auto overrides = parseOverrides(c.sets, diagnostics);
+  diagnostics.throwIfAny();
+  Registry registry = builtinRegistry();
+  const Workflow workflow = loadWorkflow(spec.workflow, overrides, registry);
+  YAML::Emitter yaml;
+  yaml << YAML::Comment(fmt::format("case {} of campaign {} (bedload campaign --emit-slurm)", c.name, spec.name))
+       << YAML::Newline << YAML::BeginMap << YAML::Key << "format" << YAML::Value << kWorkflowFormat << YAML::Key
+       << "extends" << YAML::Value << std::filesystem::absolute(spec.workflow).lexically_normal().string() << YAML::Key
+       << "name" << YAML::Value << spec.name + "_" + c.name << YAML::Key << "description" << YAML::Value
+       << fmt::format("{} with the values of case {}", workflow.description, c.name) << YAML::Key << "parameters"
+       << YAML::Value << YAML::BeginMap;
+  for (const auto& parameter : workflow.parameters) {
+    if (!parameter.overridden) continue;
+    yaml << YAML::Key << parameter.name << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "default"
+         << YAML::Value << parameter.value << YAML::Key << "unit" << YAML::Value << parameter.unit << YAML::Key << "doc"
+         << YAML::Value << parameter.doc << YAML::EndMap;
+  }
+  yaml << YAML::EndMap << YAML::EndMap;
+  std::ofstream(file) << yaml.c_str() << '\n';
+}
+
+std::string arrayScript(const CampaignSpec& spec, const std::vector<CaseSpec>& cases, const std::filesystem::path& dir,
+                        const std::filesystem::path& out, const std::filesystem::path& program) {
+  std::string script = fmt::format(
+      "#!/bin/bash\n"
+      "# SLURM job array of campaign '{0}': one task per case ({1} cases), written by\n"
+      "#   bedload campaign ... --emit-slurm {2}\n"
+      "# Submit with {2}/submit.sh (the array, then the table once it has ended),\n"
+      "# or `sbatch {2}/campaign.slurm` alone. Resubmitting is safe: a completed\n"
+      "# case exits at once, an unfinished one continues from its checkpoint.\n"
+      "#SBATCH --job-name=bedload-{0}\n"
+      "#SBATCH --array=0-{3}\n"
+      "#SBATCH --ntasks=1\n"
+      "#SBATCH --cpus-per-task={4}\n"
+      "#SBATCH --output={2}/logs/%x-%a.out\n"
+      "#SBATCH --signal=B:TERM@120\n"
+      "# SIGTERM 120 s before the time limit: the case writes a checkpoint and stops.\n"
+      "# Add what your cluster needs, e.g. #SBATCH --partition=... --time=2-00:00:00\n"
+      "set -euo pipefail\n"
+      "bedload={5}\n"
+      "out={6}\n"
+      "workflows={7}\n"
+      "case \"${{SLURM_ARRAY_TASK_ID:?run this as a SLURM array task, or set SLURM_ARRAY_TASK_ID}}\" in\n",
+      spec.name, cases.size(), dir.string(), cases.size() - 1, spec.threads_per_case, quoted(program.string()),
+      quoted(out.string()), quoted((dir / "cases").string()));
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    std::string sets;
+    for (const auto& set : cases[k].sets)
+      if (isComponentSetting(set)) sets += " --set " + quoted(set);
+    script += fmt::format("  {}) name={}; sets=({}) ;;\n", k, quoted(cases[k].name), sets);
+  }
+  std::string resume;
+  for (const auto& word : resumeArguments(spec)) resume += " " + word;
+  script += fmt::format(
+      "  *) echo \"task $SLURM_ARRAY_TASK_ID: the campaign has {} cases (0 to {})\" >&2; exit 2 ;;\n"
+      "esac\n"
+      "mkdir -p \"$out/cases\"\n"
+      "exec \"$bedload\" run \"$workflows/$name.yaml\" --out \"$out/cases/$name\" "
+      "--threads \"${{SLURM_CPUS_PER_TASK:-{}}}\"{} \"${{sets[@]}}\"\n",
+      cases.size(), cases.size() - 1, spec.threads_per_case, resume);
+  return script;
+}
+
+std::string collectScript(const CampaignSpec& spec, const CampaignArguments& arguments,
+                          const std::filesystem::path& dir, const std::filesystem::path& out,
+                          const std::filesystem::path& program) {
+  std::string sets;
+  for (const auto& set : arguments.overrides) sets += " --set " + quoted(set);
+  return fmt::format(
+      "#!/bin/bash\n"
+      "# The table of campaign '{0}' from its finished cases (after {1}/campaign.slurm).\n"
+      "#SBATCH --job-name=bedload-{0}-table\n"
+      "#SBATCH --ntasks=1\n"
+      "#SBATCH --cpus-per-task=1\n"
+      "#SBATCH --output={1}/logs/%x.out\n"
+      "set -euo pipefail\n"
+      "exec {2} campaign {3} --out {4} --collect{5}\n",
+      spec.name, dir.string(), quoted(program.string()),
+      quoted(std::filesystem::absolute(arguments.file).lexically_normal().string()), quoted(out.string()), sets);
+}
+
+constexpr const char* kSubmitScript =
+    "#!/bin/bash\n"
+    "# Submits the campaign's job array, then the table once every task has ended.\n"
+    "set -euo pipefail\n"
+    "here=\"$(cd \"$(dirname \"${BASH_SOURCE[0]}\")\" && pwd)\"\n"
+    "array=$(sbatch --parsable \"$here/campaign.slurm\")\n"
+    "table=$(sbatch --parsable --dependency=afterany:\"${array%%;*}\" \"$here/collect.slurm\")\n"
+    "echo \"job array $array (one task per case), then job $table (the table)\"\n";
+
+void writeScript(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream(file) << text;
+  std::filesystem::permissions(file, std::filesystem::perms::owner_exec | std::filesystem::perms::group_exec,
+                               std::filesystem::perm_options::add);
+}
+
+}  // namespace
+
+int emitSlurm(const CampaignSpec& spec, const CampaignArguments& arguments, const std::filesystem::path& out) {
+  const auto cases = casesOf(spec);
+  checkCases(spec, cases);
+  const auto dir = std::filesystem::absolute(arguments.slurm_dir).lexically_normal();
+  const auto out_dir = std::filesystem::absolute(out).lexically_normal();
+  const auto program = bedloadProgram();
+  std::filesystem::create_directories(dir / "cases");
+  std::filesystem::create_directories(dir / "logs");
+  for (const auto& c : cases) writeCaseWorkflow(spec, c, dir / "cases" / (c.name + ".yaml"));
+  writeScript(dir / "campaign.slurm", arrayScript(spec, cases, dir, out_dir, program));
+  writeScript(dir / "collect.slurm", collectScript(spec, arguments, dir, out_dir, program));
+  writeScript(dir / "submit.sh", kSubmitScript);
+  fmt::print("wrote a job array of {} cases ({}), their workflows ({}) and the table job ({})\n"
+             "submit with: bash {}; results in {}\n",
+             cases.size(), (dir / "campaign.slurm").string(), (dir / "cases").string(),
+             (dir / "collect.slurm").string(), (dir / "submit.sh").string(), out_dir.string());
+  return kSuccess;
+}
+
+}  // namespace bedload::app

@@ -1,0 +1,193 @@
+#include "campaign_spec.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <map>
+
+#include "bedload/workflow/workflow.hpp"
+#include "bedload/workflow/yaml_values.hpp"
+#include "commands.hpp"
+
+namespace bedload::app {
+
+namespace {
+
+constexpr const char* kCampaignFormat = "bedload-campaign/1";
+const std::vector<std::string> kCampaignKeys = {"format",    "name",      "workflow",         "set",
+                                                "grid",      "size_ratio", "reference",       "threads_per_case",
+                                                "checkpoint_every", "regimes"};
+
+class SpecReader {
+ public:
+  SpecReader(const std::filesystem::path& file) : file_(file), name_(file.string()) {}
+
+  CampaignSpec read() {
+    YAML::Node root;
+    try {
+      root = YAML::LoadFile(file_.string());
+    } catch (const YAML::Exception& e) {
+      throw InputError({name_, e.mark.line + 1, e.mark.column + 1}, "", "YAML: " + e.msg);
+    }
+    if (!root.IsMap()) throw InputError({name_, 1, 1}, "", "a campaign must be a mapping");
+    for (const auto& item : root)
+      if (std::find(kCampaignKeys.begin(), kCampaignKeys.end(), item.first.Scalar()) == kCampaignKeys.end())
+        error(item.first, item.first.Scalar(), "unknown key" + didYouMean(item.first.Scalar(), kCampaignKeys) +
+                                                   "; valid keys: " + joinNames(kCampaignKeys));
+    if (!root["format"] || root["format"].Scalar() != kCampaignFormat)
+      error(root["format"] ? root["format"] : root, "format", std::string("expected ") + kCampaignFormat);
+    CampaignSpec spec;
+    spec.name = root["name"] ? root["name"].Scalar() : file_.stem().string();
+    readWorkflow(root["workflow"], spec);
+    spec.common_sets = settings(root["set"], "set");
+    spec.reference_sets = settings(root["reference"], "reference");
+    if (spec.reference_sets.empty()) spec.reference_sets = {"mixture=monodisperse"};
+    readGrid(root["grid"], spec);
+    readSizeRatio(root["size_ratio"], spec);
+    if (root["threads_per_case"]) spec.threads_per_case = static_cast<int>(number(root["threads_per_case"], "threads_per_case", 1.0));
+    if (root["checkpoint_every"]) spec.checkpoint_every = number(root["checkpoint_every"], "checkpoint_every", 1e-6);
+    readThresholds(root["regimes"], spec.thresholds);
+    diagnostics_.throwIfAny();
+    return spec;
+  }
+
+ private:
+  void error(const YAML::Node& node, const std::string& path, const std::string& message) {
+    diagnostics_.add(locationOf(node, name_), path, message);
+  }
+
+  double number(const YAML::Node& node, const std::string& path, double minimum) {
+    const auto value = scalarAsDouble(node);
+    if (!value || *value < minimum) {
+      error(node, path, fmt::format("expected a number >= {}, got {}", minimum, describeNode(node)));
+      return minimum;
+    }
+    return *value;
+  }
+
+  std::vector<double> numbers(const YAML::Node& node, const std::string& path) {
+    std::vector<double> values;
+    if (!node || !node.IsSequence() || node.size() == 0) {
+      error(node ? node : YAML::Node(), path, "expected a non-empty list of numbers");
+      return values;
+    }
+    for (std::size_t k = 0; k < node.size(); ++k) values.push_back(number(node[k], fmt::format("{}[{}]", path, k), 0.0));
+    return values;
+  }
+
+  std::vector<std::string> settings(const YAML::Node& node, const std::string& path) {
+    std::vector<std::string> sets;
+    if (!node) return sets;
+    if (!node.IsMap()) {
+      error(node, path, "expected a mapping of NAME or COMPONENT.PARAM to values");
+      return sets;
+    }
+    for (const auto& item : node)
+      sets.push_back(item.first.Scalar() + "=" + (item.second.IsScalar() ? item.second.Scalar() : YAML::Dump(item.second)));
+    return sets;
+  }
+
+  void readWorkflow(const YAML::Node& node, CampaignSpec& spec) {
+    if (!node || !node.IsScalar()) {
+      error(node ? node : YAML::Node(), "workflow", "expected the workflow file (relative to the campaign)");
+      return;
+    }
+    spec.workflow = file_.parent_path() / node.Scalar();
+    if (!std::filesystem::exists(spec.workflow)) error(node, "workflow", "no such file: " + spec.workflow.string());
+  }
+
+  void readGrid(const YAML::Node& node, CampaignSpec& spec) {
+    if (!node) return;
+    spec.thetas = numbers(node["theta"], "grid.theta");
+    spec.layers = numbers(node["n_large_layers"], "grid.n_large_layers");
+  }
+
+  void readSizeRatio(const YAML::Node& node, CampaignSpec& spec) {
+    if (!node) return;
+    spec.size_theta = number(node["theta"], "size_ratio.theta", 0.0);
+    spec.size_layers = number(node["n_large_layers"], "size_ratio.n_large_layers", 0.0);
+    spec.small_diameters = numbers(node["d_small"], "size_ratio.d_small");
+  }
+
+  void readThresholds(const YAML::Node& node, RegimeThresholds& thresholds) {
+    if (!node) return;
+    if (node["mixed_surface_below"]) thresholds.mixed_surface_below = number(node["mixed_surface_below"], "regimes.mixed_surface_below", 0.0);
+    if (node["model_error_percent"]) thresholds.model_error_percent = number(node["model_error_percent"], "regimes.model_error_percent", 0.0);
+    if (node["creeping_gap"]) thresholds.creeping_gap = number(node["creeping_gap"], "regimes.creeping_gap", 0.0);
+  }
+
+  std::filesystem::path file_;
+  std::string name_;
+  Diagnostics diagnostics_;
+};
+
+}  // namespace
+
+CampaignSpec readCampaign(const std::filesystem::path& file) { return SpecReader(file).read(); }
+
+namespace {
+std::string numberText(double value) { return fmt::format("{:g}", value); }
+
+}  // namespace
+
+// The mixtures of the grid and of the size-ratio list, and one reference per distinct set of overrides.
+std::vector<CaseSpec> casesOf(const CampaignSpec& spec) {
+  std::vector<CaseSpec> cases;
+  std::map<std::string, std::size_t> references;
+  const auto add = [&](const std::string& name, std::vector<std::string> sets, double theta, double layers) {
+    std::vector<std::string> reference_sets = spec.common_sets;
+    for (const auto& set : sets)
+      if (set.rfind("n_large_layers=", 0) != 0) reference_sets.push_back(set);
+    reference_sets.insert(reference_sets.end(), spec.reference_sets.begin(), spec.reference_sets.end());
+    std::string reference_name = "reference_theta" + numberText(theta);
+    for (const auto& set : sets)
+      if (set.rfind("d_small=", 0) == 0) reference_name += "_ds" + set.substr(8);
+    if (!references.count(reference_name)) {
+      references[reference_name] = cases.size();
+      cases.push_back({reference_name, reference_sets, theta, layers, ""});
+    }
+    sets.insert(sets.begin(), spec.common_sets.begin(), spec.common_sets.end());
+    cases.push_back({name, sets, theta, layers, reference_name});
+  };
+  for (const double theta : spec.thetas)
+    for (const double layers : spec.layers)
+      add("theta" + numberText(theta) + "_nl" + numberText(layers),
+          {"theta=" + numberText(theta), "n_large_layers=" + numberText(layers)}, theta, layers);
+  for (const double d_small : spec.small_diameters)
+    add("ds" + numberText(d_small) + "_theta" + numberText(spec.size_theta) + "_nl" + numberText(spec.size_layers),
+        {"theta=" + numberText(spec.size_theta), "n_large_layers=" + numberText(spec.size_layers),
+         "d_small=" + numberText(d_small)},
+        spec.size_theta, spec.size_layers);
+  return cases;
+}
+
+// Every case passes `bedload check` before any runs.
+void checkCases(const CampaignSpec& spec, const std::vector<CaseSpec>& cases) {
+  std::vector<Diagnostic> problems;
+  for (const auto& c : cases) {
+    try {
+      Diagnostics diagnostics;
+      const auto overrides = parseOverrides(c.sets, diagnostics);
+      diagnostics.throwIfAny();
+      Registry registry = builtinRegistry();
+      loadWorkflow(spec.workflow, overrides, registry);
+    } catch (const InputError& e) {
+      for (auto d : e.diagnostics()) {
+        d.message = "case " + c.name + ": " + d.message;
+        problems.push_back(d);
+      }
+    }
+  }
+  if (!problems.empty()) throw InputError(problems);
+}
+
+std::filesystem::path caseFolder(const std::filesystem::path& out, const std::string& case_name) {
+  return out / "cases" / case_name;
+}
+
+std::vector<std::string> resumeArguments(const CampaignSpec& spec) {
+  return {"--resume", "--checkpoint-every", fmt::format("{:g}", spec.checkpoint_every)};
+}
+
+}  // namespace bedload::app

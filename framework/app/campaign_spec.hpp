@@ -1,0 +1,57 @@
+// A campaign file (`bedload campaign FILE`) and the cases it declares.
+//
+//   format: bedload-campaign/1
+//   name: campaign_quick
+//   workflow: quickstart.yaml              # relative to the campaign file
+//   set: {average_time: 2.0}               # overrides of every case (NAME or COMPONENT.PARAM)
+//   grid: {theta: [0.3, 0.45], n_large_layers: [1, 2]}
+//   size_ratio: {theta: 0.45, n_large_layers: 2, d_small: [2.4e-3, 4.0e-3]}   # optional, d_large fixed
+//   reference: {mixture: monodisperse}     # what turns a case into its monodisperse reference
+//   threads_per_case: 1
+//   checkpoint_every: 10                   # simulated seconds between a case's checkpoints
+//   regimes: {mixed_surface_below: 0.95, model_error_percent: 10, creeping_gap: 1.0}
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "campaign_table.hpp"
+
+namespace bedload::app {
+
+struct CaseSpec {
+  std::string name;
+  std::vector<std::string> sets;  // NAME=VALUE for `bedload run --set`
+  double theta = 0.0, n_large_layers = 0.0;
+  std::string reference;  // name of the reference case ("" for a reference)
+};
+
+struct CampaignSpec {
+  std::string name;
+  std::filesystem::path workflow;
+  std::vector<std::string> common_sets, reference_sets;
+  std::vector<double> thetas, layers;
+  double size_theta = 0.0, size_layers = 0.0;
+  std::vector<double> small_diameters;
+  int threads_per_case = 1;
+  double checkpoint_every = 10.0;  // simulated seconds
+  RegimeThresholds thresholds;
+};
+
+// Reads and checks FILE; throws InputError with every problem at file:line:col.
+CampaignSpec readCampaign(const std::filesystem::path& file);
+
+// The mixtures of the grid and of the size-ratio list, and one reference per distinct set of overrides.
+std::vector<CaseSpec> casesOf(const CampaignSpec& spec);
+
+// Every case passes `bedload check`; throws InputError naming the case otherwise.
+void checkCases(const CampaignSpec& spec, const std::vector<CaseSpec>& cases);
+
+// The run folder of a case in the campaign folder `out`.
+std::filesystem::path caseFolder(const std::filesystem::path& out, const std::string& case_name);
+
+// The `bedload run` options that make a case resumable: --resume and its checkpoint period.
+std::vector<std::string> resumeArguments(const CampaignSpec& spec);
+
+}  // namespace bedload::app
