@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <fstream>
+#include <limits>
 #include <iostream>
 
 #include "bedload/core/diagnostics.hpp"
@@ -115,23 +116,30 @@ std::string summaryStatus(const std::filesystem::path& out_dir) {
 
 enum class ResumePoint { Start, Checkpoint, AlreadyCompleted };
 
-// `--resume`: a completed run is left as it is; one with a checkpoint that
-// this build and workflow can continue goes on from it (options.restart);
-// anything else starts afresh in the same folder, saying why.
+// `--resume`: a run folder whose checkpoint this build and workflow can
+// continue goes on from it (options.restart); a completed run that reached the
+// end is left as it is; anything else starts afresh in the folder, saying why.
 ResumePoint resumePoint(const Workflow& workflow, RunOptions& options) {
-  if (summaryStatus(options.out_dir) == "completed") return ResumePoint::AlreadyCompleted;
+  const bool completed = summaryStatus(options.out_dir) == "completed";
   const auto file = options.out_dir / "checkpoint.h5";
-  if (!std::filesystem::exists(file)) return ResumePoint::Start;
+  if (!std::filesystem::exists(file)) return completed ? ResumePoint::AlreadyCompleted : ResumePoint::Start;
   std::string problem;
   try {
-    options.restart = file;
-    problem = restartProblem(workflow, CheckpointFile(file), options);
+    const CheckpointFile checkpoint(file);
+    RunOptions without_end = options;
+    without_end.until = std::numeric_limits<double>::infinity();
+    const bool same_run = restartProblem(workflow, checkpoint, without_end).empty();
+    const bool at_end = reachesEnd(checkpoint.header().time, workflow, options);
+    if (same_run && !at_end) {
+      options.restart = file;
+      return ResumePoint::Checkpoint;
+    }
+    if (same_run && completed) return ResumePoint::AlreadyCompleted;
+    problem = restartProblem(workflow, checkpoint, options);
   } catch (const CheckpointError& e) {
     problem = e.what();
   }
-  if (problem.empty()) return ResumePoint::Checkpoint;
   componentLogger("bedload")->warn("resume: cannot continue from {}: {}; starting afresh", file.string(), problem);
-  options.restart.clear();
   return ResumePoint::Start;
 }
 

@@ -3,12 +3,15 @@
 shortened with --set): every continued run must give the uninterrupted run's
 outputs, final state and snapshots bit for bit (compare_runs.py).
 
-- stopped by --until twice and restarted each time (three pieces);
+- stopped by --until twice and continued each time (three pieces: --restart
+  of the checkpoint file, then --resume of the folder);
 - stopped by SIGTERM mid-run: exit 0 after writing a checkpoint, then restarted;
 - killed with SIGKILL again and again while it writes a checkpoint every few
   steps: each time the last checkpoint loads and the run goes on;
 - a truncated checkpoint, one of another program version, one of another
-  workflow and a restart into another folder are refused (exit 2, a message).
+  workflow and a restart into another folder are refused (exit 2, a message);
+- --resume leaves a completed run alone and, given a truncated checkpoint,
+  starts afresh and gives the uninterrupted run's outputs.
 
 usage: check_restart.py BEDLOAD WORKFLOW_DIR"""
 import random
@@ -59,9 +62,27 @@ def refused(bedload, workflow, expected_words, *arguments):
 def pieces_by_until(bedload, workflow, root):
     piece = root / "pieces"
     run(bedload, workflow, "--out", piece, "--until", 0.03, "--checkpoint-every", 0.011)
-    run(bedload, workflow, "--restart", piece, "--until", 0.09)
-    run(bedload, workflow, "--restart", piece / "checkpoint.h5")
+    run(bedload, workflow, "--restart", piece / "checkpoint.h5", "--until", 0.09)
+    resumed = run(bedload, workflow, "--resume", "--out", piece)  # what campaigns do
+    if "restarted from" not in resumed:
+        sys.exit(f"FAIL: --resume did not continue from the checkpoint:\n{resumed[-1500:]}")
     return piece
+
+
+def resumed_afresh(bedload, workflow, root, good):
+    """--resume leaves a completed run alone, and starts afresh when the checkpoint cannot be used."""
+    untouched = run(bedload, workflow, "--resume", "--out", good)
+    if "nothing to resume" not in untouched:
+        sys.exit(f"FAIL: --resume of a completed run did not leave it alone:\n{untouched[-1500:]}")
+    afresh = root / "resume_afresh"
+    afresh.mkdir()
+    data = (good / "checkpoint.h5").read_bytes()
+    (afresh / "checkpoint.h5").write_bytes(data[: len(data) // 2])
+    message = run(bedload, workflow, "--resume", "--out", afresh)
+    if "starting afresh" not in message or "damaged or truncated" not in message:
+        sys.exit(f"FAIL: --resume with a truncated checkpoint did not say it starts afresh:\n{message[-1500:]}")
+    print("--resume: a completed run left alone; a truncated checkpoint: started afresh")
+    return afresh
 
 
 def stopped_by_sigterm(bedload, workflow, root):
@@ -136,6 +157,7 @@ def main():
         identical(whole, stopped_by_sigterm(bedload, workflow, root), "SIGTERM + restart")
         identical(whole, killed_while_writing(bedload, workflow, root), "SIGKILLs + restarts")
         refusals(bedload, workflow, root, whole)
+        identical(whole, resumed_afresh(bedload, workflow, root, whole), "--resume after a truncated checkpoint")
     finally:
         shutil.rmtree(root, ignore_errors=True)
     print("restart checks passed")

@@ -378,11 +378,15 @@ std::string restartProblem(const Workflow& workflow, const CheckpointFile& check
   if (folder != std::filesystem::weakly_canonical(options.out_dir))
     return "a restart continues in the checkpoint's run folder " + folder.string() + ", not in " +
            options.out_dir.string();
-  const double end_time = options.until.value_or(workflow.run.end_time);
-  if (header.time >= end_time * (1.0 - 1e-12))
+  if (reachesEnd(header.time, workflow, options))
     return "checkpoint " + file.string() + " is at t = " + std::to_string(header.time) +
-           " s, already at or past the end time " + std::to_string(end_time) + " s (extend the run with --until)";
+           " s, already at or past the end time " + std::to_string(options.until.value_or(workflow.run.end_time)) +
+           " s (extend the run with --until)";
   return "";
+}
+
+bool reachesEnd(double time, const Workflow& workflow, const RunOptions& options) {
+  return time >= options.until.value_or(workflow.run.end_time) * (1.0 - 1e-12);
 }
 
 RunResult runWorkflow(Workflow& workflow, const RunOptions& options) {

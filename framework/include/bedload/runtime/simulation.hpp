@@ -46,6 +46,9 @@ BEDLOAD_API RunResult runWorkflow(Workflow& workflow, const RunOptions& options)
 BEDLOAD_API std::string restartProblem(const Workflow& workflow, const CheckpointFile& checkpoint,
                                        const RunOptions& options);
 
+// True when simulated time `time` is at or past the run's end (--until or the workflow's end time).
+BEDLOAD_API bool reachesEnd(double time, const Workflow& workflow, const RunOptions& options);
+
 // Number of base steps to reach `end_time` with `time_step`.
 BEDLOAD_API std::int64_t stepCount(double end_time, double time_step);
 
