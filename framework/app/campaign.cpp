@@ -106,7 +106,7 @@ class CampaignRunner {
   }
 
  private:
-  std::unique_ptr<CaseSource> caseSource(const MpiSession* mpi, std::vector<std::size_t> pending) {
+  std::unique_ptr<CaseSource> caseSource([[maybe_unused]] const MpiSession* mpi, std::vector<std::size_t> pending) {
     const auto started = [this](std::size_t k, int rank, const std::string&) {
       const bool resuming = std::filesystem::exists(caseFolder(out_, cases_[k].name) / "checkpoint.h5");
       log_->info("case {}: {}{}", cases_[k].name, resuming ? "resumed from its checkpoint" : "started", onRank(rank));
