@@ -1,7 +1,8 @@
 # A tiny campaign of the quickstart scene in a 9 d_s box: two Shields numbers
 # at N_l = 2, two size ratios (r = 1.5, 1.71) at theta = 0.45, and the
 # monodisperse reference of each, 0.5 s of spin-up and 1 s of averaging:
-# about 10 minutes on 2 cores. The campaign test runs it shorter
+# 265 s wall on one core, 151 s on two MPI ranks (mpirun -n 2), settling the
+# beds included. The campaign test runs it shorter
 # still (`--set spinup_time=0.05 --set average_time=0.1`).
 #   bedload campaign workflows/campaign_quick.yaml --threads 2 && tools/plot_campaign runs/campaign_quick
 format: bedload-campaign/1
