@@ -35,7 +35,10 @@ target_compile_definitions(bedload_tests PRIVATE
   BEDLOAD_BUILD_PLUGIN_DIR="${BEDLOAD_PLUGIN_OUTPUT_DIRECTORY}")
 bedload_set_warnings(bedload_tests)
 add_dependencies(bedload_tests bedload_test_nodes bedload_abi_mismatch bedload_duplicate_stokes bedload_drag_stokes)
-gtest_discover_tests(bedload_tests PROPERTIES LABELS unit)
+# One thread each unless a test asks for more (the DEM takes omp_get_max_threads()):
+# two 2-thread tests side by side under ctest -j 2 oversubscribe the cores and
+# OpenMP's spinning barriers then run them ten times slower.
+gtest_discover_tests(bedload_tests PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
 
 # Plugins built only for tests.
 bedload_add_plugin(test_nodes SOURCES support/test_types.cpp ENTRY support/test_nodes_entry.cpp
@@ -88,6 +91,9 @@ set_tests_properties(workflows.invalid_corpus workflows.swap_closure workflows.s
                      workflows.binary_collision workflows.coupled_balance workflows.transport_rate
                      workflows.additional_transport workflows.campaign workflows.restart workflows.failures
                      PROPERTIES LABELS workflows)
+# These run their cases on 2 threads (or 2 processes): ctest -j 2 gives them the machine.
+set_tests_properties(workflows.coupled_balance workflows.campaign workflows.restart workflows.shipped_run_check
+                     PROPERTIES PROCESSORS 2)
 # Slow checks: ctest --test-dir build -L slow
 add_test(NAME slow.dry_incline
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_dry_incline.py ${BEDLOAD_EXE}
