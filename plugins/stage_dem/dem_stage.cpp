@@ -103,7 +103,14 @@ void DemStage::finalize(RunContext& context) {
   summary["steps_per_contact"] = contact_time_ / context.timeStep();
   summary["max_overlap_ratio"] = largest_overlap_ratio_;  // of the smaller diameter of the pair, over every step
   summary["largest_overlap"] = largest_overlap_;          // m, over every step
-  if (engine_) summary["neighbour_rebuilds"] = engine_->neighbours().rebuildCount();
+  if (!engine_) return;
+  summary["neighbour_rebuilds"] = engine_->neighbours().rebuildCount();
+  const DemPhaseTimes& times = engine_->phaseTimes();  // wall time of this process's steps
+  summary["dem_phase_seconds"] = {{"neighbour_search", times.neighbour_search},
+                                  {"contact_forces", times.contact_forces},
+                                  {"integration", times.integration}};
+  summary["dem_memory_bytes"] = engine_->memoryBytes();
+  summary["max_pressure"] = particles_->max_pressure;  // P_max of the stiffness rule (Pa)
 }
 
 void DemStage::saveState(const StateWriter& out) const {

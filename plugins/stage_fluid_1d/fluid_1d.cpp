@@ -296,6 +296,8 @@ void Fluid1D::finalize(RunContext& context) {
   summary["driving_stress"] = driving;
   summary["shear_velocity"] = std::sqrt(std::abs(bedShearStress()) / p.density);
   summary["surface_velocity"] = p.velocity.back();
+  summary["fluid_bottom"] = p.grid.bottom();  // the fluid's domain (m)
+  summary["fluid_top"] = p.grid.top();
   if (exchange_) {
     summary["drag_momentum_to_grains"] = ledger_to_grains_;  // at the last coupling step
     summary["drag_momentum_from_fluid"] = exchange_->removed_total;

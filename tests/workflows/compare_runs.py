@@ -15,7 +15,8 @@ import numpy as np
 
 # Facts of how a run went, not of what it computed.
 RUN_FACTS = {"wall_seconds", "stepping_seconds", "particle_steps_per_second", "restarted_at_step", "checkpoint",
-             "bed_reused", "settle_time", "settled_bed_top", "snapshots"}
+             "bed_reused", "settle_time", "settled_bed_top", "snapshots", "stage_seconds", "dem_phase_seconds",
+             "peak_rss_bytes", "dem_memory_bytes"}
 
 
 def datasets(file, skip):

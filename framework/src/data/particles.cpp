@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "bedload/core/memory_bytes.hpp"
 #include "bedload/io/state_archive.hpp"
 
 namespace bedload {
@@ -78,6 +79,11 @@ void Particles::wrapIntoBox() {
     position(0, i) = wrap(position(0, i), box.length_x);
     position(1, i) = wrap(position(1, i), box.length_y);
   }
+}
+
+std::size_t Particles::memoryBytes() const {
+  return heldBytes(position, velocity, angular_velocity, force, torque, external_force, external_torque, fluid_drag) +
+         heldBytes(radius, mass, inverse_mass, inverse_inertia) + heldBytes(class_index, fixed, id);
 }
 
 double Particles::lowestFixedHeight() const {

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -10,10 +11,14 @@
 #include <string>
 
 #include "bedload/core/diagnostics.hpp"
+#include "bedload/core/memory_bytes.hpp"
 
 namespace bedload {
 
 namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::duration duration) { return std::chrono::duration<double>(duration).count(); }
 
 std::size_t blockBegin(std::size_t count, int block, int blocks) {
   return count * static_cast<std::size_t>(block) / static_cast<std::size_t>(blocks);
@@ -60,15 +65,31 @@ void DemEngine::initialize() {
 }
 
 void DemEngine::step(double dt, std::int64_t step_index) {
+  const auto start = Clock::now();
   checkFinite(step_index, "at the start of the step (set by another stage or restored)", true);
   const double half_dt = 0.5 * dt;
   startKick(half_dt);
   drift(dt);
+  const auto search_start = Clock::now();
   neighbours_.update(particles_);
+  const auto search_end = Clock::now();
   finishKick(half_dt);  // with the old forces: the velocity estimate for the dashpots
+  const auto forces_start = Clock::now();
   evaluateForces(dt);
+  const auto forces_end = Clock::now();
   finishKick(half_dt);
   checkState(step_index, dt);
+  phase_times_.neighbour_search += seconds(search_end - search_start);
+  phase_times_.contact_forces += seconds(forces_end - forces_start);
+  phase_times_.integration += seconds(Clock::now() - start) - seconds(search_end - search_start) -
+                              seconds(forces_end - forces_start);
+}
+
+std::size_t DemEngine::memoryBytes() const {
+  std::size_t bytes = particles_.memoryBytes() + neighbours_.memoryBytes() +
+                      heldBytes(half_velocity_, half_angular_velocity_);
+  for (const auto& buffer : thread_forces_) bytes += heldBytes(buffer.force, buffer.torque);
+  return bytes;
 }
 
 namespace {

@@ -7,6 +7,8 @@
 #include <string>
 #include <utility>
 
+#include "bedload/core/memory_bytes.hpp"
+
 namespace bedload {
 
 namespace {
@@ -193,6 +195,13 @@ void NeighbourList::findPairs(const Particles& p, ContactPairs& out) const {
       }
     }
   }
+}
+
+std::size_t NeighbourList::memoryBytes() const {
+  return heldBytes(pairs_.first, pairs_.second, pairs_.shift_x, pairs_.shift_y) +
+         heldBytes(pairs_.tangential, pairs_.force) + heldBytes(walls_.particle, walls_.wall) +
+         heldBytes(walls_.tangential, walls_.force) + heldBytes(grid_.start, grid_.members, grid_.cell_of) +
+         heldBytes(reference_position_);
 }
 
 void NeighbourList::save(const StateWriter& out) const {

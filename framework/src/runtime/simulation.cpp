@@ -1,6 +1,7 @@
 #include "bedload/runtime/simulation.hpp"
 
 #include <spdlog/spdlog.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -8,6 +9,7 @@
 #include <cmath>
 #include <csignal>
 #include <fstream>
+#include <map>
 
 #include "bedload/core/logging.hpp"
 #include "bedload/io/checkpoint.hpp"
@@ -44,6 +46,13 @@ class SignalGuard {
 };
 
 using Clock = std::chrono::steady_clock;
+
+// The largest resident memory of this process so far (bytes).
+std::int64_t peakResidentBytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<std::int64_t>(usage.ru_maxrss) * 1024;
+}
 
 double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -83,6 +92,7 @@ class Progress {
 };
 
 struct ScheduledNode {
+  std::string name;
   Node* node;
   std::int64_t every;
 };
@@ -95,7 +105,7 @@ std::vector<ScheduledNode> nodesAt(const Workflow& workflow, ScheduleEntry::When
   std::vector<ScheduledNode> nodes;
   for (const auto& entry : workflow.schedule)
     if (entry.when == when)
-      for (const auto& name : entry.run) nodes.push_back({asNode(workflow, name), entry.every});
+      for (const auto& name : entry.run) nodes.push_back({name, asNode(workflow, name), entry.every});
   return nodes;
 }
 
@@ -221,7 +231,9 @@ class Runner {
       for (const auto& scheduled : every) {
         if (step % scheduled.every != 0) continue;
         context_.setNodeTimeStep(static_cast<double>(scheduled.every) * workflow_.run.time_step);
+        const auto node_start = Clock::now();
         scheduled.node->execute(context_);
+        stage_seconds_[scheduled.name] += secondsSince(node_start);
       }
       progress.update(step, context_.time());
       if (checkpoints.due(static_cast<double>(step + 1) * workflow_.run.time_step)) saveCheckpoint(step + 1);
@@ -339,6 +351,8 @@ class Runner {
     summary["stepping_seconds"] = stepping_seconds_;  // the time loop alone, without set-up and finalising
     summary["particle_steps_per_second"] =
         static_cast<double>(particles) * static_cast<double>(stepped) / std::max(stepping_seconds_, 1e-9);
+    summary["stage_seconds"] = stage_seconds_;  // wall time of each node's steps in the time loop
+    summary["peak_rss_bytes"] = peakResidentBytes();
     if (restart_ != nullptr) summary["restarted_at_step"] = first_step_;
     summary["checkpoint"] = checkpointFile().string();
     summary["status"] = statusName(result.status);
@@ -355,6 +369,7 @@ class Runner {
   std::int64_t first_step_ = 0;
   std::int64_t steps_done_ = 0;
   double stepping_seconds_ = 0.0;
+  std::map<std::string, double> stage_seconds_;
 };
 
 }  // namespace

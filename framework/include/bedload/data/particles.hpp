@@ -90,6 +90,8 @@ class BEDLOAD_API Particles : public PortData {
   void wrapIntoBox();
   // Lowest centre of a fixed particle (+infinity without any).
   double lowestFixedHeight() const;
+  // Bytes held by the per-particle arrays.
+  std::size_t memoryBytes() const;
   // Every per-particle array; restoring checks the particle count against this scene's.
   void saveState(const StateWriter& out) const override;
   void restoreState(const StateReader& in) override;

@@ -51,6 +51,13 @@ BEDLOAD_API Eigen::Vector3d slopeGravity(double magnitude, double slope);
 // mobile-fixed and, when there are walls, mobile-wall).
 BEDLOAD_API double smallestContactTime(const Particles& scene, const ContactLaw& law);
 
+// Wall time spent in each part of the steps so far (s): the neighbour list
+// (the displacement check and the rebuilds), the contact forces (pair and
+// wall laws, the sum of the thread buffers) and the rest (integration, checks).
+struct BEDLOAD_API DemPhaseTimes {
+  double neighbour_search = 0.0, contact_forces = 0.0, integration = 0.0;
+};
+
 class BEDLOAD_API DemEngine {
  public:
   DemEngine(Particles& particles, std::shared_ptr<const ContactLaw> law, DemSettings settings);
@@ -65,6 +72,9 @@ class BEDLOAD_API DemEngine {
   const NeighbourList& neighbours() const { return neighbours_; }
   const ContactStatistics& contacts() const { return statistics_; }
   const DemSettings& settings() const { return settings_; }
+  const DemPhaseTimes& phaseTimes() const { return phase_times_; }
+  // Bytes held for the particles, the neighbour and contact lists and the step's work arrays.
+  std::size_t memoryBytes() const;
   // Energy of the mobile grains in gravity, relative to z = 0 (J).
   double gravitationalEnergy() const;
   // Checkpoint of what the particles do not hold: the neighbour list and the
@@ -90,6 +100,7 @@ class BEDLOAD_API DemEngine {
   Eigen::Matrix3Xd half_velocity_, half_angular_velocity_;
   std::vector<ContactAccumulator> thread_forces_;
   ContactStatistics statistics_;
+  DemPhaseTimes phase_times_;
 };
 
 }  // namespace bedload

@@ -42,6 +42,8 @@ class BEDLOAD_API NeighbourList {
   const WallContacts& wallContacts() const { return walls_; }
   double skin() const { return skin_; }
   std::int64_t rebuildCount() const { return rebuilds_; }
+  // Bytes held by the pair and wall lists (with their history), the cells and the reference positions.
+  std::size_t memoryBytes() const;
   // Checkpoint: the lists with their history and the positions of the last
   // build (which decide the next rebuild); the cells are rebuilt with the list.
   void save(const StateWriter& out) const;
