@@ -112,6 +112,7 @@ def main(match):
         NewtonIntegrator(damping=0.0, gravity=gravity),
     ]
     O.dt = workflow["run"]["time_step"]
+    hydro.initialization()  # sizes the engine's profiles from nCell
     profile = scene["fluid_velocity"]
     hydro.vxFluid = [0.0, *profile, profile[-1]]
     hydro.ReynoldStresses = [0.0] * (n_cells + 1)
@@ -129,13 +130,14 @@ def main(match):
     start = time.perf_counter()
     O.run(match["steps"], True)
     seconds = time.perf_counter() - start
-    particles = int(scene["radius"].size)
+    particles = len(mobile_ids)  # mobile spheres, as bedload's n_particles counts them
     result = {"steps": match["steps"], "stepping_seconds": seconds, "n_particles": particles,
               "particle_steps_per_second": particles * match["steps"] / seconds,
               "steps_per_second": match["steps"] / seconds, "time_step": O.dt,
               "coupling_period": COUPLING["period"], "fluid_cells": n_cells,
               "large_pair_normal_stiffness": measured_kn, "target_normal_stiffness": target_kn,
-              "contacts": sum(1 for i in O.interactions if i.isReal), "yade_version": str(yade.config.version)}
+              "bodies": int(scene["radius"].size), "contacts": sum(1 for i in O.interactions if i.isReal),
+              "yade_version": str(yade.config.version)}
     with open(match["out"], "w") as stream:
         json.dump(result, stream, indent=2)
 
