@@ -24,6 +24,7 @@ add_library(bedload_framework SHARED
   src/data/drag_exchange.cpp
   src/data/fluid_profile.cpp
   src/dem/neighbour_list.cpp
+  src/dem/column_integrals.cpp
   src/dem/engine.cpp
   src/dem/packing.cpp
   src/io/output_store.cpp

@@ -19,6 +19,7 @@ add_executable(bedload_tests
   verification/test_dem_engine.cpp
   verification/test_fluid_1d.cpp
   verification/test_coupling.cpp
+  verification/test_column_integrals.cpp
   verification/test_bed_preparation.cpp
   support/temp_files.cpp
   support/dem_scenes.cpp

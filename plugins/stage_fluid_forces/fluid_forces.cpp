@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "bedload/dem/engine.hpp"
-#include "bedload/dem/slice_volumes.hpp"
 #include "bedload/runtime/run_context.hpp"
 
 namespace bedload::plugins {
@@ -50,24 +49,32 @@ void FluidForces::initialize(RunContext&) {
                                         : Eigen::Vector3d(0.0, 0.0, -fluid_->density * gravity.z());
 }
 
-// Shares w_pk of each sphere's wet volume in the fluid cells, and the cells' phi.
-void FluidForces::computeShares() {
+// Each sphere's place on the fluid grid (its volume inside the domain), and the cells' solid fraction.
+void FluidForces::placeSpheres() {
   const Particles& p = *particles_;
-  const Grid1D& grid = fluid_->grid;
-  share_start_.assign(p.size() + 1, 0);
-  shares_.clear();
-  std::fill(exchange_->solid_fraction.begin(), exchange_->solid_fraction.end(), 0.0);
+  placement_.resize(p.size());
+  ColumnIntegrals::Deposit volumes(*column_);
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const std::size_t first = shares_.size();
-    double wet = 0.0;
-    forEachCellOfSphere(grid, p.position(2, static_cast<Eigen::Index>(i)), p.radius[i], [&](std::size_t k, double volume) {
-      shares_.push_back({static_cast<std::uint32_t>(k), volume});
-      exchange_->solid_fraction[k] += volume / (exchange_->area * grid.height(k));
-      wet += volume;
-    });
-    for (std::size_t s = first; s < shares_.size(); ++s) shares_[s].weight /= wet;
-    share_start_[i + 1] = shares_.size();
+    placement_[i] = column_->place(p.position(2, static_cast<Eigen::Index>(i)), p.radius[i]);
+    volumes.add(placement_[i], 1.0);
   }
+  std::vector<double>& phi = exchange_->solid_fraction;
+  std::fill(phi.begin(), phi.end(), 0.0);
+  volumes.finish(phi);
+  for (std::size_t k = 0; k < phi.size(); ++k) phi[k] /= exchange_->area * fluid_->grid.height(k);
+}
+
+// Deposits sum_p weight_p w_pk of the spheres into `out`, w_pk = V_pk / V_p (wet).
+void FluidForces::depositShares(const std::vector<double>& weight, std::vector<double>& out) const {
+  ColumnIntegrals::Deposit deposit(*column_);
+  for (std::size_t i = 0; i < placement_.size(); ++i)
+    if (isWet(i)) deposit.add(placement_[i], weight[i] / placement_[i].volume);
+  deposit.finish(out);
+}
+
+// sum_k q_k w_pk: the profile q averaged over sphere p.
+double FluidForces::averageOver(const ColumnIntegrals::Moments& profile, std::size_t i) const {
+  return column_->integrate(profile, placement_[i]) / placement_[i].volume;
 }
 
 void FluidForces::execute(RunContext& context) {
@@ -75,33 +82,33 @@ void FluidForces::execute(RunContext& context) {
   Particles& p = *particles_;
   // The fluid may build its grid in its own initialize (from a bed scene), after this one.
   if (exchange_->solid_fraction.size() != fluid_->grid.cells()) exchange_->resize(fluid_->grid.cells());
-  computeShares();
+  if (!column_ || column_->cells() != fluid_->grid.cells()) column_.emplace(fluid_->grid);
+  placeSpheres();
+  const auto velocity = column_->moments(fluid_->velocity);
+  const auto solid_fraction = column_->moments(exchange_->solid_fraction);
   const std::size_t n = p.size();
   speed_.resize(n), diameter_.resize(n), phi_.resize(n), beta_.resize(n);
   fluid_velocity_.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
-    double phi = 0.0;
-    for (std::size_t s = share_start_[i]; s < share_start_[i + 1]; ++s) {
-      fluid_velocity_[i] += shares_[s].weight * fluid_->velocity[shares_[s].cell];
-      phi += shares_[s].weight * exchange_->solid_fraction[shares_[s].cell];
-    }
+    const double phi = isWet(i) ? averageOver(solid_fraction, i) : 0.0;
+    if (isWet(i)) fluid_velocity_[i] = averageOver(velocity, i);
     const auto c = static_cast<Eigen::Index>(i);
     speed_[i] = (Eigen::Vector3d(fluid_velocity_[i], 0.0, 0.0) - p.velocity.col(c)).norm();
     diameter_[i] = 2.0 * p.radius[i];
     phi_[i] = std::min(imposed_hindrance_ ? imposed_solid_fraction_ : phi, 0.74);
   }
   drag_->dragFactors(speed_, diameter_, phi_, {fluid_->density, fluid_->kinematic_viscosity}, beta_);
-
+  momentum_given_.resize(n), coefficient_given_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const auto c = static_cast<Eigen::Index>(i);
     const double beta = isWet(i) ? beta_[i] : 0.0;
     const Eigen::Vector3d drag = beta * (Eigen::Vector3d(fluid_velocity_[i], 0.0, 0.0) - p.velocity.col(c));
     p.fluid_drag.col(c) = drag;
-    for (std::size_t s = share_start_[i]; s < share_start_[i + 1]; ++s) {
-      exchange_->momentum[shares_[s].cell] += shares_[s].weight * drag.x() * dt;
-      exchange_->drag_coefficient[shares_[s].cell] += shares_[s].weight * beta * dt;
-    }
+    momentum_given_[i] = drag.x() * dt;
+    coefficient_given_[i] = beta * dt;
   }
+  depositShares(momentum_given_, exchange_->momentum);
+  depositShares(coefficient_given_, exchange_->drag_coefficient);
   deliverCorrection(dt);
   // The one place the force is written; the ledger counts its drag part.
   for (std::size_t i = 0; i < n; ++i) {
@@ -117,18 +124,13 @@ void FluidForces::execute(RunContext& context) {
 void FluidForces::deliverCorrection(double dt) {
   const auto& owed = exchange_->correction;
   if (std::all_of(owed.begin(), owed.end(), [](double value) { return value == 0.0; })) return;  // between solves
-  std::vector<double> weight_sum(exchange_->correction.size(), 0.0);
+  std::vector<double> weight_sum(owed.size(), 0.0), per_weight(owed.size(), 0.0);
+  depositShares(beta_, weight_sum);
+  for (std::size_t k = 0; k < owed.size(); ++k)
+    if (weight_sum[k] > 0.0) per_weight[k] = owed[k] / weight_sum[k];
+  const auto correction = column_->moments(per_weight);
   for (std::size_t i = 0; i < particles_->size(); ++i)
-    for (std::size_t s = share_start_[i]; s < share_start_[i + 1]; ++s)
-      weight_sum[shares_[s].cell] += shares_[s].weight * beta_[i];
-  for (std::size_t i = 0; i < particles_->size(); ++i) {
-    double impulse = 0.0;
-    for (std::size_t s = share_start_[i]; s < share_start_[i + 1]; ++s) {
-      const std::size_t k = shares_[s].cell;
-      if (weight_sum[k] > 0.0) impulse += exchange_->correction[k] * shares_[s].weight * beta_[i] / weight_sum[k];
-    }
-    particles_->fluid_drag(0, static_cast<Eigen::Index>(i)) += impulse / dt;
-  }
+    if (isWet(i)) particles_->fluid_drag(0, static_cast<Eigen::Index>(i)) += beta_[i] * averageOver(correction, i) / dt;
   for (std::size_t k = 0; k < weight_sum.size(); ++k)
     if (weight_sum[k] > 0.0) exchange_->correction[k] = 0.0;  // delivered; kept where no grain can take it
 }

@@ -10,7 +10,8 @@
 // u_p and phi_p are the fluid velocity and solid fraction averaged over the
 // sphere, each fluid cell k weighted by the share w_pk of the sphere's volume
 // inside it (exact caps), normalised over the part inside the fluid domain (a
-// sphere wholly above the free surface feels no fluid). The same weights put
+// sphere wholly above the free surface feels no fluid); the sums over a sphere's
+// cells are done in O(1) per sphere (bedload/dem/column_integrals.hpp). The same weights put
 // the drag back into the cells: the exchange accumulates the momentum given
 // to the grains and the integral of w_pk beta_p for the fluid's implicit drag,
 // and the correction the fluid leaves after a solve is handed to the grains
@@ -19,11 +20,13 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "bedload/core/registry.hpp"
 #include "bedload/data/drag_exchange.hpp"
 #include "bedload/data/fluid_profile.hpp"
 #include "bedload/data/particles.hpp"
+#include "bedload/dem/column_integrals.hpp"
 #include "bedload/interfaces/drag_closure.hpp"
 
 namespace bedload::plugins {
@@ -40,14 +43,12 @@ class FluidForces : public Node {
   void execute(RunContext& context) override;
 
  private:
-  struct CellShare {
-    std::uint32_t cell;
-    double weight;  // share of the particle's wet volume in the cell
-  };
-  void computeShares();
+  void placeSpheres();
+  void depositShares(const std::vector<double>& weight, std::vector<double>& out) const;
+  double averageOver(const ColumnIntegrals::Moments& profile, std::size_t i) const;
   void deliverCorrection(double dt);
   // A sphere with some volume inside the fluid domain.
-  bool isWet(std::size_t i) const { return share_start_[i + 1] > share_start_[i]; }
+  bool isWet(std::size_t i) const { return placement_[i].volume > 0.0; }
 
   std::shared_ptr<DragClosure> drag_;
   std::shared_ptr<DragExchange> exchange_;
@@ -55,10 +56,10 @@ class FluidForces : public Node {
   const FluidProfile* fluid_ = nullptr;
   bool full_buoyancy_, imposed_hindrance_;
   double imposed_solid_fraction_, gravity_, slope_;
-  std::vector<std::size_t> share_start_;  // CSR: shares of particle p in [start[p], start[p + 1])
-  std::vector<CellShare> shares_;
+  std::optional<ColumnIntegrals> column_;  // of the fluid's grid
+  std::vector<ColumnIntegrals::Placement> placement_;  // of each sphere, this step
   Eigen::Vector3d buoyancy_per_volume_ = Eigen::Vector3d::Zero();
-  std::vector<double> speed_, diameter_, phi_, beta_, fluid_velocity_;
+  std::vector<double> speed_, diameter_, phi_, beta_, fluid_velocity_, momentum_given_, coefficient_given_;
 };
 
 void registerStageFluidForces(Registrar& registrar);
