@@ -52,12 +52,12 @@ void FluidForces::initialize(RunContext&) {
 // Each sphere's place on the fluid grid (its volume inside the domain), and the cells' solid fraction.
 void FluidForces::placeSpheres() {
   const Particles& p = *particles_;
+  const auto n = static_cast<std::ptrdiff_t>(p.size());
   placement_.resize(p.size());
-  ColumnIntegrals::Deposit volumes(*column_);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    placement_[i] = column_->place(p.position(2, static_cast<Eigen::Index>(i)), p.radius[i]);
-    volumes.add(placement_[i], 1.0);
-  }
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) placement_[i] = column_->place(p.position(2, i), p.radius[i]);
+  ColumnIntegrals::Deposit volumes(*column_);  // in particle order: the same sums for any thread count
+  for (const auto& sphere : placement_) volumes.add(sphere, 1.0);
   std::vector<double>& phi = exchange_->solid_fraction;
   std::fill(phi.begin(), phi.end(), 0.0);
   volumes.finish(phi);
@@ -89,6 +89,8 @@ void FluidForces::execute(RunContext& context) {
   const std::size_t n = p.size();
   speed_.resize(n), diameter_.resize(n), phi_.resize(n), beta_.resize(n);
   fluid_velocity_.assign(n, 0.0);
+  // Each particle on its own below (no sums across particles): any thread count gives the same values.
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const double phi = isWet(i) ? averageOver(solid_fraction, i) : 0.0;
     if (isWet(i)) fluid_velocity_[i] = averageOver(velocity, i);
@@ -99,6 +101,7 @@ void FluidForces::execute(RunContext& context) {
   }
   drag_->dragFactors(speed_, diameter_, phi_, {fluid_->density, fluid_->kinematic_viscosity}, beta_);
   momentum_given_.resize(n), coefficient_given_.resize(n);
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const auto c = static_cast<Eigen::Index>(i);
     const double beta = isWet(i) ? beta_[i] : 0.0;
@@ -110,13 +113,14 @@ void FluidForces::execute(RunContext& context) {
   depositShares(momentum_given_, exchange_->momentum);
   depositShares(coefficient_given_, exchange_->drag_coefficient);
   deliverCorrection(dt);
-  // The one place the force is written; the ledger counts its drag part.
+  // The one place the force is written; the ledger counts its drag part (summed in particle order).
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const auto c = static_cast<Eigen::Index>(i);
     const double wet_volume = isWet(i) ? p.classes[static_cast<std::size_t>(p.class_index[i])].volume() : 0.0;
     p.external_force.col(c) = p.fluid_drag.col(c) + wet_volume * buoyancy_per_volume_;
-    exchange_->given_total += p.fluid_drag(0, c) * dt;
   }
+  for (std::size_t i = 0; i < n; ++i) exchange_->given_total += p.fluid_drag(0, static_cast<Eigen::Index>(i)) * dt;
   exchange_->elapsed += dt;
 }
 

@@ -1,4 +1,4 @@
-# bedload_bench: DEM throughput on the paper's bed (run through tools/bench).
+# bedload_bench: DEM throughput on the paper's bed (run through tools/bench_dem).
 add_executable(bedload_bench bench_dem.cpp)
 target_include_directories(bedload_bench PRIVATE ${PROJECT_SOURCE_DIR}/plugins)
 target_link_libraries(bedload_bench PRIVATE bedload::framework contact_spring_dashpot_objects CLI11::CLI11)

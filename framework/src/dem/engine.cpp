@@ -20,6 +20,22 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::duration duration) { return std::chrono::duration<double>(duration).count(); }
 
+// body(i) for every particle, split between the threads; each particle's
+// update is its own, so any thread count gives the same values.
+template <class Body>
+void forEachParticle(Eigen::Index n, Body&& body) {
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index i = 0; i < n; ++i) body(i);
+}
+
+bool allFinite(const Eigen::Matrix3Xd& values) {
+  bool finite = true;
+  const Eigen::Index n = values.cols();
+#pragma omp parallel for schedule(static) reduction(&& : finite)
+  for (Eigen::Index i = 0; i < n; ++i) finite = finite && values.col(i).allFinite();
+  return finite;
+}
+
 std::size_t blockBegin(std::size_t count, int block, int blocks) {
   return count * static_cast<std::size_t>(block) / static_cast<std::size_t>(blocks);
 }
@@ -92,29 +108,31 @@ std::size_t DemEngine::memoryBytes() const {
   return bytes;
 }
 
-namespace {
-
-Eigen::Map<const Eigen::RowVectorXd> rowView(const std::vector<double>& values) {
-  return {values.data(), static_cast<Eigen::Index>(values.size())};
-}
-
-}  // namespace
 
 void DemEngine::startKick(double half_dt) {
   Particles& p = particles_;
-  half_velocity_ = p.velocity + half_dt * (p.force.array().rowwise() * rowView(p.inverse_mass).array()).matrix();
-  half_angular_velocity_ =
-      p.angular_velocity + half_dt * (p.torque.array().rowwise() * rowView(p.inverse_inertia).array()).matrix();
+  half_velocity_.resize(3, p.position.cols());
+  half_angular_velocity_.resize(3, p.position.cols());
+  forEachParticle(p.position.cols(), [&](Eigen::Index i) {
+    const auto k = static_cast<std::size_t>(i);
+    half_velocity_.col(i) = p.velocity.col(i) + half_dt * (p.force.col(i) * p.inverse_mass[k]);
+    half_angular_velocity_.col(i) = p.angular_velocity.col(i) + half_dt * (p.torque.col(i) * p.inverse_inertia[k]);
+  });
 }
 
 void DemEngine::finishKick(double half_dt) {
   Particles& p = particles_;
-  p.velocity = half_velocity_ + half_dt * (p.force.array().rowwise() * rowView(p.inverse_mass).array()).matrix();
-  p.angular_velocity =
-      half_angular_velocity_ + half_dt * (p.torque.array().rowwise() * rowView(p.inverse_inertia).array()).matrix();
+  forEachParticle(p.position.cols(), [&](Eigen::Index i) {
+    const auto k = static_cast<std::size_t>(i);
+    p.velocity.col(i) = half_velocity_.col(i) + half_dt * (p.force.col(i) * p.inverse_mass[k]);
+    p.angular_velocity.col(i) = half_angular_velocity_.col(i) + half_dt * (p.torque.col(i) * p.inverse_inertia[k]);
+  });
 }
 
-void DemEngine::drift(double dt) { particles_.position += dt * half_velocity_; }
+void DemEngine::drift(double dt) {
+  Particles& p = particles_;
+  forEachParticle(p.position.cols(), [&](Eigen::Index i) { p.position.col(i) += dt * half_velocity_.col(i); });
+}
 
 void DemEngine::evaluateForces(double dt) {
   Particles& p = particles_;
@@ -140,15 +158,21 @@ void DemEngine::evaluateForces(double dt) {
 // F = m g + F_ext + sum of the thread buffers, in thread order (deterministic).
 void DemEngine::sumThreadForces() {
   Particles& p = particles_;
-  p.force = p.external_force + settings_.gravity * rowView(p.mass);
-  p.torque = p.external_torque;
+  const Eigen::Index n = p.position.cols();
+  forEachParticle(n, [&](Eigen::Index i) {
+    Eigen::Vector3d force = p.external_force.col(i) + settings_.gravity * p.mass[static_cast<std::size_t>(i)];
+    Eigen::Vector3d torque = p.external_torque.col(i);
+    for (const auto& block : thread_forces_) {
+      if (block.force.cols() != n) continue;  // a thread that did not run
+      force += block.force.col(i);
+      torque += block.torque.col(i);
+    }
+    p.force.col(i) = force;
+    p.torque.col(i) = torque;
+  });
   statistics_ = {};
-  for (const auto& block : thread_forces_) {
-    if (block.force.cols() != p.force.cols()) continue;  // a thread that did not run
-    p.force += block.force;
-    p.torque += block.torque;
-    statistics_.merge(block.statistics);
-  }
+  for (const auto& block : thread_forces_)
+    if (block.force.cols() == n) statistics_.merge(block.statistics);
 }
 
 void DemEngine::fail(std::int64_t step_index, Eigen::Index particle, const std::string& what) const {
@@ -163,7 +187,7 @@ void DemEngine::checkFinite(std::int64_t step_index, const char* when, bool with
   const Eigen::Matrix3Xd* arrays[] = {&p.position, &p.velocity, &p.angular_velocity, &p.external_force, &p.external_torque};
   const char* names[] = {"position", "velocity", "angular velocity", "external (fluid) force", "external torque"};
   for (std::size_t a = 0; a < (with_external ? std::size(arrays) : 3); ++a) {
-    if (arrays[a]->allFinite()) continue;
+    if (allFinite(*arrays[a])) continue;
     for (Eigen::Index i = 0; i < arrays[a]->cols(); ++i)
       if (!arrays[a]->col(i).allFinite())
         fail(step_index, i, std::string("has a non-finite ") + names[a] + " " + describe(arrays[a]->col(i)) + " " + when);
@@ -173,10 +197,22 @@ void DemEngine::checkFinite(std::int64_t step_index, const char* when, bool with
 void DemEngine::checkState(std::int64_t step_index, double dt) const {
   const Particles& p = particles_;
   checkFinite(step_index, "after the step (diverged)", false);  // the step does not change the external arrays
-  for (Eigen::Index i = 0; i < p.position.cols(); ++i) {
+  const auto moved_of = [&](Eigen::Index i) {
+    return dt * half_velocity_.col(i).norm() / (2.0 * p.radius[static_cast<std::size_t>(i)]);
+  };
+  const auto wrong = [&](Eigen::Index i) {
+    const double z = p.position(2, i);
+    return p.fixed[static_cast<std::size_t>(i)] == 0 &&
+           (moved_of(i) > settings_.max_step_displacement_ratio || z < p.floor || z > p.ceiling);
+  };
+  bool any_wrong = false;
+  const Eigen::Index n = p.position.cols();
+#pragma omp parallel for schedule(static) reduction(|| : any_wrong)
+  for (Eigen::Index i = 0; i < n; ++i) any_wrong = any_wrong || wrong(i);
+  for (Eigen::Index i = 0; any_wrong && i < n; ++i) {  // the first one, for the message
     const auto k = static_cast<std::size_t>(i);
     if (p.fixed[k] != 0) continue;
-    const double moved = dt * half_velocity_.col(i).norm() / (2.0 * p.radius[k]);
+    const double moved = moved_of(i);
     if (moved > settings_.max_step_displacement_ratio)
       fail(step_index, i, "moved " + std::to_string(moved) + " of its diameter in one step (limit " +
                               std::to_string(settings_.max_step_displacement_ratio) + "), velocity " +

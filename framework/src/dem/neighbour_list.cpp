@@ -89,7 +89,12 @@ bool NeighbourList::needsRebuild(const Particles& particles) const {
   if (reference_position_.cols() != particles.position.cols()) return true;
   if (particles.size() == 0) return false;
   const double limit = 0.25 * skin_ * skin_;
-  return (particles.position - reference_position_).colwise().squaredNorm().maxCoeff() > limit;
+  bool moved_far = false;
+  const Eigen::Index n = particles.position.cols();
+#pragma omp parallel for schedule(static) reduction(|| : moved_far)
+  for (Eigen::Index i = 0; i < n; ++i)
+    moved_far = moved_far || (particles.position.col(i) - reference_position_.col(i)).squaredNorm() > limit;
+  return moved_far;
 }
 
 void NeighbourList::rebuild(Particles& particles) {
