@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <omp.h>
+
 #include "bedload/dem/engine.hpp"
 #include "bedload/runtime/run_context.hpp"
 
@@ -56,20 +58,33 @@ void FluidForces::placeSpheres() {
   placement_.resize(p.size());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) placement_[i] = column_->place(p.position(2, i), p.radius[i]);
-  ColumnIntegrals::Deposit volumes(*column_);  // in particle order: the same sums for any thread count
-  for (const auto& sphere : placement_) volumes.add(sphere, 1.0);
   std::vector<double>& phi = exchange_->solid_fraction;
   std::fill(phi.begin(), phi.end(), 0.0);
-  volumes.finish(phi);
+  depositInBlocks([](std::size_t) { return 1.0; }, phi);
   for (std::size_t k = 0; k < phi.size(); ++k) phi[k] /= exchange_->area * fluid_->grid.height(k);
+}
+
+// out_k += sum_p weight(p) V_pk over the wet spheres, split between the threads
+// in blocks of particles whose sums are added in block order (the same values
+// for a given thread count).
+template <class Weight>
+void FluidForces::depositInBlocks(Weight&& weight, std::vector<double>& out) const {
+  const int blocks = omp_get_max_threads();
+  std::vector<ColumnIntegrals::Deposit> parts(static_cast<std::size_t>(blocks), ColumnIntegrals::Deposit(*column_));
+  const std::size_t n = placement_.size();
+#pragma omp parallel num_threads(blocks)
+  {
+    const auto block = static_cast<std::size_t>(omp_get_thread_num());
+    const auto active = static_cast<std::size_t>(omp_get_num_threads());
+    for (std::size_t i = n * block / active; i < n * (block + 1) / active; ++i)
+      if (isWet(i)) parts[block].add(placement_[i], weight(i));
+  }
+  for (auto& part : parts) part.finish(out);
 }
 
 // Deposits sum_p weight_p w_pk of the spheres into `out`, w_pk = V_pk / V_p (wet).
 void FluidForces::depositShares(const std::vector<double>& weight, std::vector<double>& out) const {
-  ColumnIntegrals::Deposit deposit(*column_);
-  for (std::size_t i = 0; i < placement_.size(); ++i)
-    if (isWet(i)) deposit.add(placement_[i], weight[i] / placement_[i].volume);
-  deposit.finish(out);
+  depositInBlocks([&](std::size_t i) { return weight[i] / placement_[i].volume; }, out);
 }
 
 // sum_k q_k w_pk: the profile q averaged over sphere p.

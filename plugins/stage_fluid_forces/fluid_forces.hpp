@@ -44,6 +44,8 @@ class FluidForces : public Node {
 
  private:
   void placeSpheres();
+  template <class Weight>
+  void depositInBlocks(Weight&& weight, std::vector<double>& out) const;
   void depositShares(const std::vector<double>& weight, std::vector<double>& out) const;
   double averageOver(const ColumnIntegrals::Moments& profile, std::size_t i) const;
   void deliverCorrection(double dt);
