@@ -28,6 +28,28 @@ void forEachParticle(Eigen::Index n, Body&& body) {
   for (Eigen::Index i = 0; i < n; ++i) body(i);
 }
 
+// body(first, count) on one contiguous block of particles per thread, so that
+// the block's array expressions vectorise; elementwise, so any thread count
+// gives the same values.
+template <class Body>
+void forEachBlock(Eigen::Index n, Body&& body) {
+#pragma omp parallel
+  {
+    const auto thread = static_cast<Eigen::Index>(omp_get_thread_num());
+    const auto threads = static_cast<Eigen::Index>(omp_get_num_threads());
+    const Eigen::Index begin = n * thread / threads, end = n * (thread + 1) / threads;
+    body(begin, end - begin);
+  }
+}
+
+// Columns [first, first + count): out = base + scale * vectors / (mass or inertia).
+void kick(Eigen::Matrix3Xd& out, const Eigen::Matrix3Xd& base, double scale, const Eigen::Matrix3Xd& vectors,
+          const std::vector<double>& inverse, Eigen::Index first, Eigen::Index count) {
+  const Eigen::Map<const Eigen::RowVectorXd> row(inverse.data() + first, count);
+  out.middleCols(first, count) =
+      base.middleCols(first, count) + scale * (vectors.middleCols(first, count).array().rowwise() * row.array()).matrix();
+}
+
 bool allFinite(const Eigen::Matrix3Xd& values) {
   bool finite = true;
   const Eigen::Index n = values.cols();
@@ -113,25 +135,24 @@ void DemEngine::startKick(double half_dt) {
   Particles& p = particles_;
   half_velocity_.resize(3, p.position.cols());
   half_angular_velocity_.resize(3, p.position.cols());
-  forEachParticle(p.position.cols(), [&](Eigen::Index i) {
-    const auto k = static_cast<std::size_t>(i);
-    half_velocity_.col(i) = p.velocity.col(i) + half_dt * (p.force.col(i) * p.inverse_mass[k]);
-    half_angular_velocity_.col(i) = p.angular_velocity.col(i) + half_dt * (p.torque.col(i) * p.inverse_inertia[k]);
+  forEachBlock(p.position.cols(), [&](Eigen::Index b, Eigen::Index m) {
+    kick(half_velocity_, p.velocity, half_dt, p.force, p.inverse_mass, b, m);
+    kick(half_angular_velocity_, p.angular_velocity, half_dt, p.torque, p.inverse_inertia, b, m);
   });
 }
 
 void DemEngine::finishKick(double half_dt) {
   Particles& p = particles_;
-  forEachParticle(p.position.cols(), [&](Eigen::Index i) {
-    const auto k = static_cast<std::size_t>(i);
-    p.velocity.col(i) = half_velocity_.col(i) + half_dt * (p.force.col(i) * p.inverse_mass[k]);
-    p.angular_velocity.col(i) = half_angular_velocity_.col(i) + half_dt * (p.torque.col(i) * p.inverse_inertia[k]);
+  forEachBlock(p.position.cols(), [&](Eigen::Index b, Eigen::Index m) {
+    kick(p.velocity, half_velocity_, half_dt, p.force, p.inverse_mass, b, m);
+    kick(p.angular_velocity, half_angular_velocity_, half_dt, p.torque, p.inverse_inertia, b, m);
   });
 }
 
 void DemEngine::drift(double dt) {
   Particles& p = particles_;
-  forEachParticle(p.position.cols(), [&](Eigen::Index i) { p.position.col(i) += dt * half_velocity_.col(i); });
+  forEachBlock(p.position.cols(),
+               [&](Eigen::Index b, Eigen::Index m) { p.position.middleCols(b, m) += dt * half_velocity_.middleCols(b, m); });
 }
 
 void DemEngine::evaluateForces(double dt) {
