@@ -36,21 +36,6 @@ schedule:
 run: {time_step: 1.0, end_time: 1.0, seed: 0}
 )";
 
-nlohmann::json readSummary(const std::filesystem::path& folder) {
-  std::ifstream in(folder / "summary.json");
-  if (!in) return nullptr;
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    return nullptr;
-  }
-}
-
-bool completed(const std::filesystem::path& folder) {
-  const auto summary = readSummary(folder);
-  return summary.is_object() && summary.value("status", "") == "completed";
-}
-
 std::string lastLine(const std::filesystem::path& file) {
   std::ifstream in(file);
   std::string line, last;
@@ -62,8 +47,7 @@ std::string lastLine(const std::filesystem::path& file) {
 // What came of a case, from its exit status and summary: completed, interrupted or failed: why.
 std::string caseOutcome(const std::filesystem::path& folder, const std::filesystem::path& log, int wait_status) {
   const int code = WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : 128 + WTERMSIG(wait_status);
-  const auto summary = readSummary(folder);
-  const std::string status = summary.is_object() ? summary.value("status", "") : "";
+  const std::string status = runStatus(folder);
   if (code == 0 && (status == "completed" || status == "interrupted")) return status;
   return "failed: exit " + std::to_string(code) + ": " + lastLine(log);
 }
@@ -80,7 +64,7 @@ class CampaignRunner {
     std::filesystem::create_directories(out_ / "cases");
     std::vector<std::size_t> pending;
     for (std::size_t k = 0; k < cases_.size(); ++k)
-      if (!completed(caseFolder(out_, cases_[k].name))) pending.push_back(k);
+      if (runStatus(caseFolder(out_, cases_[k].name)) != "completed") pending.push_back(k);
     const int ranks = mpi != nullptr ? mpi->size() : 1;
     const bool coordinator = mpi == nullptr || mpi->rank() == 0;
     if (coordinator)
@@ -125,18 +109,18 @@ class CampaignRunner {
 
   static std::string onRank(int rank) { return rank < 0 ? "" : " on rank " + std::to_string(rank); }
 
-  std::filesystem::path caseLog(std::size_t k) const { return out_ / "cases" / (cases_[k].name + ".out"); }
+  std::filesystem::path caseLog(const std::string& name) const { return out_ / "cases" / (name + ".out"); }
 
   pid_t start(std::size_t k) const {
     std::vector<std::string> arguments = {"run", spec_.workflow.string(), "--out", caseFolder(out_, cases_[k].name).string(),
                                           "--threads", std::to_string(spec_.threads_per_case)};
     for (const auto& word : resumeArguments(spec_)) arguments.push_back(word);
     for (const auto& set : cases_[k].sets) arguments.insert(arguments.end(), {"--set", set});
-    return launchProcess(bedloadProgram(), arguments, caseLog(k));
+    return launchProcess(bedloadProgram(), arguments, caseLog(cases_[k].name));
   }
 
   std::string outcome(std::size_t k, int wait_status) const {
-    return caseOutcome(caseFolder(out_, cases_[k].name), caseLog(k), wait_status);
+    return caseOutcome(caseFolder(out_, cases_[k].name), caseLog(cases_[k].name), wait_status);
   }
 
   // Compares each finished mixture with its reference and writes the table.
@@ -156,15 +140,15 @@ class CampaignRunner {
   }
 
   CaseOutcome outcome(const CaseSpec& c, const std::filesystem::path& workflow) const {
-    CaseOutcome o{c.name, c.theta, c.n_large_layers, 0.0, "completed", "", readSummary(caseFolder(out_, c.name)),
-                  readSummary(caseFolder(out_, c.reference)), nullptr};
+    CaseOutcome o{c.name, c.theta, c.n_large_layers, 0.0, "completed", "", readRunSummary(caseFolder(out_, c.name)),
+                  readRunSummary(caseFolder(out_, c.reference)), nullptr};
     if (o.mixture.is_object() && o.mixture.contains("d_small"))
       o.size_ratio = o.mixture["d_large"].get<double>() / o.mixture["d_small"].get<double>();
     for (const auto& [name, summary] : {std::pair{c.name, &o.mixture}, std::pair{c.reference, &o.reference}}) {
       if (summary->is_object() && summary->value("status", "") == "completed") continue;
       o.status = "failed";
       o.message = name + ": " + (summary->is_object() ? summary->value("message", std::string("did not complete"))
-                                                       : lastLine(out_ / "cases" / (name + ".out")));
+                                                       : lastLine(caseLog(name)));
       return o;
     }
     const auto folder = out_ / "analysis" / c.name;
@@ -175,7 +159,7 @@ class CampaignRunner {
                     "reference_run=" + caseFolder(out_, c.reference).string()},
                    folder.string() + ".out"),
             &status, 0);
-    o.analysis = readSummary(folder);
+    o.analysis = readRunSummary(folder);
     if (!o.analysis.is_object()) o.message = "analysis: " + lastLine(folder.string() + ".out");
     return o;
   }

@@ -24,11 +24,8 @@ bool isComponentSetting(const std::string& set) { return set.substr(0, set.find(
 
 // DIR/cases/<case>.yaml: the campaign's workflow with the case's parameter values as defaults.
 void writeCaseWorkflow(const CampaignSpec& spec, const CaseSpec& c, const std::filesystem::path& file) {
-  Diagnostics diagnostics;
-  const auto overrides = parseOverrides(c.sets, diagnostics);
-  diagnostics.throwIfAny();
   Registry registry = builtinRegistry();
-  const Workflow workflow = loadWorkflow(spec.workflow, overrides, registry);
+  const Workflow workflow = loadWithSets(spec.workflow, c.sets, registry);
   YAML::Emitter yaml;
   yaml << YAML::Comment(fmt::format("case {} of campaign {} (bedload campaign --emit-slurm)", c.name, spec.name))
        << YAML::Newline << YAML::BeginMap << YAML::Key << "format" << YAML::Value << kWorkflowFormat << YAML::Key

@@ -167,11 +167,8 @@ void checkCases(const CampaignSpec& spec, const std::vector<CaseSpec>& cases) {
   std::vector<Diagnostic> problems;
   for (const auto& c : cases) {
     try {
-      Diagnostics diagnostics;
-      const auto overrides = parseOverrides(c.sets, diagnostics);
-      diagnostics.throwIfAny();
       Registry registry = builtinRegistry();
-      loadWorkflow(spec.workflow, overrides, registry);
+      loadWithSets(spec.workflow, c.sets, registry);
     } catch (const InputError& e) {
       for (auto d : e.diagnostics()) {
         d.message = "case " + c.name + ": " + d.message;

@@ -47,10 +47,7 @@ int guarded(Body&& body) {
 }
 
 Workflow load(const RunArguments& arguments, Registry& registry) {
-  Diagnostics diagnostics;
-  const auto overrides = parseOverrides(arguments.overrides, diagnostics);
-  diagnostics.throwIfAny();
-  return loadWorkflow(arguments.workflow, overrides, registry);
+  return loadWithSets(arguments.workflow, arguments.overrides, registry);
 }
 
 nlohmann::json describeParam(const ParamSpec& spec) {
@@ -107,35 +104,28 @@ void printHeadline(const nlohmann::json& summary, const std::filesystem::path& o
                (out_dir / "plots").string());
 }
 
-std::string summaryStatus(const std::filesystem::path& out_dir) {
-  std::ifstream in(out_dir / "summary.json");
-  if (!in) return "";
-  const auto summary = nlohmann::json::parse(in, nullptr, false);
-  return summary.is_object() ? summary.value("status", std::string()) : "";
-}
-
 enum class ResumePoint { Start, Checkpoint, AlreadyCompleted };
 
 // `--resume`: a run folder whose checkpoint this build and workflow can
 // continue goes on from it (options.restart); a completed run that reached the
 // end is left as it is; anything else starts afresh in the folder, saying why.
 ResumePoint resumePoint(const Workflow& workflow, RunOptions& options) {
-  const bool completed = summaryStatus(options.out_dir) == "completed";
+  const bool completed = runStatus(options.out_dir) == "completed";
   const auto file = options.out_dir / "checkpoint.h5";
   if (!std::filesystem::exists(file)) return completed ? ResumePoint::AlreadyCompleted : ResumePoint::Start;
   std::string problem;
   try {
     const CheckpointFile checkpoint(file);
-    RunOptions without_end = options;
+    RunOptions without_end = options;  // the end time is checked last, so a problem found here is the problem
     without_end.until = std::numeric_limits<double>::infinity();
-    const bool same_run = restartProblem(workflow, checkpoint, without_end).empty();
+    problem = restartProblem(workflow, checkpoint, without_end);
     const bool at_end = reachesEnd(checkpoint.header().time, workflow, options);
-    if (same_run && !at_end) {
+    if (problem.empty() && !at_end) {
       options.restart = file;
       return ResumePoint::Checkpoint;
     }
-    if (same_run && completed) return ResumePoint::AlreadyCompleted;
-    problem = restartProblem(workflow, checkpoint, options);
+    if (problem.empty() && completed) return ResumePoint::AlreadyCompleted;
+    if (problem.empty()) problem = restartProblem(workflow, checkpoint, options);
   } catch (const CheckpointError& e) {
     problem = e.what();
   }
@@ -144,6 +134,28 @@ ResumePoint resumePoint(const Workflow& workflow, RunOptions& options) {
 }
 
 }  // namespace
+
+Workflow loadWithSets(const std::filesystem::path& file, const std::vector<std::string>& sets, Registry& registry) {
+  Diagnostics diagnostics;
+  const auto overrides = parseOverrides(sets, diagnostics);
+  diagnostics.throwIfAny();
+  return loadWorkflow(file, overrides, registry);
+}
+
+nlohmann::json readRunSummary(const std::filesystem::path& run_dir) {
+  std::ifstream in(run_dir / "summary.json");
+  if (!in) return nullptr;
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    return nullptr;
+  }
+}
+
+std::string runStatus(const std::filesystem::path& run_dir) {
+  const auto summary = readRunSummary(run_dir);
+  return summary.is_object() ? summary.value("status", std::string()) : "";
+}
 
 Registry fullRegistry() {
   Registry registry = builtinRegistry();

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bedload/core/registry.hpp"
+#include "bedload/workflow/workflow.hpp"
 
 namespace bedload::app {
 
@@ -29,6 +30,14 @@ int runCommand(const RunArguments& arguments);
 int checkCommand(const RunArguments& arguments);
 int pluginsCommand(bool as_json);
 int schemaCommand(const std::filesystem::path& out_dir);
+
+// The workflow in `file` with `sets` (NAME=VALUE or COMPONENT.PARAM=VALUE) applied;
+// throws InputError with every problem. `registry` must outlive the workflow.
+Workflow loadWithSets(const std::filesystem::path& file, const std::vector<std::string>& sets, Registry& registry);
+
+// A run folder's summary.json (null when missing or unreadable), and its status ("" without one).
+nlohmann::json readRunSummary(const std::filesystem::path& run_dir);
+std::string runStatus(const std::filesystem::path& run_dir);
 
 // Registry with the built-in types only (a workflow loads the plugins it lists).
 Registry builtinRegistry();

@@ -82,9 +82,10 @@ void FluidForces::depositInBlocks(Weight&& weight, std::vector<double>& out) con
   for (auto& part : parts) part.finish(out);
 }
 
-// Deposits sum_p weight_p w_pk of the spheres into `out`, w_pk = V_pk / V_p (wet).
-void FluidForces::depositShares(const std::vector<double>& weight, std::vector<double>& out) const {
-  depositInBlocks([&](std::size_t i) { return weight[i] / placement_[i].volume; }, out);
+// Deposits sum_p weight(p) w_pk of the spheres into `out`, w_pk = V_pk / V_p (wet).
+template <class Weight>
+void FluidForces::depositShares(Weight&& weight, std::vector<double>& out) const {
+  depositInBlocks([&](std::size_t i) { return weight(i) / placement_[i].volume; }, out);
 }
 
 // sum_k q_k w_pk: the profile q averaged over sphere p.
@@ -115,18 +116,15 @@ void FluidForces::execute(RunContext& context) {
     phi_[i] = std::min(imposed_hindrance_ ? imposed_solid_fraction_ : phi, 0.74);
   }
   drag_->dragFactors(speed_, diameter_, phi_, {fluid_->density, fluid_->kinematic_viscosity}, beta_);
-  momentum_given_.resize(n), coefficient_given_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const auto c = static_cast<Eigen::Index>(i);
     const double beta = isWet(i) ? beta_[i] : 0.0;
     const Eigen::Vector3d drag = beta * (Eigen::Vector3d(fluid_velocity_[i], 0.0, 0.0) - p.velocity.col(c));
     p.fluid_drag.col(c) = drag;
-    momentum_given_[i] = drag.x() * dt;
-    coefficient_given_[i] = beta * dt;
   }
-  depositShares(momentum_given_, exchange_->momentum);
-  depositShares(coefficient_given_, exchange_->drag_coefficient);
+  depositShares([&](std::size_t i) { return p.fluid_drag(0, static_cast<Eigen::Index>(i)) * dt; }, exchange_->momentum);
+  depositShares([&](std::size_t i) { return beta_[i] * dt; }, exchange_->drag_coefficient);
   deliverCorrection(dt);
   // The one place the force is written; the ledger counts its drag part (summed in particle order).
 #pragma omp parallel for schedule(static)
@@ -144,7 +142,7 @@ void FluidForces::deliverCorrection(double dt) {
   const auto& owed = exchange_->correction;
   if (std::all_of(owed.begin(), owed.end(), [](double value) { return value == 0.0; })) return;  // between solves
   std::vector<double> weight_sum(owed.size(), 0.0), per_weight(owed.size(), 0.0);
-  depositShares(beta_, weight_sum);
+  depositShares([&](std::size_t i) { return beta_[i]; }, weight_sum);
   for (std::size_t k = 0; k < owed.size(); ++k)
     if (weight_sum[k] > 0.0) per_weight[k] = owed[k] / weight_sum[k];
   const auto correction = column_->moments(per_weight);

@@ -46,7 +46,8 @@ class FluidForces : public Node {
   void placeSpheres();
   template <class Weight>
   void depositInBlocks(Weight&& weight, std::vector<double>& out) const;
-  void depositShares(const std::vector<double>& weight, std::vector<double>& out) const;
+  template <class Weight>
+  void depositShares(Weight&& weight, std::vector<double>& out) const;
   double averageOver(const ColumnIntegrals::Moments& profile, std::size_t i) const;
   void deliverCorrection(double dt);
   // A sphere with some volume inside the fluid domain.
@@ -61,7 +62,7 @@ class FluidForces : public Node {
   std::optional<ColumnIntegrals> column_;  // of the fluid's grid
   std::vector<ColumnIntegrals::Placement> placement_;  // of each sphere, this step
   Eigen::Vector3d buoyancy_per_volume_ = Eigen::Vector3d::Zero();
-  std::vector<double> speed_, diameter_, phi_, beta_, fluid_velocity_, momentum_given_, coefficient_given_;
+  std::vector<double> speed_, diameter_, phi_, beta_, fluid_velocity_;
 };
 
 void registerStageFluidForces(Registrar& registrar);

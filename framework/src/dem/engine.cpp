@@ -20,14 +20,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::duration duration) { return std::chrono::duration<double>(duration).count(); }
 
-// body(i) for every particle, split between the threads; each particle's
-// update is its own, so any thread count gives the same values.
-template <class Body>
-void forEachParticle(Eigen::Index n, Body&& body) {
-#pragma omp parallel for schedule(static)
-  for (Eigen::Index i = 0; i < n; ++i) body(i);
-}
-
 // body(first, count) on one contiguous block of particles per thread, so that
 // the block's array expressions vectorise; elementwise, so any thread count
 // gives the same values.
@@ -130,7 +122,6 @@ std::size_t DemEngine::memoryBytes() const {
   return bytes;
 }
 
-
 void DemEngine::startKick(double half_dt) {
   Particles& p = particles_;
   half_velocity_.resize(3, p.position.cols());
@@ -180,16 +171,16 @@ void DemEngine::evaluateForces(double dt) {
 void DemEngine::sumThreadForces() {
   Particles& p = particles_;
   const Eigen::Index n = p.position.cols();
-  forEachParticle(n, [&](Eigen::Index i) {
-    Eigen::Vector3d force = p.external_force.col(i) + settings_.gravity * p.mass[static_cast<std::size_t>(i)];
-    Eigen::Vector3d torque = p.external_torque.col(i);
+  forEachBlock(n, [&](Eigen::Index b, Eigen::Index m) {
+    const Eigen::Map<const Eigen::RowVectorXd> mass(p.mass.data() + b, m);
+    p.force.middleCols(b, m) = p.external_force.middleCols(b, m);
+    p.force.middleCols(b, m).noalias() += settings_.gravity * mass;  // the outer product, without a temporary
+    p.torque.middleCols(b, m) = p.external_torque.middleCols(b, m);
     for (const auto& block : thread_forces_) {
       if (block.force.cols() != n) continue;  // a thread that did not run
-      force += block.force.col(i);
-      torque += block.torque.col(i);
+      p.force.middleCols(b, m) += block.force.middleCols(b, m);
+      p.torque.middleCols(b, m) += block.torque.middleCols(b, m);
     }
-    p.force.col(i) = force;
-    p.torque.col(i) = torque;
   });
   statistics_ = {};
   for (const auto& block : thread_forces_)
