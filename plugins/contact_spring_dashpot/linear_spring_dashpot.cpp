@@ -20,38 +20,37 @@ struct ContactPoint {
   double overlap;          // delta > 0
   Vec3 velocity;           // relative velocity at the contact point, end-of-step estimate
   Vec3 step_velocity;      // the same from the step's displacement
-  double stiffness;        // k_n
-  double effective_mass;   // m_eff
 };
 
 // Force on i, updating the tangential spring s in place.
-inline Vec3 contactForce(const ContactPoint& c, double zeta, double tangential_ratio, double friction, double dt,
-                         Eigen::Ref<Vec3> spring, ContactStatistics& stats) {
+inline Vec3 contactForce(const ContactPoint& c, const LinearSpringDashpot::PairConstants& k, double friction,
+                         double dt, Eigen::Ref<Vec3> spring, ContactStatistics& stats) {
   const Vec3& n = c.normal;
-  const double damping = 2.0 * zeta * std::sqrt(c.stiffness * c.effective_mass);
-  const double normal_force = std::max(0.0, c.stiffness * c.overlap + damping * c.velocity.dot(n));
+  const double normal_force = std::max(0.0, k.stiffness * c.overlap + k.damping * c.velocity.dot(n));
 
   Vec3 s = spring;
-  const double length = s.norm();
-  s -= s.dot(n) * n;  // keep the spring in the contact plane as the normal turns
-  const double projected = s.norm();
-  if (projected > 0.0) s *= length / projected;
+  const double length_squared = s.squaredNorm();
+  if (length_squared > 0.0) {  // keep the spring in the contact plane as the normal turns, at its length
+    s -= s.dot(n) * n;
+    const double projected_squared = s.squaredNorm();
+    if (projected_squared > 0.0) s *= std::sqrt(length_squared / projected_squared);
+  }
   s += (c.step_velocity - c.step_velocity.dot(n) * n) * dt;
 
-  const double shear_stiffness = tangential_ratio * c.stiffness;
   const double limit = friction * normal_force;
-  const double shear = shear_stiffness * s.norm();
-  if (shear > limit) s *= shear > 0.0 ? limit / shear : 0.0;  // sliding: the spring stays at the Coulomb limit
+  const double shear_squared = k.shear_stiffness * k.shear_stiffness * s.squaredNorm();
+  if (shear_squared > limit * limit)  // sliding: the spring stays at the Coulomb limit
+    s *= limit / std::sqrt(shear_squared);
   spring = s;
 
   stats.touching += 1;
-  stats.elastic_energy += 0.5 * c.stiffness * c.overlap * c.overlap + 0.5 * shear_stiffness * s.squaredNorm();
-  return -normal_force * n - shear_stiffness * s;
+  stats.elastic_energy += 0.5 * (k.stiffness * c.overlap * c.overlap + k.shear_stiffness * s.squaredNorm());
+  return -normal_force * n - k.shear_stiffness * s;
 }
 
-void recordOverlap(ContactStatistics& stats, double overlap, double diameter, std::int32_t particle) {
+void recordOverlap(ContactStatistics& stats, double overlap, double inverse_diameter, std::int32_t particle) {
   stats.max_overlap = std::max(stats.max_overlap, overlap);
-  const double ratio = overlap / diameter;
+  const double ratio = overlap * inverse_diameter;
   if (ratio > stats.max_overlap_ratio) {
     stats.max_overlap_ratio = ratio;
     stats.max_overlap_particle = particle;
@@ -89,13 +88,42 @@ LinearSpringDashpot::LinearSpringDashpot(const ParamSet& params)
 }
 
 void LinearSpringDashpot::prepare(const Particles& scene) {
-  if (!rigid_grain_rule_) return;
-  const double pressure = given_max_pressure_ > 0.0 ? given_max_pressure_ : scene.max_pressure;
-  if (!(pressure > 0.0))
-    throw std::invalid_argument("contact law '" + name() +
-                                "': the rigid-grain stiffness rule needs P_max, and this scene states none; set "
-                                "`max_pressure` or use `stiffness_rule: constant` with `normal_stiffness`");
-  stiffness_scale_ = stiffness_ratio_ * pressure;
+  if (rigid_grain_rule_) {
+    const double pressure = given_max_pressure_ > 0.0 ? given_max_pressure_ : scene.max_pressure;
+    if (!(pressure > 0.0))
+      throw std::invalid_argument("contact law '" + name() +
+                                  "': the rigid-grain stiffness rule needs P_max, and this scene states none; set "
+                                  "`max_pressure` or use `stiffness_rule: constant` with `normal_stiffness`");
+    stiffness_scale_ = stiffness_ratio_ * pressure;
+  }
+  class_count_ = scene.classes.size();
+  pair_constants_.clear();
+  wall_constants_.clear();
+  for (const auto& a : scene.classes) {
+    for (const auto& b : scene.classes) pair_constants_.push_back(constantsOf(a, &b));
+    wall_constants_.push_back(constantsOf(a, nullptr));
+  }
+}
+
+// m_eff = 1 / (1/m_a + 1/m_b) with 1/m = 0 for a fixed sphere or a wall, as in the particles' inverse masses.
+LinearSpringDashpot::PairConstants LinearSpringDashpot::constantsOf(const ParticleClass& a, const ParticleClass* b) const {
+  const auto inverse_mass = [](const ParticleClass& c) { return c.fixed ? 0.0 : 1.0 / c.mass(); };
+  const double radius_a = 0.5 * a.diameter;
+  const double radius_b = b ? 0.5 * b->diameter : std::numeric_limits<double>::infinity();
+  const double inverse_sum = inverse_mass(a) + (b ? inverse_mass(*b) : 0.0);
+  PairConstants k;
+  k.stiffness = normalStiffness(radius_a, radius_b);
+  k.damping = inverse_sum > 0.0 ? 2.0 * damping_ratio_ * std::sqrt(k.stiffness / inverse_sum) : 0.0;
+  k.shear_stiffness = tangential_ratio_ * k.stiffness;
+  k.inverse_min_diameter = 1.0 / (b ? std::min(a.diameter, b->diameter) : a.diameter);
+  return k;
+}
+
+void LinearSpringDashpot::requirePrepared(const Particles& scene) const {
+  if (scene.classes.size() != class_count_)
+    throw std::logic_error("contact law '" + name() + "': prepare() was not called for this scene (" +
+                           std::to_string(scene.classes.size()) + " classes, prepared for " +
+                           std::to_string(class_count_) + ")");
 }
 
 double LinearSpringDashpot::normalStiffness(double radius_i, double radius_j) const {
@@ -116,6 +144,7 @@ void LinearSpringDashpot::addPairForces(const ContactKinematics& state, ContactP
   const Particles& p = state.particles;
   const auto& x = p.position;
   const double lx = p.box.length_x, ly = p.box.length_y;
+  requirePrepared(p);
   ContactStatistics stats;  // local: no cache line shared with other threads in the loop
   for (std::size_t c = begin; c < end; ++c) {
     const auto i = static_cast<Eigen::Index>(pairs.first[c]);
@@ -140,18 +169,17 @@ void LinearSpringDashpot::addPairForces(const ContactKinematics& state, ContactP
     };
     contact.velocity = relative(state.velocity, state.angular_velocity);
     contact.step_velocity = relative(state.half_step_velocity, state.half_step_angular_velocity);
-    contact.stiffness = normalStiffness(ri, rj);
-    contact.effective_mass =
-        1.0 / (p.inverse_mass[static_cast<std::size_t>(i)] + p.inverse_mass[static_cast<std::size_t>(j)]);
-    const Vec3 force = contactForce(contact, damping_ratio_, tangential_ratio_, friction_, state.time_step,
-                                    pairs.tangential.col(col), stats);
+    const PairConstants& constants =
+        pair_constants_[static_cast<std::size_t>(p.class_index[static_cast<std::size_t>(i)]) * class_count_ +
+                        static_cast<std::size_t>(p.class_index[static_cast<std::size_t>(j)])];
+    const Vec3 force = contactForce(contact, constants, friction_, state.time_step, pairs.tangential.col(col), stats);
     pairs.force.col(col) = force;
     const Vec3 lever = contact.normal.cross(force);
     out.force.col(i) += force;
     out.force.col(j) -= force;
     out.torque.col(i) += arm_i * lever;
     out.torque.col(j) += arm_j * lever;
-    recordOverlap(stats, contact.overlap, 2.0 * std::min(ri, rj), pairs.first[c]);
+    recordOverlap(stats, contact.overlap, constants.inverse_min_diameter, pairs.first[c]);
   }
   out.statistics.merge(stats);
 }
@@ -159,6 +187,7 @@ void LinearSpringDashpot::addPairForces(const ContactKinematics& state, ContactP
 void LinearSpringDashpot::addWallForces(const ContactKinematics& state, WallContacts& contacts, std::size_t begin,
                                         std::size_t end, ContactAccumulator& out) const {
   const Particles& p = state.particles;
+  requirePrepared(p);
   ContactStatistics stats;
   for (std::size_t c = begin; c < end; ++c) {
     const auto i = static_cast<Eigen::Index>(contacts.particle[c]);
@@ -178,14 +207,13 @@ void LinearSpringDashpot::addWallForces(const ContactKinematics& state, WallCont
     contact.velocity = state.velocity.col(i) + arm * state.angular_velocity.col(i).cross(contact.normal);
     contact.step_velocity =
         state.half_step_velocity.col(i) + arm * state.half_step_angular_velocity.col(i).cross(contact.normal);
-    contact.stiffness = normalStiffness(ri, std::numeric_limits<double>::infinity());
-    contact.effective_mass = 1.0 / p.inverse_mass[static_cast<std::size_t>(i)];
-    const Vec3 force = contactForce(contact, damping_ratio_, tangential_ratio_, friction_, state.time_step,
-                                    contacts.tangential.col(col), stats);
+    const PairConstants& constants = wall_constants_[static_cast<std::size_t>(p.class_index[static_cast<std::size_t>(i)])];
+    const Vec3 force =
+        contactForce(contact, constants, friction_, state.time_step, contacts.tangential.col(col), stats);
     contacts.force.col(col) = force;
     out.force.col(i) += force;
     out.torque.col(i) += arm * contact.normal.cross(force);
-    recordOverlap(stats, contact.overlap, 2.0 * ri, contacts.particle[c]);
+    recordOverlap(stats, contact.overlap, constants.inverse_min_diameter, contacts.particle[c]);
   }
   out.statistics.merge(stats);
 }

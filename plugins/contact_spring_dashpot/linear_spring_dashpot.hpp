@@ -18,6 +18,9 @@
 //              `stiffness_rule: constant` uses `normal_stiffness` for every pair.
 //              k_s = (tangential_ratio) k_n, 0.5 by default.
 // Binary contact time: t_c = (w0 t_c)(zeta) / w0, w0 = sqrt(k_n / m_eff).
+// k_n, c_n, k_s and 1 / min(d_i, d_j) depend only on the two classes: `prepare`
+// tabulates them per pair of classes (and per class against a wall), so the
+// kernel does no division or square root for them.
 //
 // Validity: quasi-rigid grains (delta << d); e_n in (0, 1].
 #pragma once
@@ -41,6 +44,10 @@ class LinearSpringDashpot : public ContactLaw {
                      ContactAccumulator& out) const override;
 
   double dampingRatio() const { return damping_ratio_; }
+  // What the kernel needs of a pair of classes (or of a class and a wall).
+  struct PairConstants {
+    double stiffness = 0.0, damping = 0.0, shear_stiffness = 0.0, inverse_min_diameter = 0.0;
+  };
   // k_n for spheres of radii r_i, r_j (r_j infinite: a wall).
   double normalStiffness(double radius_i, double radius_j) const;
 
@@ -49,6 +56,11 @@ class LinearSpringDashpot : public ContactLaw {
   bool rigid_grain_rule_;
   double stiffness_ratio_, given_max_pressure_;
   double stiffness_scale_ = 0.0;  // R P_max (rule) or k_n (constant)
+  PairConstants constantsOf(const ParticleClass& a, const ParticleClass* b) const;  // b null: a wall
+  void requirePrepared(const Particles& scene) const;
+  std::size_t class_count_ = 0;
+  std::vector<PairConstants> pair_constants_;  // [class_i * class_count_ + class_j]
+  std::vector<PairConstants> wall_constants_;  // [class]
 };
 
 void registerContactSpringDashpot(Registrar& registrar);
