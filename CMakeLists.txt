@@ -16,6 +16,14 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(BEDLOAD_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
 option(BEDLOAD_BUILD_TESTS "Build the test suite" ON)
+# The contact kernel and the per-particle loops run about 15 % faster with this
+# machine's vector units and fused multiply-add (tools/bench, alternated runs);
+# turn it off for binaries that must run on other CPUs. Results then differ from
+# a portable build in the last bits (a restart needs the same build anyway).
+# The flag is a public option of bedload::framework, so plugins built against
+# it (in or out of tree) get it too: it changes Eigen's alignment, which the
+# plugin loader's ABI check compares.
+option(BEDLOAD_NATIVE_ARCH "Compile for this machine's CPU (-march=native)" ON)
 option(BEDLOAD_FUZZ "Build everything with ASan/UBSan and the libFuzzer target (clang; tests/fuzz/run_fuzz.sh)" OFF)
 if(BEDLOAD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

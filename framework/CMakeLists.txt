@@ -50,6 +50,9 @@ target_include_directories(bedload_framework PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_definitions(bedload_framework PUBLIC BOOST_DLL_USE_STD_FS)
+if(BEDLOAD_NATIVE_ARCH)
+  target_compile_options(bedload_framework PUBLIC -march=native)
+endif()
 target_link_libraries(bedload_framework
   PUBLIC Eigen3::Eigen yaml-cpp::yaml-cpp nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt Boost::headers
          OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS}
