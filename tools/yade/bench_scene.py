@@ -13,7 +13,9 @@
 #   - the same spheres in the same state, periodic in x and y, the same box;
 #   - linear spring-dashpot contacts (ViscElMat, Law2_ScGeom_ViscElPhys_Basic):
 #     k_n of a live large-large contact equal to ours (read back and corrected
-#     once, since YADE combines the materials' Young moduli its own way),
+#     once, since YADE combines the materials' Young moduli its own way), and
+#     the largest mismatch of k_n over all live contacts (other sizes, fixed
+#     spheres) reported against our rule k_n = R P_max 2 d_i d_j / (d_i + d_j),
 #     k_s / k_n = our tangential ratio, our e_n (YADE's dashpot comes from e_n
 #     without our correction for the clipped force), our Coulomb friction;
 #   - our fixed time step (no time stepper);
@@ -69,6 +71,19 @@ def large_pair_stiffness(large_radius):
         if a.dynamic and b.dynamic and min(a.shape.radius, b.shape.radius) > 0.999 * large_radius:
             return interaction.phys.kn
     return None
+
+
+def largest_stiffness_mismatch(target_kn, large_radius):
+    """max |k_n(YADE) / k_n(bedload) - 1| over the live contacts; ours is k_n = R P_max 2 d_i d_j / (d_i + d_j),
+    i.e. the large-large target times 2 r_i r_j / ((r_i + r_j) r_large)."""
+    worst = 0.0
+    for interaction in O.interactions:
+        if not interaction.isReal:
+            continue
+        r1, r2 = O.bodies[interaction.id1].shape.radius, O.bodies[interaction.id2].shape.radius
+        ours = target_kn * 2.0 * r1 * r2 / ((r1 + r2) * large_radius)
+        worst = max(worst, abs(interaction.phys.kn / ours - 1.0))
+    return worst
 
 
 def solve_fluid():
@@ -136,6 +151,7 @@ def main(match):
               "steps_per_second": match["steps"] / seconds, "time_step": O.dt,
               "coupling_period": COUPLING["period"], "fluid_cells": n_cells,
               "large_pair_normal_stiffness": measured_kn, "target_normal_stiffness": target_kn,
+              "largest_stiffness_mismatch": largest_stiffness_mismatch(target_kn, large_radius),
               "bodies": int(scene["radius"].size), "contacts": sum(1 for i in O.interactions if i.isReal),
               "yade_version": str(yade.config.version)}
     with open(match["out"], "w") as stream:
