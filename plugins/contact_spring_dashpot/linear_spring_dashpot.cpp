@@ -22,9 +22,12 @@ struct ContactPoint {
   Vec3 step_velocity;      // the same from the step's displacement
 };
 
-// Force on i, updating the tangential spring s in place.
-inline Vec3 contactForce(const ContactPoint& c, const LinearSpringDashpot::PairConstants& k, double friction,
-                         double dt, Eigen::Ref<Vec3> spring, ContactStatistics& stats) {
+// Force on i, updating the tangential spring s in place. Inlined into both
+// kernels: returned through the stack, the force cost a store-forwarding stall
+// per contact (contact phase 7 % shorter inlined, alternated tools/bench runs).
+[[gnu::always_inline]] inline Vec3 contactForce(const ContactPoint& c, const LinearSpringDashpot::PairConstants& k,
+                                                double friction, double dt, Eigen::Ref<Vec3> spring,
+                                                ContactStatistics& stats) {
   const Vec3& n = c.normal;
   const double normal_force = std::max(0.0, k.stiffness * c.overlap + k.damping * c.velocity.dot(n));
 
