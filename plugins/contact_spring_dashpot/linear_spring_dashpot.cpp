@@ -110,10 +110,9 @@ void LinearSpringDashpot::prepare(const Particles& scene) {
 
 // m_eff = 1 / (1/m_a + 1/m_b) with 1/m = 0 for a fixed sphere or a wall, as in the particles' inverse masses.
 LinearSpringDashpot::PairConstants LinearSpringDashpot::constantsOf(const ParticleClass& a, const ParticleClass* b) const {
-  const auto inverse_mass = [](const ParticleClass& c) { return c.fixed ? 0.0 : 1.0 / c.mass(); };
   const double radius_a = 0.5 * a.diameter;
   const double radius_b = b ? 0.5 * b->diameter : std::numeric_limits<double>::infinity();
-  const double inverse_sum = inverse_mass(a) + (b ? inverse_mass(*b) : 0.0);
+  const double inverse_sum = a.inverseMass() + (b ? b->inverseMass() : 0.0);
   PairConstants k;
   k.stiffness = normalStiffness(radius_a, radius_b);
   k.damping = inverse_sum > 0.0 ? 2.0 * damping_ratio_ * std::sqrt(k.stiffness / inverse_sum) : 0.0;

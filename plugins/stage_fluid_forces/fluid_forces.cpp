@@ -5,6 +5,7 @@
 
 #include <omp.h>
 
+#include "bedload/core/thread_blocks.hpp"
 #include "bedload/dem/engine.hpp"
 #include "bedload/runtime/run_context.hpp"
 
@@ -71,13 +72,12 @@ template <class Weight>
 void FluidForces::depositInBlocks(Weight&& weight, std::vector<double>& out) const {
   const int blocks = omp_get_max_threads();
   std::vector<ColumnIntegrals::Deposit> parts(static_cast<std::size_t>(blocks), ColumnIntegrals::Deposit(*column_));
-  const std::size_t n = placement_.size();
 #pragma omp parallel num_threads(blocks)
   {
-    const auto block = static_cast<std::size_t>(omp_get_thread_num());
-    const auto active = static_cast<std::size_t>(omp_get_num_threads());
-    for (std::size_t i = n * block / active; i < n * (block + 1) / active; ++i)
-      if (isWet(i)) parts[block].add(placement_[i], weight(i));
+    ColumnIntegrals::Deposit& part = parts[static_cast<std::size_t>(omp_get_thread_num())];
+    const ItemRange share = threadShare(placement_.size());
+    for (std::size_t i = share.begin; i < share.end; ++i)
+      if (isWet(i)) part.add(placement_[i], weight(i));
   }
   for (auto& part : parts) part.finish(out);
 }

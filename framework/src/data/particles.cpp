@@ -50,7 +50,7 @@ void Particles::addMany(int class_id, const Eigen::Matrix3Xd& at, const Eigen::V
   const auto count = static_cast<std::size_t>(added);
   radius.insert(radius.end(), count, r);
   mass.insert(mass.end(), count, m);
-  inverse_mass.insert(inverse_mass.end(), count, particle_class.fixed ? 0.0 : 1.0 / m);
+  inverse_mass.insert(inverse_mass.end(), count, particle_class.inverseMass());
   inverse_inertia.insert(inverse_inertia.end(), count, particle_class.fixed ? 0.0 : 1.0 / (0.4 * m * r * r));
   class_index.insert(class_index.end(), count, class_id);
   fixed.insert(fixed.end(), count, particle_class.fixed ? 1 : 0);

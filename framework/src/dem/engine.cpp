@@ -12,6 +12,7 @@
 
 #include "bedload/core/diagnostics.hpp"
 #include "bedload/core/memory_bytes.hpp"
+#include "bedload/core/thread_blocks.hpp"
 
 namespace bedload {
 
@@ -27,10 +28,8 @@ template <class Body>
 void forEachBlock(Eigen::Index n, Body&& body) {
 #pragma omp parallel
   {
-    const auto thread = static_cast<Eigen::Index>(omp_get_thread_num());
-    const auto threads = static_cast<Eigen::Index>(omp_get_num_threads());
-    const Eigen::Index begin = n * thread / threads, end = n * (thread + 1) / threads;
-    body(begin, end - begin);
+    const ItemRange share = threadShare(static_cast<std::size_t>(n));
+    body(static_cast<Eigen::Index>(share.begin), static_cast<Eigen::Index>(share.size()));
   }
 }
 
@@ -48,10 +47,6 @@ bool allFinite(const Eigen::Matrix3Xd& values) {
 #pragma omp parallel for schedule(static) reduction(&& : finite)
   for (Eigen::Index i = 0; i < n; ++i) finite = finite && values.col(i).allFinite();
   return finite;
-}
-
-std::size_t blockBegin(std::size_t count, int block, int blocks) {
-  return count * static_cast<std::size_t>(block) / static_cast<std::size_t>(blocks);
 }
 
 std::string describe(const Eigen::Vector3d& v) {
@@ -155,14 +150,13 @@ void DemEngine::evaluateForces(double dt) {
   const int blocks = static_cast<int>(thread_forces_.size());
 #pragma omp parallel num_threads(blocks)
   {
-    const int block = omp_get_thread_num();
-    const int active = omp_get_num_threads();
-    ContactAccumulator& out = thread_forces_[static_cast<std::size_t>(block)];
+    ContactAccumulator& out = thread_forces_[static_cast<std::size_t>(omp_get_thread_num())];
     out.force.setZero(3, n);
     out.torque.setZero(3, n);
     out.statistics = {};
-    law_->addPairForces(state, pairs, blockBegin(pairs.size(), block, active), blockBegin(pairs.size(), block + 1, active), out);
-    law_->addWallForces(state, walls, blockBegin(walls.size(), block, active), blockBegin(walls.size(), block + 1, active), out);
+    const ItemRange pair_share = threadShare(pairs.size()), wall_share = threadShare(walls.size());
+    law_->addPairForces(state, pairs, pair_share.begin, pair_share.end, out);
+    law_->addWallForces(state, walls, wall_share.begin, wall_share.end, out);
   }
   sumThreadForces();
 }

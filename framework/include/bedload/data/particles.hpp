@@ -35,6 +35,7 @@ struct BEDLOAD_API ParticleClass {
 
   double volume() const;  // pi d^3 / 6
   double mass() const { return density * volume(); }
+  double inverseMass() const { return fixed ? 0.0 : 1.0 / mass(); }  // 0 for a fixed sphere
 };
 
 // A flat wall: the plane through `point` with unit `normal` pointing into the grains.
