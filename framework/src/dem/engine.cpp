@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <span>
 #include <sstream>
 #include <string>
 
@@ -23,14 +24,24 @@ double seconds(Clock::duration duration) { return std::chrono::duration<double>(
 
 // body(first, count) on one contiguous block of particles per thread, so that
 // the block's array expressions vectorise; elementwise, so any thread count
-// gives the same values.
+// gives the same values. True when the body returned true on any block.
 template <class Body>
-void forEachBlock(Eigen::Index n, Body&& body) {
-#pragma omp parallel
+bool anyOfBlocks(Eigen::Index n, Body&& body) {
+  bool any = false;
+#pragma omp parallel reduction(|| : any)
   {
     const ItemRange share = threadShare(static_cast<std::size_t>(n));
-    body(static_cast<Eigen::Index>(share.begin), static_cast<Eigen::Index>(share.size()));
+    any = body(static_cast<Eigen::Index>(share.begin), static_cast<Eigen::Index>(share.size()));
   }
+  return any;
+}
+
+template <class Body>
+void forEachBlock(Eigen::Index n, Body&& body) {
+  anyOfBlocks(n, [&](Eigen::Index first, Eigen::Index count) {
+    body(first, count);
+    return false;
+  });
 }
 
 // Columns [first, first + count): out = base + scale * vectors / (mass or inertia).
@@ -41,12 +52,17 @@ void kick(Eigen::Matrix3Xd& out, const Eigen::Matrix3Xd& base, double scale, con
       base.middleCols(first, count) + scale * (vectors.middleCols(first, count).array().rowwise() * row.array()).matrix();
 }
 
-bool allFinite(const Eigen::Matrix3Xd& values) {
-  bool finite = true;
-  const Eigen::Index n = values.cols();
-#pragma omp parallel for schedule(static) reduction(&& : finite)
-  for (Eigen::Index i = 0; i < n; ++i) finite = finite && values.col(i).allFinite();
-  return finite;
+// Whether columns [first, first + count) of every array are finite, in one
+// vectorised sum: x * 0 is 0 for a finite x and NaN for an infinite or NaN one.
+bool finiteColumns(std::span<const Eigen::Matrix3Xd* const> arrays, Eigen::Index first, Eigen::Index count) {
+  double probe = 0.0;
+  for (const Eigen::Matrix3Xd* array : arrays) {
+    const double* values = array->data() + 3 * first;
+    const Eigen::Index size = 3 * count;
+#pragma omp simd reduction(+ : probe)
+    for (Eigen::Index k = 0; k < size; ++k) probe += values[k] * 0.0;
+  }
+  return probe == 0.0;
 }
 
 std::string describe(const Eigen::Vector3d& v) {
@@ -86,28 +102,24 @@ void DemEngine::initialize() {
   half_velocity_ = particles_.velocity;
   half_angular_velocity_ = particles_.angular_velocity;
   thread_forces_.resize(static_cast<std::size_t>(omp_get_max_threads()));
-  evaluateForces(0.0);
+  evaluateForces();
 }
 
 void DemEngine::step(double dt, std::int64_t step_index) {
   const auto start = Clock::now();
   checkFinite(step_index, "at the start of the step (set by another stage or restored)", true);
   const double half_dt = 0.5 * dt;
-  startKick(half_dt);
-  drift(dt);
+  advance(dt);
   const auto search_start = Clock::now();
   neighbours_.update(particles_);
   const auto search_end = Clock::now();
-  finishKick(half_dt);  // with the old forces: the velocity estimate for the dashpots
-  const auto forces_start = Clock::now();
-  evaluateForces(dt);
+  evaluateContacts(dt);
   const auto forces_end = Clock::now();
-  finishKick(half_dt);
-  checkState(step_index, dt);
+  const bool any_wrong = finishStep(half_dt, dt);
+  checkState(step_index, dt, any_wrong);
   phase_times_.neighbour_search += seconds(search_end - search_start);
-  phase_times_.contact_forces += seconds(forces_end - forces_start);
-  phase_times_.integration += seconds(Clock::now() - start) - seconds(search_end - search_start) -
-                              seconds(forces_end - forces_start);
+  phase_times_.contact_forces += seconds(forces_end - search_end);
+  phase_times_.integration += seconds(Clock::now() - start) - seconds(forces_end - search_start);
 }
 
 std::size_t DemEngine::memoryBytes() const {
@@ -117,31 +129,23 @@ std::size_t DemEngine::memoryBytes() const {
   return bytes;
 }
 
-void DemEngine::startKick(double half_dt) {
+// The first half kick, the drift, and the estimate of v(t + dt) with the old
+// forces for the dashpots (independent of the neighbour list): one pass.
+void DemEngine::advance(double dt) {
   Particles& p = particles_;
+  const double half_dt = 0.5 * dt;
   half_velocity_.resize(3, p.position.cols());
   half_angular_velocity_.resize(3, p.position.cols());
   forEachBlock(p.position.cols(), [&](Eigen::Index b, Eigen::Index m) {
     kick(half_velocity_, p.velocity, half_dt, p.force, p.inverse_mass, b, m);
     kick(half_angular_velocity_, p.angular_velocity, half_dt, p.torque, p.inverse_inertia, b, m);
-  });
-}
-
-void DemEngine::finishKick(double half_dt) {
-  Particles& p = particles_;
-  forEachBlock(p.position.cols(), [&](Eigen::Index b, Eigen::Index m) {
+    p.position.middleCols(b, m) += dt * half_velocity_.middleCols(b, m);
     kick(p.velocity, half_velocity_, half_dt, p.force, p.inverse_mass, b, m);
     kick(p.angular_velocity, half_angular_velocity_, half_dt, p.torque, p.inverse_inertia, b, m);
   });
 }
 
-void DemEngine::drift(double dt) {
-  Particles& p = particles_;
-  forEachBlock(p.position.cols(),
-               [&](Eigen::Index b, Eigen::Index m) { p.position.middleCols(b, m) += dt * half_velocity_.middleCols(b, m); });
-}
-
-void DemEngine::evaluateForces(double dt) {
+void DemEngine::evaluateContacts(double dt) {
   Particles& p = particles_;
   const ContactKinematics state{p, p.velocity, p.angular_velocity, half_velocity_, half_angular_velocity_, dt};
   ContactPairs& pairs = neighbours_.pairs();
@@ -158,27 +162,45 @@ void DemEngine::evaluateForces(double dt) {
     law_->addPairForces(state, pairs, pair_share.begin, pair_share.end, out);
     law_->addWallForces(state, walls, wall_share.begin, wall_share.end, out);
   }
-  sumThreadForces();
-}
-
-// F = m g + F_ext + sum of the thread buffers, in thread order (deterministic).
-void DemEngine::sumThreadForces() {
-  Particles& p = particles_;
-  const Eigen::Index n = p.position.cols();
-  forEachBlock(n, [&](Eigen::Index b, Eigen::Index m) {
-    const Eigen::Map<const Eigen::RowVectorXd> mass(p.mass.data() + b, m);
-    p.force.middleCols(b, m) = p.external_force.middleCols(b, m);
-    p.force.middleCols(b, m).noalias() += settings_.gravity * mass;  // the outer product, without a temporary
-    p.torque.middleCols(b, m) = p.external_torque.middleCols(b, m);
-    for (const auto& block : thread_forces_) {
-      if (block.force.cols() != n) continue;  // a thread that did not run
-      p.force.middleCols(b, m) += block.force.middleCols(b, m);
-      p.torque.middleCols(b, m) += block.torque.middleCols(b, m);
-    }
-  });
   statistics_ = {};
   for (const auto& block : thread_forces_)
     if (block.force.cols() == n) statistics_.merge(block.statistics);
+}
+
+// F = m g + F_ext + sum of the thread buffers, in thread order (deterministic), on columns [b, b + m).
+void DemEngine::sumForces(Eigen::Index b, Eigen::Index m) {
+  Particles& p = particles_;
+  const Eigen::Index n = p.position.cols();
+  const Eigen::Map<const Eigen::RowVectorXd> mass(p.mass.data() + b, m);
+  p.force.middleCols(b, m) = p.external_force.middleCols(b, m);
+  p.force.middleCols(b, m).noalias() += settings_.gravity * mass;  // the outer product, without a temporary
+  p.torque.middleCols(b, m) = p.external_torque.middleCols(b, m);
+  for (const auto& block : thread_forces_) {
+    if (block.force.cols() != n) continue;  // a thread that did not run
+    p.force.middleCols(b, m) += block.force.middleCols(b, m);
+    p.torque.middleCols(b, m) += block.torque.middleCols(b, m);
+  }
+}
+
+// The forces of the initial state (no step).
+void DemEngine::evaluateForces() {
+  evaluateContacts(0.0);
+  forEachBlock(particles_.position.cols(), [&](Eigen::Index b, Eigen::Index m) { sumForces(b, m); });
+}
+
+// The forces, the second half kick and the state checks of the step, in one
+// pass; true when some particle fails a check (checkState names it).
+bool DemEngine::finishStep(double half_dt, double dt) {
+  Particles& p = particles_;
+  const Eigen::Matrix3Xd* const state[] = {&p.position, &p.velocity, &p.angular_velocity};
+  return anyOfBlocks(p.position.cols(), [&](Eigen::Index b, Eigen::Index m) {
+    sumForces(b, m);
+    kick(p.velocity, half_velocity_, half_dt, p.force, p.inverse_mass, b, m);
+    kick(p.angular_velocity, half_angular_velocity_, half_dt, p.torque, p.inverse_inertia, b, m);
+    bool wrong = !finiteColumns(state, b, m);
+    for (Eigen::Index i = b; i < b + m && !wrong; ++i) wrong = movedTooFar(i, dt) || outOfBounds(i);
+    return wrong;
+  });
 }
 
 void DemEngine::fail(std::int64_t step_index, Eigen::Index particle, const std::string& what) const {
@@ -190,43 +212,49 @@ void DemEngine::fail(std::int64_t step_index, Eigen::Index particle, const std::
 
 void DemEngine::checkFinite(std::int64_t step_index, const char* when, bool with_external) const {
   const Particles& p = particles_;
-  const Eigen::Matrix3Xd* arrays[] = {&p.position, &p.velocity, &p.angular_velocity, &p.external_force, &p.external_torque};
+  const Eigen::Matrix3Xd* const arrays[] = {&p.position, &p.velocity, &p.angular_velocity, &p.external_force,
+                                            &p.external_torque};
+  const std::span<const Eigen::Matrix3Xd* const> checked(arrays, with_external ? std::size(arrays) : 3);
+  if (!anyOfBlocks(p.position.cols(), [&](Eigen::Index b, Eigen::Index m) { return !finiteColumns(checked, b, m); }))
+    return;
   const char* names[] = {"position", "velocity", "angular velocity", "external (fluid) force", "external torque"};
-  for (std::size_t a = 0; a < (with_external ? std::size(arrays) : 3); ++a) {
-    if (allFinite(*arrays[a])) continue;
+  for (std::size_t a = 0; a < checked.size(); ++a)
     for (Eigen::Index i = 0; i < arrays[a]->cols(); ++i)
       if (!arrays[a]->col(i).allFinite())
         fail(step_index, i, std::string("has a non-finite ") + names[a] + " " + describe(arrays[a]->col(i)) + " " + when);
-  }
 }
 
-void DemEngine::checkState(std::int64_t step_index, double dt) const {
+// The displacement of the step over the diameter, beyond the limit (mobile particles).
+bool DemEngine::movedTooFar(Eigen::Index i, double dt) const {
   const Particles& p = particles_;
-  checkFinite(step_index, "after the step (diverged)", false);  // the step does not change the external arrays
-  const auto moved_of = [&](Eigen::Index i) {
-    return dt * half_velocity_.col(i).norm() / (2.0 * p.radius[static_cast<std::size_t>(i)]);
-  };
-  const auto wrong = [&](Eigen::Index i) {
-    const double z = p.position(2, i);
-    return p.fixed[static_cast<std::size_t>(i)] == 0 &&
-           (moved_of(i) > settings_.max_step_displacement_ratio || z < p.floor || z > p.ceiling);
-  };
-  bool any_wrong = false;
-  const Eigen::Index n = p.position.cols();
-#pragma omp parallel for schedule(static) reduction(|| : any_wrong)
-  for (Eigen::Index i = 0; i < n; ++i) any_wrong = any_wrong || wrong(i);
-  for (Eigen::Index i = 0; any_wrong && i < n; ++i) {  // the first one, for the message
-    const auto k = static_cast<std::size_t>(i);
-    if (p.fixed[k] != 0) continue;
-    const double moved = moved_of(i);
-    if (moved > settings_.max_step_displacement_ratio)
-      fail(step_index, i, "moved " + std::to_string(moved) + " of its diameter in one step (limit " +
-                              std::to_string(settings_.max_step_displacement_ratio) + "), velocity " +
-                              describe(half_velocity_.col(i)) + " m/s: the run is diverging");
-    const double z = p.position(2, i);
-    if (z < p.floor || z > p.ceiling)
-      fail(step_index, i, "left the domain vertically: z = " + std::to_string(z) + " m is outside [" +
-                              std::to_string(p.floor) + ", " + std::to_string(p.ceiling) + "] m");
+  return p.fixed[static_cast<std::size_t>(i)] == 0 && movedRatio(i, dt) > settings_.max_step_displacement_ratio;
+}
+
+double DemEngine::movedRatio(Eigen::Index i, double dt) const {
+  return dt * half_velocity_.col(i).norm() / (2.0 * particles_.radius[static_cast<std::size_t>(i)]);
+}
+
+// A mobile particle below the floor or above the ceiling.
+bool DemEngine::outOfBounds(Eigen::Index i) const {
+  const Particles& p = particles_;
+  const double z = p.position(2, i);
+  return p.fixed[static_cast<std::size_t>(i)] == 0 && (z < p.floor || z > p.ceiling);
+}
+
+// Stops the run, naming the first particle that failed a check of finishStep, or the largest overlap.
+void DemEngine::checkState(std::int64_t step_index, double dt, bool any_wrong) const {
+  const Particles& p = particles_;
+  if (any_wrong) {
+    checkFinite(step_index, "after the step (diverged)", false);  // the step does not change the external arrays
+    for (Eigen::Index i = 0; i < p.position.cols(); ++i) {
+      if (movedTooFar(i, dt))
+        fail(step_index, i, "moved " + std::to_string(movedRatio(i, dt)) + " of its diameter in one step (limit " +
+                                std::to_string(settings_.max_step_displacement_ratio) + "), velocity " +
+                                describe(half_velocity_.col(i)) + " m/s: the run is diverging");
+      if (outOfBounds(i))
+        fail(step_index, i, "left the domain vertically: z = " + std::to_string(p.position(2, i)) +
+                                " m is outside [" + std::to_string(p.floor) + ", " + std::to_string(p.ceiling) + "] m");
+    }
   }
   if (statistics_.max_overlap_ratio > settings_.max_overlap_ratio)
     fail(step_index, static_cast<Eigen::Index>(statistics_.max_overlap_particle),

@@ -53,7 +53,7 @@ BEDLOAD_API double smallestContactTime(const Particles& scene, const ContactLaw&
 
 // Wall time spent in each part of the steps so far (s): the neighbour list
 // (the displacement check and the rebuilds), the contact forces (pair and
-// wall laws, the sum of the thread buffers) and the rest (integration, checks).
+// wall laws) and the rest (integration, the sum of the thread buffers, checks).
 struct BEDLOAD_API DemPhaseTimes {
   double neighbour_search = 0.0, contact_forces = 0.0, integration = 0.0;
 };
@@ -83,14 +83,17 @@ class BEDLOAD_API DemEngine {
   void restore(const StateReader& in);
 
  private:
-  void startKick(double half_dt);
-  void drift(double dt);
-  void finishKick(double half_dt);
-  void evaluateForces(double dt);
-  void sumThreadForces();
+  void advance(double dt);
+  void evaluateContacts(double dt);
+  void sumForces(Eigen::Index first, Eigen::Index count);
+  void evaluateForces();
+  bool finishStep(double half_dt, double dt);
   // Position, velocity and spin; with `with_external` also the external force and torque.
   void checkFinite(std::int64_t step_index, const char* when, bool with_external) const;
-  void checkState(std::int64_t step_index, double dt) const;
+  bool movedTooFar(Eigen::Index i, double dt) const;
+  double movedRatio(Eigen::Index i, double dt) const;
+  bool outOfBounds(Eigen::Index i) const;
+  void checkState(std::int64_t step_index, double dt, bool any_wrong) const;
   [[noreturn]] void fail(std::int64_t step_index, Eigen::Index particle, const std::string& what) const;
 
   Particles& particles_;
