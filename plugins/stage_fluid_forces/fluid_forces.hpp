@@ -43,11 +43,13 @@ class FluidForces : public Node {
   void execute(RunContext& context) override;
 
  private:
+  void fitToGrid();
   void placeSpheres();
-  template <class Weight>
-  void depositInBlocks(Weight&& weight, std::vector<double>& out) const;
-  template <class Weight>
-  void depositShares(Weight&& weight, std::vector<double>& out) const;
+  void sampleFluid();
+  void applyForces(double dt);
+  template <class Visit>
+  void depositInBlocks(std::vector<ColumnIntegrals::Deposit>& deposits, std::vector<double>* const* out,
+                       Visit&& visit) const;
   double averageOver(const ColumnIntegrals::Moments& profile, std::size_t i) const;
   void deliverCorrection(double dt);
   // A sphere with some volume inside the fluid domain.
@@ -61,6 +63,7 @@ class FluidForces : public Node {
   double imposed_solid_fraction_, gravity_, slope_;
   std::optional<ColumnIntegrals> column_;  // of the fluid's grid
   std::vector<ColumnIntegrals::Placement> placement_;  // of each sphere, this step
+  std::vector<ColumnIntegrals::Deposit> volume_deposits_, exchange_deposits_;  // per thread: 1 and 2 channels
   Eigen::Vector3d buoyancy_per_volume_ = Eigen::Vector3d::Zero();
   std::vector<double> speed_, diameter_, phi_, beta_, fluid_velocity_;
 };
