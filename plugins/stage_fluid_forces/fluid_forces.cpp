@@ -111,8 +111,7 @@ void FluidForces::sampleFluid() {
     const bool wet = isWet(i);
     const double phi = wet ? averageOver(solid_fraction, i) : 0.0;
     fluid_velocity_[i] = wet ? averageOver(velocity, i) : 0.0;
-    const auto c = static_cast<Eigen::Index>(i);
-    speed_[i] = (Eigen::Vector3d(fluid_velocity_[i], 0.0, 0.0) - p.velocity.col(c)).norm();
+    speed_[i] = slip(i).norm();
     diameter_[i] = 2.0 * p.radius[i];
     phi_[i] = std::min(imposed_hindrance_ ? imposed_solid_fraction_ : phi, 0.74);
   }
@@ -132,7 +131,7 @@ void FluidForces::applyForces(double dt) {
       return;
     }
     const double beta = beta_[i];
-    p.fluid_drag.col(c) = beta * (Eigen::Vector3d(fluid_velocity_[i], 0.0, 0.0) - p.velocity.col(c));
+    p.fluid_drag.col(c) = beta * slip(i);
     const double volume = p.classes[static_cast<std::size_t>(p.class_index[i])].volume();
     p.external_force.col(c) = p.fluid_drag.col(c) + volume * buoyancy_per_volume_;
     const double volume_inside = placement_[i].volume;  // w_pk = V_pk / V_p (wet)

@@ -52,6 +52,14 @@ class FluidForces : public Node {
                        Visit&& visit) const;
   double averageOver(const ColumnIntegrals::Moments& profile, std::size_t i) const;
   void deliverCorrection(double dt);
+  // u_p e_x - v_p, once fluid_velocity_ is sampled. Built from -v_p in registers: a
+  // Vector3d(u_p, 0, 0) temporary went through the stack (a store-forwarding stall
+  // that held the 2-thread forces stage to the speed of one thread).
+  Eigen::Vector3d slip(std::size_t i) const {
+    Eigen::Vector3d relative = -particles_->velocity.col(static_cast<Eigen::Index>(i));
+    relative.x() += fluid_velocity_[i];
+    return relative;
+  }
   // A sphere with some volume inside the fluid domain.
   bool isWet(std::size_t i) const { return placement_[i].volume > 0.0; }
 
