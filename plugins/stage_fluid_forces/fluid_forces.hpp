@@ -43,23 +43,13 @@ class FluidForces : public Node {
   void execute(RunContext& context) override;
 
  private:
-  void fitToGrid();
   void placeSpheres();
-  void sampleFluid();
-  void applyForces(double dt);
-  template <class Visit>
-  void depositInBlocks(std::vector<ColumnIntegrals::Deposit>& deposits, std::vector<double>* const* out,
-                       Visit&& visit) const;
+  template <class Weight>
+  void depositInBlocks(Weight&& weight, std::vector<double>& out) const;
+  template <class Weight>
+  void depositShares(Weight&& weight, std::vector<double>& out) const;
   double averageOver(const ColumnIntegrals::Moments& profile, std::size_t i) const;
   void deliverCorrection(double dt);
-  // u_p e_x - v_p, once fluid_velocity_ is sampled. Built from -v_p in registers: a
-  // Vector3d(u_p, 0, 0) temporary went through the stack (a store-forwarding stall
-  // that held the 2-thread forces stage to the speed of one thread).
-  Eigen::Vector3d slip(std::size_t i) const {
-    Eigen::Vector3d relative = -particles_->velocity.col(static_cast<Eigen::Index>(i));
-    relative.x() += fluid_velocity_[i];
-    return relative;
-  }
   // A sphere with some volume inside the fluid domain.
   bool isWet(std::size_t i) const { return placement_[i].volume > 0.0; }
 
@@ -71,7 +61,6 @@ class FluidForces : public Node {
   double imposed_solid_fraction_, gravity_, slope_;
   std::optional<ColumnIntegrals> column_;  // of the fluid's grid
   std::vector<ColumnIntegrals::Placement> placement_;  // of each sphere, this step
-  std::vector<ColumnIntegrals::Deposit> volume_deposits_, exchange_deposits_;  // per thread: 1 and 2 channels
   Eigen::Vector3d buoyancy_per_volume_ = Eigen::Vector3d::Zero();
   std::vector<double> speed_, diameter_, phi_, beta_, fluid_velocity_;
 };

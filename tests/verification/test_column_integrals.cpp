@@ -4,9 +4,7 @@
 // than a cell. A coefficient or index error shows as a difference of order
 // one cell's part; the tolerance, 1e-10 of the sphere's volume, is rounding
 // (heights relative to the grid's middle cancel to about 1e-11 for the
-// smallest spheres). Cells no sphere reaches must get exactly 0. A deposit of
-// two weights per sphere gives each weight's sums (a channel mix-up shows as a
-// sign or factor error), and a finished deposit is empty again.
+// smallest spheres). Cells no sphere reaches must get exactly 0.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -37,7 +35,7 @@ void expectSameSums(const Grid1D& grid) {
   for (std::size_t k = 0; k < profile.size(); ++k) profile[k] = std::sin(0.37 * static_cast<double>(k)) + 1.5;
   const auto moments = column.moments(profile);
   std::vector<double> deposited(grid.cells(), 0.0), expected(grid.cells(), 0.0);
-  ColumnIntegrals::Deposit deposit(column), pair(column, 2);
+  ColumnIntegrals::Deposit deposit(column);
   for (const auto& [z, r] : spheres()) {
     double volume = 0.0, integral = 0.0;
     const double weight = 1.0 + z;
@@ -51,21 +49,8 @@ void expectSameSums(const Grid1D& grid) {
     EXPECT_NEAR(placed.volume, volume, 1e-10 * scale) << "z " << z << " r " << r;
     EXPECT_NEAR(column.integrate(moments, placed), integral, 1e-10 * scale) << "z " << z << " r " << r;
     deposit.add(placed, weight);
-    pair.add<2>(placed, {-2.0 * weight, weight * weight});
   }
   deposit.finish(deposited);
-  std::vector<double> doubled(grid.cells(), 0.0), squared(grid.cells(), 0.0), after(grid.cells(), 0.0);
-  std::vector<double>* both[] = {&doubled, &squared};
-  pair.finish(both);
-  deposit.finish(after);
-  for (std::size_t k = 0; k < grid.cells(); ++k) {
-    EXPECT_EQ(after[k], 0.0) << "cell " << k << ": a finished deposit must be empty";
-    EXPECT_NEAR(doubled[k], -2.0 * expected[k], 2e-10 * std::abs(expected[k])) << "cell " << k;
-  }
-  double squared_total = 0.0, expected_squared = 0.0;
-  for (const auto& [z, r] : spheres()) expected_squared += (1.0 + z) * (1.0 + z) * column.place(z, r).volume;
-  for (const double value : squared) squared_total += value;
-  EXPECT_NEAR(squared_total, expected_squared, 1e-10 * expected_squared) << "second channel";
   for (std::size_t k = 0; k < grid.cells(); ++k)
     if (expected[k] == 0.0) EXPECT_EQ(deposited[k], 0.0) << "cell " << k << " reached by no sphere";
     else EXPECT_NEAR(deposited[k], expected[k], 1e-10 * std::abs(expected[k])) << "cell " << k;

@@ -79,32 +79,46 @@ ColumnIntegrals::Moments ColumnIntegrals::moments(const std::vector<double>& pro
   return moments;
 }
 
-ColumnIntegrals::Deposit::Deposit(const ColumnIntegrals& column, std::size_t channels)
-    : column_(&column),
-      channels_(channels),
-      coefficient_steps_(column.faces_.size() * channels * 3, 0.0),
-      covering_steps_(column.faces_.size(), 0),
-      direct_((column.faces_.size() - 1) * channels, 0.0) {}
+double ColumnIntegrals::integrate(const Moments& moments, const Placement& sphere) const {
+  if (sphere.volume <= 0.0) return 0.0;
+  double sum = moments.value[sphere.first] * sphere.first_part + moments.value[sphere.last] * sphere.last_part;
+  if (sphere.last > sphere.first + 1)  // the cells wholly inside, from the prefix moments
+    for (std::size_t j = 0; j < 3; ++j)
+      sum += sphere.c[j] * (moments.prefix[j][sphere.last] - moments.prefix[j][sphere.first + 1]);
+  return sum;
+}
 
-void ColumnIntegrals::Deposit::finish(std::vector<double>* const* out) {
-  const std::size_t cells = direct_.size() / channels_;
-  for (std::size_t c = 0; c < channels_; ++c) {
-    std::array<double, 3> coefficient = {0.0, 0.0, 0.0};
-    int covering = 0;
-    std::vector<double>& profile = *out[c];
-    for (std::size_t k = 0; k < cells; ++k) {
-      covering += covering_steps_[k];
-      double inner = 0.0;
-      for (std::size_t j = 0; j < 3; ++j) {
-        coefficient[j] = covering == 0 ? 0.0 : coefficient[j] + coefficient_steps_[(k * channels_ + c) * 3 + j];
-        inner += coefficient[j] * column_->cell_moments_[j][k];
-      }
-      profile[k] += direct_[k * channels_ + c] + inner;
-    }
+ColumnIntegrals::Deposit::Deposit(const ColumnIntegrals& column)
+    : column_(column), direct_(column.faces_.size() - 1, 0.0) {
+  for (auto& steps : coefficient_steps_) steps.assign(column.faces_.size(), 0.0);
+  covering_steps_.assign(column.faces_.size(), 0);
+}
+
+void ColumnIntegrals::Deposit::add(const Placement& sphere, double weight) {
+  if (sphere.volume <= 0.0) return;
+  direct_[sphere.first] += weight * sphere.first_part;
+  direct_[sphere.last] += weight * sphere.last_part;
+  if (sphere.last <= sphere.first + 1) return;
+  for (std::size_t j = 0; j < 3; ++j) {
+    coefficient_steps_[j][sphere.first + 1] += weight * sphere.c[j];
+    coefficient_steps_[j][sphere.last] -= weight * sphere.c[j];
   }
-  std::fill(coefficient_steps_.begin(), coefficient_steps_.end(), 0.0);
-  std::fill(covering_steps_.begin(), covering_steps_.end(), 0);
-  std::fill(direct_.begin(), direct_.end(), 0.0);
+  ++covering_steps_[sphere.first + 1];
+  --covering_steps_[sphere.last];
+}
+
+void ColumnIntegrals::Deposit::finish(std::vector<double>& out) {
+  std::array<double, 3> coefficient = {0.0, 0.0, 0.0};
+  int covering = 0;
+  for (std::size_t k = 0; k < direct_.size(); ++k) {
+    covering += covering_steps_[k];
+    double inner = 0.0;
+    for (std::size_t j = 0; j < 3; ++j) {
+      coefficient[j] = covering == 0 ? 0.0 : coefficient[j] + coefficient_steps_[j][k];
+      inner += coefficient[j] * column_.cell_moments_[j][k];
+    }
+    out[k] += direct_[k] + inner;
+  }
 }
 
 }  // namespace bedload

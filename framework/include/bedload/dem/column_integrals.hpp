@@ -48,29 +48,21 @@ class BEDLOAD_API ColumnIntegrals {
   };
   Moments moments(const std::vector<double>& profile) const;
 
-  // sum_k q_k V_k of a placed sphere (inline: called per sphere and step).
+  // sum_k q_k V_k of a placed sphere.
   double integrate(const Moments& moments, const Placement& sphere) const;
 
-  // out[c]_k += sum over the added spheres of weight_c V_k, for `channels`
-  // weights per sphere that share the sphere's geometry (one pass for them all).
-  // finish() empties the deposit, which can then take the next spheres.
+  // out_k += sum over the added spheres of weight V_k (one finish() per Deposit).
   class Deposit {
    public:
-    explicit Deposit(const ColumnIntegrals& column, std::size_t channels = 1);
-    std::size_t channels() const { return channels_; }
-    // Inline (called per sphere and step): `Channels` must be channels().
-    template <std::size_t Channels>
-    void add(const Placement& sphere, const std::array<double, Channels>& weights);
-    void add(const Placement& sphere, double weight) { add<1>(sphere, {weight}); }
-    void finish(std::vector<double>* const* out);  // `channels` profiles
-    void finish(std::vector<double>& out) { std::vector<double>* one = &out; finish(&one); }
+    explicit Deposit(const ColumnIntegrals& column);
+    void add(const Placement& sphere, double weight);
+    void finish(std::vector<double>& out);
 
    private:
-    const ColumnIntegrals* column_;
-    std::size_t channels_;
-    std::vector<double> coefficient_steps_;  // difference arrays of s c_j, [face][channel][j]
+    const ColumnIntegrals& column_;
+    std::array<std::vector<double>, 3> coefficient_steps_;  // difference arrays of s c_j
     std::vector<int> covering_steps_;  // of the number of spheres covering a cell wholly: none gives exact zeros
-    std::vector<double> direct_;       // the end cells' exact parts, [cell][channel]
+    std::vector<double> direct_;                            // the end cells' exact parts
   };
 
  private:
@@ -82,35 +74,5 @@ class BEDLOAD_API ColumnIntegrals {
   double inverse_height_;
   std::array<std::vector<double>, 3> cell_moments_;  // int_cell zeta^j dzeta
 };
-
-inline double ColumnIntegrals::integrate(const Moments& moments, const Placement& sphere) const {
-  if (sphere.volume <= 0.0) return 0.0;
-  double sum = moments.value[sphere.first] * sphere.first_part + moments.value[sphere.last] * sphere.last_part;
-  if (sphere.last > sphere.first + 1)  // the cells wholly inside, from the prefix moments
-    for (std::size_t j = 0; j < 3; ++j)
-      sum += sphere.c[j] * (moments.prefix[j][sphere.last] - moments.prefix[j][sphere.first + 1]);
-  return sum;
-}
-
-template <std::size_t Channels>
-void ColumnIntegrals::Deposit::add(const Placement& sphere, const std::array<double, Channels>& weights) {
-  if (sphere.volume <= 0.0) return;
-  double* first = &direct_[sphere.first * Channels];
-  double* last = &direct_[sphere.last * Channels];
-  for (std::size_t c = 0; c < Channels; ++c) {
-    first[c] += weights[c] * sphere.first_part;
-    last[c] += weights[c] * sphere.last_part;
-  }
-  if (sphere.last <= sphere.first + 1) return;
-  double* rise = &coefficient_steps_[(sphere.first + 1) * Channels * 3];
-  double* fall = &coefficient_steps_[sphere.last * Channels * 3];
-  for (std::size_t c = 0; c < Channels; ++c)
-    for (std::size_t j = 0; j < 3; ++j) {
-      rise[3 * c + j] += weights[c] * sphere.c[j];
-      fall[3 * c + j] -= weights[c] * sphere.c[j];
-    }
-  ++covering_steps_[sphere.first + 1];
-  --covering_steps_[sphere.last];
-}
 
 }  // namespace bedload
