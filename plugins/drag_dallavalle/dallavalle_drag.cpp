@@ -22,7 +22,7 @@ void DallavalleDrag::dragFactors(std::span<const double> relative_speed, std::sp
                                  std::span<double> beta) const {
   const double rho_nu = fluid.density * fluid.kinematic_viscosity;
   constexpr double kPiOverEight = std::numbers::pi / 8.0;
-#pragma omp parallel for schedule(static)  // each particle on its own
+#pragma omp parallel for simd schedule(static)  // each particle on its own; pow vectorised (CMakeLists.txt)
   for (std::size_t i = 0; i < beta.size(); ++i) {
     const double d = diameter[i];
     const double hindrance = std::pow(1.0 - solid_fraction[i], -n_);

@@ -54,12 +54,23 @@ TEST(DragClosures, StokesIsThreePiMuD) {
   EXPECT_NEAR(plugins::StokesDrag(params).dragFactor(0.5, 1e-4, 0.5, kWater), 4.0 * expected, 1e-12 * expected);
 }
 
+// A batch (its hindrance through the vector pow of libmvec) gives the single
+// calls (scalar pow) to a few ulp; a batch long enough for the vector loop and
+// its remainder, so both paths are compared.
 TEST(DragClosures, BatchEqualsSingleCalls) {
   const plugins::DallavalleDrag drag(dallavalleParams(0.4, 24.4, 3.1));
-  const std::vector<double> speed{0.1, 0.2, 0.0}, diameter{3e-3, 6e-3, 3e-3}, phi{0.0, 0.3, 0.5};
-  std::vector<double> beta(3);
+  std::vector<double> speed, diameter, phi;
+  for (int k = 0; k < 21; ++k) {
+    speed.push_back(0.02 * k);
+    diameter.push_back(k % 2 == 0 ? 3e-3 : 6e-3);
+    phi.push_back(0.03 * k);
+  }
+  std::vector<double> beta(speed.size());
   drag.dragFactors(speed, diameter, phi, kWater, beta);
-  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(beta[i], drag.dragFactor(speed[i], diameter[i], phi[i], kWater));
+  for (std::size_t i = 0; i < beta.size(); ++i) {
+    const double single = drag.dragFactor(speed[i], diameter[i], phi[i], kWater);
+    EXPECT_NEAR(beta[i], single, 1e-15 * single) << "particle " << i;
+  }
 }
 
 }  // namespace
