@@ -197,9 +197,7 @@ bool DemEngine::finishStep(double half_dt, double dt) {
     sumForces(b, m);
     kick(p.velocity, half_velocity_, half_dt, p.force, p.inverse_mass, b, m);
     kick(p.angular_velocity, half_angular_velocity_, half_dt, p.torque, p.inverse_inertia, b, m);
-    bool wrong = !finiteColumns(state, b, m);
-    for (Eigen::Index i = b; i < b + m && !wrong; ++i) wrong = movedTooFar(i, dt) || outOfBounds(i);
-    return wrong;
+    return !finiteColumns(state, b, m) || anyBeyondLimits(b, m, dt);
   });
 }
 
@@ -222,6 +220,24 @@ void DemEngine::checkFinite(std::int64_t step_index, const char* when, bool with
     for (Eigen::Index i = 0; i < arrays[a]->cols(); ++i)
       if (!arrays[a]->col(i).allFinite())
         fail(step_index, i, std::string("has a non-finite ") + names[a] + " " + describe(arrays[a]->col(i)) + " " + when);
+}
+
+// Whether a mobile particle of columns [b, b + m) moved more than the limit in
+// the step or is outside [floor, ceiling]: the tests of movedTooFar and
+// outOfBounds without a square root, a division or a branch (vectorised).
+bool DemEngine::anyBeyondLimits(Eigen::Index b, Eigen::Index m, double dt) const {
+  const Particles& p = particles_;
+  const double speed_per_diameter = settings_.max_step_displacement_ratio / dt;
+  int beyond = 0;
+#pragma omp simd reduction(+ : beyond)
+  for (Eigen::Index i = b; i < b + m; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const double largest_speed = speed_per_diameter * 2.0 * p.radius[k], z = p.position(2, i);
+    const bool wrong = half_velocity_.col(i).squaredNorm() > largest_speed * largest_speed || z < p.floor ||
+                       z > p.ceiling;
+    beyond += (p.fixed[k] == 0 && wrong) ? 1 : 0;
+  }
+  return beyond > 0;
 }
 
 // The displacement of the step over the diameter, beyond the limit (mobile particles).

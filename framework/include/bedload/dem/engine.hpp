@@ -90,6 +90,7 @@ class BEDLOAD_API DemEngine {
   bool finishStep(double half_dt, double dt);
   // Position, velocity and spin; with `with_external` also the external force and torque.
   void checkFinite(std::int64_t step_index, const char* when, bool with_external) const;
+  bool anyBeyondLimits(Eigen::Index first, Eigen::Index count, double dt) const;
   bool movedTooFar(Eigen::Index i, double dt) const;
   double movedRatio(Eigen::Index i, double dt) const;
   bool outOfBounds(Eigen::Index i) const;
