@@ -140,7 +140,12 @@ void FluidForces::execute(RunContext& context) {
 // Hands the fluid's correction of each cell to its grains, in proportion to w_pk beta_p.
 void FluidForces::deliverCorrection(double dt) {
   const auto& owed = exchange_->correction;
-  if (std::all_of(owed.begin(), owed.end(), [](double value) { return value == 0.0; })) return;  // between solves
+  // Between solves nothing is owed where grains are (phi_k > 0); what is kept in
+  // cells no grain reaches stays there (it would be delivered to no one).
+  const auto& phi = exchange_->solid_fraction;
+  bool owed_to_grains = false;
+  for (std::size_t k = 0; k < owed.size(); ++k) owed_to_grains = owed_to_grains || (owed[k] != 0.0 && phi[k] > 0.0);
+  if (!owed_to_grains) return;
   std::vector<double> weight_sum(owed.size(), 0.0), per_weight(owed.size(), 0.0);
   depositShares([&](std::size_t i) { return beta_[i]; }, weight_sum);
   for (std::size_t k = 0; k < owed.size(); ++k)
