@@ -108,14 +108,13 @@ void DemEngine::initialize() {
 void DemEngine::step(double dt, std::int64_t step_index) {
   const auto start = Clock::now();
   checkFinite(step_index, "at the start of the step (set by another stage or restored)", true);
-  const double half_dt = 0.5 * dt;
   advance(dt);
   const auto search_start = Clock::now();
   neighbours_.update(particles_);
   const auto search_end = Clock::now();
   evaluateContacts(dt);
   const auto forces_end = Clock::now();
-  const bool any_wrong = finishStep(half_dt, dt);
+  const bool any_wrong = finishStep(dt);
   checkState(step_index, dt, any_wrong);
   phase_times_.neighbour_search += seconds(search_end - search_start);
   phase_times_.contact_forces += seconds(forces_end - search_end);
@@ -190,8 +189,9 @@ void DemEngine::evaluateForces() {
 
 // The forces, the second half kick and the state checks of the step, in one
 // pass; true when some particle fails a check (checkState names it).
-bool DemEngine::finishStep(double half_dt, double dt) {
+bool DemEngine::finishStep(double dt) {
   Particles& p = particles_;
+  const double half_dt = 0.5 * dt;
   const Eigen::Matrix3Xd* const state[] = {&p.position, &p.velocity, &p.angular_velocity};
   return anyOfBlocks(p.position.cols(), [&](Eigen::Index b, Eigen::Index m) {
     sumForces(b, m);
@@ -222,39 +222,19 @@ void DemEngine::checkFinite(std::int64_t step_index, const char* when, bool with
         fail(step_index, i, std::string("has a non-finite ") + names[a] + " " + describe(arrays[a]->col(i)) + " " + when);
 }
 
-// Whether a mobile particle of columns [b, b + m) moved more than the limit in
-// the step or is outside [floor, ceiling]: the tests of movedTooFar and
-// outOfBounds without a square root, a division or a branch (vectorised).
+// Whether a mobile particle of columns [b, b + m) moved too far in the step
+// or is out of bounds: movedTooFar and outOfBounds have no square root, division
+// or branch, so the loop vectorises.
 bool DemEngine::anyBeyondLimits(Eigen::Index b, Eigen::Index m, double dt) const {
-  const Particles& p = particles_;
-  const double speed_per_diameter = settings_.max_step_displacement_ratio / dt;
   int beyond = 0;
 #pragma omp simd reduction(+ : beyond)
-  for (Eigen::Index i = b; i < b + m; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    const double largest_speed = speed_per_diameter * 2.0 * p.radius[k], z = p.position(2, i);
-    const bool wrong = half_velocity_.col(i).squaredNorm() > largest_speed * largest_speed || z < p.floor ||
-                       z > p.ceiling;
-    beyond += (p.fixed[k] == 0 && wrong) ? 1 : 0;
-  }
+  for (Eigen::Index i = b; i < b + m; ++i) beyond += (movedTooFar(i, dt) | outOfBounds(i)) ? 1 : 0;
   return beyond > 0;
 }
 
-// The displacement of the step over the diameter, beyond the limit (mobile particles).
-bool DemEngine::movedTooFar(Eigen::Index i, double dt) const {
-  const Particles& p = particles_;
-  return p.fixed[static_cast<std::size_t>(i)] == 0 && movedRatio(i, dt) > settings_.max_step_displacement_ratio;
-}
-
+// dt |v_half| / (2 r), for the message.
 double DemEngine::movedRatio(Eigen::Index i, double dt) const {
   return dt * half_velocity_.col(i).norm() / (2.0 * particles_.radius[static_cast<std::size_t>(i)]);
-}
-
-// A mobile particle below the floor or above the ceiling.
-bool DemEngine::outOfBounds(Eigen::Index i) const {
-  const Particles& p = particles_;
-  const double z = p.position(2, i);
-  return p.fixed[static_cast<std::size_t>(i)] == 0 && (z < p.floor || z > p.ceiling);
 }
 
 // Stops the run, naming the first particle that failed a check of finishStep, or the largest overlap.

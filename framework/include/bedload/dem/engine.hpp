@@ -87,13 +87,24 @@ class BEDLOAD_API DemEngine {
   void evaluateContacts(double dt);
   void sumForces(Eigen::Index first, Eigen::Index count);
   void evaluateForces();
-  bool finishStep(double half_dt, double dt);
+  bool finishStep(double dt);
   // Position, velocity and spin; with `with_external` also the external force and torque.
   void checkFinite(std::int64_t step_index, const char* when, bool with_external) const;
   bool anyBeyondLimits(Eigen::Index first, Eigen::Index count, double dt) const;
-  bool movedTooFar(Eigen::Index i, double dt) const;
-  double movedRatio(Eigen::Index i, double dt) const;
-  bool outOfBounds(Eigen::Index i) const;
+  // The displacement of the step beyond `max_step_displacement_ratio` of the
+  // diameter (mobile particles): dt |v_half| / (2 r) > limit, squared. Branch-free
+  // and defined here so that anyBeyondLimits' loop inlines it and vectorises.
+  bool movedTooFar(Eigen::Index i, double dt) const {
+    const auto k = static_cast<std::size_t>(i);
+    const double largest_speed = settings_.max_step_displacement_ratio / dt * 2.0 * particles_.radius[k];
+    return (particles_.fixed[k] == 0) & (half_velocity_.col(i).squaredNorm() > largest_speed * largest_speed);
+  }
+  // A mobile particle below the floor or above the ceiling (branch-free, as movedTooFar).
+  bool outOfBounds(Eigen::Index i) const {
+    const double z = particles_.position(2, i);
+    return (particles_.fixed[static_cast<std::size_t>(i)] == 0) & ((z < particles_.floor) | (z > particles_.ceiling));
+  }
+  double movedRatio(Eigen::Index i, double dt) const;  // dt |v_half| / (2 r), for the message
   void checkState(std::int64_t step_index, double dt, bool any_wrong) const;
   [[noreturn]] void fail(std::int64_t step_index, Eigen::Index particle, const std::string& what) const;
 
