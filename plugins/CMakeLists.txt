@@ -2,6 +2,7 @@
 set(BEDLOAD_PLUGINS
     averager_slices
     contact_spring_dashpot
+    post_bed_structure
     post_particle_snapshots
     post_predictive_model
     post_surface_diameter

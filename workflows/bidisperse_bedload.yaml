@@ -30,7 +30,7 @@ parameters:
   sample_steps: {default: 200, unit: "1", doc: DEM steps between profile samples}
   snapshot_interval: {default: 1.0, unit: s, doc: simulated time between particle snapshots}
   seed: {default: 1, unit: "1", doc: random seed of the bed}
-plugins: [averager_slices, contact_spring_dashpot, drag_dallavalle, post_particle_snapshots, post_surface_diameter,
+plugins: [averager_slices, contact_spring_dashpot, drag_dallavalle, post_bed_structure, post_particle_snapshots, post_surface_diameter,
           post_transport_rate, stage_bedload_bed, stage_dem, stage_fluid_1d, stage_fluid_forces, turbulence_mixing_length]
 components:
   contacts:
@@ -83,6 +83,14 @@ components:
     kind: post_processor
     type: surface_diameter
     params: {d_small: "${d_small}", d_large: "${d_large}", average_start: "${spinup_time}"}
+  structure:  # layering of the deep bed and slip of its lowest layer: warns when the bed orders or slides
+    kind: post_processor
+    type: bed_structure
+    params: {window_depth: "${2.5 * d_large}", average_start: "${spinup_time}"}
+  structure_writer:
+    kind: post_processor
+    type: series_writer
+    params: {group: /bed_structure}
   snapshots:
     kind: post_processor
     type: vtk_snapshots
@@ -104,14 +112,16 @@ graph:
   - {from: slices.profiles, to: transport.profiles}
   - {from: dem.series, to: transport.dem_series}
   - {from: slices.profiles, to: surface.profiles}
+  - {from: dem.particles, to: structure.particles}
+  - {from: structure.series, to: structure_writer.series}
   - {from: dem.particles, to: snapshots.particles}
   - {from: transport.series, to: series_writer.series}
 schedule:
   - {at: start, run: [bed]}
   - {every: 1, run: [forces, dem, fluid]}
-  - {every: "${sample_steps}", run: [slices, stress, transport, surface]}
+  - {every: "${sample_steps}", run: [slices, stress, transport, surface, structure]}
   - {every: 100, run: [snapshots]}
-  - {every: 5000, run: [series_writer]}
+  - {every: 5000, run: [series_writer, structure_writer]}
 run:
   time_step: auto
   end_time: "${spinup_time + average_time}"

@@ -1,0 +1,164 @@
+#include "bed_structure.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <numeric>
+
+#include "bedload/dem/packing.hpp"
+#include "bedload/io/state_archive.hpp"
+#include "bedload/runtime/run_context.hpp"
+
+namespace bedload::plugins {
+
+namespace {
+
+// Mean v_x of the particles order[first, last).
+double meanVelocity(const Particles& p, const std::vector<std::size_t>& order, std::size_t first, std::size_t last) {
+  if (last <= first) return 0.0;
+  double sum = 0.0;
+  for (std::size_t k = first; k < last; ++k) sum += p.velocity(0, static_cast<Eigen::Index>(order[k]));
+  return sum / static_cast<double>(last - first);
+}
+
+// One layer of grains of diameter d by the layer rule, at most `available`.
+std::size_t oneLayer(const Particles& p, double packing_fraction, double diameter, std::size_t available) {
+  return std::clamp<std::size_t>(layerCount(packing_fraction, p.box, 1.0, diameter), 1, available);
+}
+
+}  // namespace
+
+BedStructureSample sampleBedStructure(const Particles& p, double window_depth, double packing_fraction) {
+  std::vector<std::size_t> order;
+  order.reserve(p.mobileCount());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.fixed[i]) order.push_back(i);
+  BedStructureSample sample;
+  if (order.empty()) return sample;
+  const auto height = [&](std::size_t i) { return p.position(2, static_cast<Eigen::Index>(i)); };
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return height(a) < height(b); });
+  sample.basal_diameter = 2.0 * p.radius[order.front()];
+  const std::size_t basal = oneLayer(p, packing_fraction, sample.basal_diameter, order.size());
+  const std::size_t surface = oneLayer(p, packing_fraction, 2.0 * p.radius[order.back()], order.size());
+  sample.basal_slip_velocity = meanVelocity(p, order, 0, basal);
+  sample.surface_velocity = meanVelocity(p, order, order.size() - surface, order.size());
+  std::complex<double> sum = 0.0;
+  std::size_t count = 0;
+  for (std::size_t k = basal; k < order.size() && height(order[k]) < -window_depth; ++k, ++count)
+    sum += std::polar(1.0, std::numbers::pi * height(order[k]) / p.radius[order[k]]);
+  sample.layering_order = count > 0 ? std::abs(sum) / static_cast<double>(count) : 0.0;
+  return sample;
+}
+
+void BedStructure::Sums::add(const BedStructureSample& s) {
+  layering += s.layering_order;
+  slip += s.basal_slip_velocity;
+  surface += s.surface_velocity;
+  count += 1.0;
+}
+
+ParamDecl BedStructure::validParams() {
+  ParamDecl decl("Layering order of the deep bed and basal slip velocity, with a warning when either grows");
+  decl.addDouble("window_depth", "the layering order counts grains below z = -window_depth").unit("m")
+      .defaultValue(1.5e-2).greaterThan(0.0);
+  decl.addDouble("packing_fraction", "phi_max of the layer rule (one layer of grains)").unit("1").defaultValue(0.61)
+      .greaterThan(0.0).lessThan(0.75);
+  decl.addDouble("gravity", "|g| (the surface moves when faster than 0.05 sqrt(g d_b))").unit("m/s^2")
+      .defaultValue(9.81).greaterThan(0.0);
+  decl.addDouble("average_start", "samples from this time on enter the summary's means").unit("s").defaultValue(0.0)
+      .atLeast(0.0);
+  decl.addDouble("warning_window", "the warnings look at means over windows of this length").unit("s")
+      .defaultValue(1.0).greaterThan(0.0);
+  decl.addDouble("layering_warning", "warn when a window's mean layering order exceeds this").unit("1")
+      .defaultValue(0.15).greaterThan(0.0).atMost(1.0);
+  decl.addDouble("slip_warning", "warn when a window's basal slip exceeds this fraction of its surface velocity")
+      .unit("1").defaultValue(0.01).greaterThan(0.0);
+  return decl;
+}
+
+Ports BedStructure::ports() {
+  return Ports()
+      .input<Particles>("particles", "the grains, z = 0 at the bed top at rest")
+      .output<TimeSeries>("series", "t, layering_order, basal_slip_velocity, surface_velocity");
+}
+
+BedStructure::BedStructure(const ParamSet& params)
+    : window_depth_(params.getDouble("window_depth")),
+      packing_fraction_(params.getDouble("packing_fraction")),
+      average_start_(params.getDouble("average_start")),
+      gravity_(params.getDouble("gravity")),
+      warning_window_(params.getDouble("warning_window")),
+      layering_warning_(params.getDouble("layering_warning")),
+      slip_warning_(params.getDouble("slip_warning")) {
+  series_ = provide<TimeSeries>("series");
+  series_->addColumn("t", "s");
+  series_->addColumn("layering_order", "1");
+  series_->addColumn("basal_slip_velocity", "m/s");
+  series_->addColumn("surface_velocity", "m/s");
+}
+
+void BedStructure::execute(RunContext& context) {
+  const BedStructureSample sample = sampleBedStructure(input<Particles>("particles"), window_depth_, packing_fraction_);
+  series_->appendRow({context.time(), sample.layering_order, sample.basal_slip_velocity, sample.surface_velocity});
+  if (context.time() + 1e-12 >= average_start_) averaged_.add(sample);
+  checkWindow(context, sample);
+}
+
+void BedStructure::checkWindow(RunContext& context, const BedStructureSample& sample) {
+  if (window_start_ < 0.0) window_start_ = context.time();
+  window_.add(sample);
+  if (context.time() - window_start_ + 1e-12 < warning_window_) return;
+  const double layering = window_.layering / window_.count, slip = window_.slip / window_.count;
+  const double surface = window_.surface / window_.count;
+  if (layering_onset_ < 0.0 && layering > layering_warning_) {
+    layering_onset_ = context.time();
+    log().warn("t = {:.4g} s: the bed below z = {:.3g} m orders into layers: layering order {:.3g} over the last "
+               "{:.3g} s (above {:.3g}; an amorphous bed gives ~0.05)",
+               context.time(), -window_depth_, layering, warning_window_, layering_warning_);
+  }
+  const bool flowing = surface > 0.05 * std::sqrt(gravity_ * sample.basal_diameter);
+  if (slip_onset_ < 0.0 && flowing && std::abs(slip) > slip_warning_ * surface) {
+    slip_onset_ = context.time();
+    log().warn("t = {:.4g} s: the lowest layer of grains slides on the rough bottom at {:.3g} m/s over the last {:.3g} "
+               "s, {:.3g} % of the surface velocity {:.3g} m/s (above {:.3g} %)",
+               context.time(), slip, warning_window_, 100.0 * slip / surface, surface, 100.0 * slip_warning_);
+  }
+  window_ = Sums{};
+  window_start_ = context.time();
+}
+
+void BedStructure::finalize(RunContext& context) {
+  auto& summary = context.summary();
+  if (layering_onset_ >= 0.0) summary["layering_warning_time"] = layering_onset_;
+  if (slip_onset_ >= 0.0) summary["basal_slip_warning_time"] = slip_onset_;
+  if (averaged_.count == 0.0) return;
+  summary["layering_order"] = averaged_.layering / averaged_.count;
+  summary["basal_slip_velocity"] = averaged_.slip / averaged_.count;
+  summary["surface_velocity"] = averaged_.surface / averaged_.count;
+  if (averaged_.surface != 0.0) summary["basal_slip_ratio"] = averaged_.slip / averaged_.surface;
+}
+
+void BedStructure::saveState(const StateWriter& out) const {
+  out.put("window", std::vector<double>{window_.layering, window_.slip, window_.surface, window_.count});
+  out.put("averaged", std::vector<double>{averaged_.layering, averaged_.slip, averaged_.surface, averaged_.count});
+  out.put("clocks", std::vector<double>{window_start_, layering_onset_, slip_onset_});
+}
+
+void BedStructure::restoreState(const StateReader& in, RunContext&) {
+  std::vector<double> window, averaged, clocks;
+  in.get("window", window);
+  in.get("averaged", averaged);
+  in.get("clocks", clocks);
+  window_ = {window.at(0), window.at(1), window.at(2), window.at(3)};
+  averaged_ = {averaged.at(0), averaged.at(1), averaged.at(2), averaged.at(3)};
+  window_start_ = clocks.at(0);
+  layering_onset_ = clocks.at(1);
+  slip_onset_ = clocks.at(2);
+}
+
+void registerBedStructure(Registrar& registrar) { registerType<BedStructure>(registrar); }
+
+}  // namespace bedload::plugins
