@@ -21,6 +21,7 @@ add_executable(bedload_tests
   verification/test_coupling.cpp
   verification/test_column_integrals.cpp
   verification/test_bed_preparation.cpp
+  verification/test_rough_bottom.cpp
   support/temp_files.cpp
   support/dem_scenes.cpp
   support/runs.cpp)
@@ -30,7 +31,8 @@ target_link_libraries(bedload_tests PRIVATE bedload::framework GTest::gtest_main
   drag_dallavalle_objects drag_stokes_objects stage_settling_sphere_objects test_nodes_objects
   contact_spring_dashpot_objects stage_dem_objects stage_binary_collision_objects stage_granular_bed_objects
   stage_fluid_1d_objects stage_fluid_forces_objects turbulence_mixing_length_objects averager_slices_objects
-  stage_bedload_bed_objects post_surface_diameter_objects post_predictive_model_objects)
+  stage_bedload_bed_objects post_surface_diameter_objects post_predictive_model_objects
+  post_bed_structure_objects)
 target_compile_definitions(bedload_tests PRIVATE
   BEDLOAD_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_plugins"
   BEDLOAD_BUILD_PLUGIN_DIR="${BEDLOAD_PLUGIN_OUTPUT_DIRECTORY}")
@@ -88,10 +90,13 @@ add_test(NAME workflows.failures
 add_test(NAME workflows.transport_rate
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_transport_rate.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows/coupled_bed.yaml)
+add_test(NAME workflows.monodisperse_time_step
+         COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_time_step.py ${BEDLOAD_EXE}
+                 ${PROJECT_SOURCE_DIR}/workflows/monodisperse_reference.yaml)
 set_tests_properties(workflows.invalid_corpus workflows.swap_closure workflows.shipped_run_check schemas.up_to_date
                      workflows.binary_collision workflows.coupled_balance workflows.transport_rate
                      workflows.additional_transport workflows.campaign workflows.restart workflows.failures
-                     PROPERTIES LABELS workflows)
+                     workflows.monodisperse_time_step PROPERTIES LABELS workflows)
 # These run their cases on 2 threads (or 2 processes): ctest -j 2 gives them the machine.
 set_tests_properties(workflows.coupled_balance workflows.campaign workflows.restart workflows.shipped_run_check
                      PROPERTIES PROCESSORS 2)

@@ -76,6 +76,9 @@ ParamDecl BedloadBed::validParams() {
       .greaterThan(0.0);
   decl.addDouble("bed_height", "H in d_l; 0 applies the rule 8.5 / 10.5 / 16.5 by theta").unit("1").defaultValue(0.0)
       .atLeast(0.0);
+  decl.addDouble("bottom_diameter", "diameter of the rough bottom's fixed spheres; 0: that of the grains resting on it "
+                 "(d_small, or d_large when the bed holds no small grain)")
+      .unit("m").defaultValue(0.0).atLeast(0.0);
   decl.addDouble("domain_length", "box length in x and y, in d_small").unit("1").defaultValue(30.0).greaterThan(0.0);
   decl.addDouble("density", "grain density rho_p").unit("kg/m^3").defaultValue(2500.0).greaterThan(0.0);
   decl.addDouble("fluid_density", "fluid density rho_f").unit("kg/m^3").defaultValue(1000.0).greaterThan(0.0);
@@ -111,7 +114,9 @@ BedloadBed::BedloadBed(const ParamSet& params)
   bed_.d_large = params.getDouble("d_large");
   const bool monodisperse = params.getString("mixture") == "monodisperse";
   bed_.n_large_layers = monodisperse ? bedHeightOf(params) / bed_.d_large : params.getDouble("n_large_layers");
-  bed_.n_small_layers = std::max(0.0, (bedHeightOf(params) - bed_.n_large_layers * bed_.d_large) / bed_.d_small);
+  bed_.n_small_layers =
+      monodisperse ? 0.0 : std::max(0.0, (bedHeightOf(params) - bed_.n_large_layers * bed_.d_large) / bed_.d_small);
+  bed_.bottom_diameter = params.getDouble("bottom_diameter");
   bed_.density = params.getDouble("density");
   bed_.packing_fraction = params.getDouble("packing_fraction");
   particles_ = provide<Particles>("particles");
@@ -126,6 +131,7 @@ BedloadBed::BedloadBed(const ParamSet& params)
   scene_->interface_depth = -bed_.n_large_layers * bed_.d_large;
   scene_->d_small = bed_.d_small;
   scene_->d_large = bed_.d_large;
+  scene_->bottom_diameter = bed_.bottomDiameterIn(particles_->box);
   scene_->density = bed_.density;
   scene_->fluid_density = fluid_density_;
   scene_->gravity = gravity_;
@@ -139,7 +145,7 @@ std::string BedloadBed::cacheKey(std::uint64_t seed) const {
   key.precision(17);
   key << kVersion << ' ' << seed << ' ' << bed_.d_small << ' ' << bed_.d_large << ' ' << bed_.n_small_layers << ' '
       << bed_.n_large_layers << ' ' << bed_.density << ' ' << bed_.packing_fraction << ' ' << particles_->box.length_x
-      << ' ' << fluid_density_ << ' ' << gravity_ << ' ' << slope_ << ' ' << settle_energy_ << ' ' << settle_time_max_;
+      << ' ' << fluid_density_ << ' ' << gravity_ << ' ' << slope_ << ' ' << settle_energy_ << ' ' << settle_time_max_ << ' ' << bed_.bottomDiameterIn(particles_->box);
   for (const auto& a : particles_->classes)
     for (const auto& b : particles_->classes)
       key << ' ' << law_->binaryContactTime(0.5 * a.diameter, a.mass(), 0.5 * b.diameter, b.fixed ? kInfiniteMass : b.mass());
@@ -149,8 +155,9 @@ std::string BedloadBed::cacheKey(std::uint64_t seed) const {
 void BedloadBed::initialize(RunContext& context) {
   std::mt19937_64 generator(context.seed());
   const auto [small, large] = placeLooseBed(*particles_, bed_, classes_, generator);
-  log().info("{} small and {} large grains over {} fixed; H = {:.4g} m ({:.3g} small + {:.3g} large layers)", small,
-             large, particles_->size() - small - large, bed_.height(), bed_.n_small_layers, bed_.n_large_layers);
+  log().info("{} small and {} large grains over {} fixed of {:.3g} mm; H = {:.4g} m ({:.3g} small + {:.3g} large layers)",
+             small, large, particles_->size() - small - large, 1e3 * scene_->bottom_diameter, bed_.height(),
+             bed_.n_small_layers, bed_.n_large_layers);
   std::filesystem::path file;
   if (!cache_folder_.empty()) {
     file = context.runDirectory().parent_path() / cache_folder_ / (cacheKey(context.seed()) + ".bin");

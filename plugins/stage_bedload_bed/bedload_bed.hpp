@@ -5,8 +5,9 @@
 //    grains under N_l (fractional allowed) layers of large ones, count_i =
 //    phi_max L_x L_y N_i d_i / (pi d_i^3 / 6); box L_x = L_y = `domain_length` d_s.
 //    `mixture: monodisperse` is the reference: the same H, all large (N_l = H / d_l).
-//  - A rough fixed bottom of small spheres at random heights within one diameter,
-//    then the grains on loose lattices, rained and settled with the workflow's
+//  - A rough fixed bottom of spheres at random heights within one diameter, of the
+//    diameter of the grains resting on it (d_s, or d_l for the monodisperse
+//    reference; `bottom_diameter` overrides it), then the grains on loose lattices, rained and settled with the workflow's
 //    contact law under the buoyant bed-normal gravity (1 - rho_f / rho_p) g cos(a)
 //    until the kinetic energy per grain is below `settle_energy` m_s g d_s (or
 //    `settle_time_max`); then shifted so that z = 0 is the top of the bed at rest

@@ -27,9 +27,12 @@ void checkBed(const ParamSet& params, std::vector<ParamIssue>& issues) {
 
 ParamDecl GranularBed::validParams() {
   ParamDecl decl("Bed of small and large spheres over a rough fixed bottom, placed loose for the DEM to rain");
-  decl.addDouble("d_small", "diameter of the small grains (and of the fixed bottom)").unit("m").defaultValue(3.0e-3)
+  decl.addDouble("d_small", "diameter of the small grains").unit("m").defaultValue(3.0e-3)
       .greaterThan(0.0);
   decl.addDouble("d_large", "diameter of the large grains").unit("m").defaultValue(6.0e-3).greaterThan(0.0);
+  decl.addDouble("bottom_diameter", "diameter of the rough bottom's fixed spheres; 0: that of the grains resting on "
+                 "it (d_small, or d_large when the bed holds no small grain)")
+      .unit("m").defaultValue(0.0).atLeast(0.0);
   decl.addDouble("n_small_layers", "N_s, layers of small grains").unit("1").defaultValue(4.5).atLeast(0.0);
   decl.addDouble("n_large_layers", "N_l, layers of large grains over them").unit("1").defaultValue(2.0).atLeast(0.0);
   decl.addDouble("domain_length_x", "periodic box length streamwise").unit("m").defaultValue(0.09).greaterThan(0.0);
@@ -57,6 +60,7 @@ GranularBed::GranularBed(const ParamSet& params) {
   bed_.density = params.getDouble("density");
   bed_.packing_fraction = params.getDouble("packing_fraction");
   bed_.lattice_spacing = params.getDouble("lattice_spacing");
+  bed_.bottom_diameter = params.getDouble("bottom_diameter");
   particles_ = provide<Particles>("particles");
   particles_->box = {params.getDouble("domain_length_x"), params.getDouble("domain_length_y")};
   classes_ = addBedClasses(*particles_, bed_);

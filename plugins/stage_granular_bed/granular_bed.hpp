@@ -2,8 +2,9 @@
 // bottom, in a periodic box, placed as a loose lattice for the DEM to rain
 // and pack under gravity.
 //
-//  - bottom: one fixed sphere of d_small per d_small x d_small cell, centres
-//    at random heights within one diameter;
+//  - bottom: one fixed sphere of diameter d per d x d cell, centres at random
+//    heights within one diameter; d is that of the grains resting on it (d_small,
+//    or d_large without small grains) unless `bottom_diameter` is given;
 //  - above it N_s layers of small and then N_l layers of large spheres, with
 //    count_i = phi_max L_x L_y N_i d_i / (pi d_i^3 / 6) (the paper's layer rule),
 //    on a lattice of pitch `lattice_spacing` d_i with random offsets.

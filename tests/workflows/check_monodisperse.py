@@ -1,11 +1,13 @@
 #!/usr/bin/python3
 """Slow check: the paper's monodisperse scene (workflows/monodisperse_reference.yaml,
-30 d_s x 30 d_s, all grains 6 mm, H = 8.5 d_l) at theta = 0.45, 5 s of spin-up
-then 10 s of averaging, must transport Q_s* within a factor 2 of the band of
-the empirical laws at that theta: Wong & Parker 3.97 (theta - 0.0495)^1.5 = 1.0
-and Meyer-Peter & Mueller 8 (theta - 0.047)^1.5 = 2.05, i.e. 0.5 <= Q_s* <= 4.1.
-A bed that does not move (Q_s* ~ 0) or a sheet flow of the whole bed fails.
-Prints Q_s* with its block-averaged error, theta_reynolds and the wall time.
+30 d_s x 30 d_s, all grains 6 mm, H = 8.5 d_l) at theta = 0.45 for 40 s, the
+last 10 s averaged. Q_s* must stay in 1.0 .. 2.5 (the Wong & Parker /
+Meyer-Peter & Mueller band at this theta, 1.0 .. 2.05, and YADE's 1.7 on the
+same scene), and the bed must rest on its rough bottom: the lowest layer of
+grains slower than 1 % of the surface velocity. On the former bottom of 3 mm
+spheres the bed ordered into layers and slid from ~12 s on, Q_s* climbing to
+11 by 30 s (a 15 s run did not see it). Prints Q_s*, the bed-structure
+diagnostics and the wall time.
 
 usage: check_monodisperse.py BEDLOAD WORKFLOW"""
 import json
@@ -14,25 +16,30 @@ import sys
 import tempfile
 from pathlib import Path
 
-THETA = 0.45
+THETA, SPINUP, AVERAGE = 0.45, 30.0, 10.0
+QS_BAND, SLIP_LIMIT = (1.0, 2.5), 0.01
 
 
 def main():
     bedload, workflow = sys.argv[1], sys.argv[2]
     with tempfile.TemporaryDirectory() as folder:
         out = Path(folder) / "run"
-        subprocess.run([bedload, "run", workflow, "--set", f"theta={THETA}", "--set", "spinup_time=5", "--set",
-                        "average_time=10", "--threads", "2", "--out", str(out)],
+        subprocess.run([bedload, "run", workflow, "--set", f"theta={THETA}", "--set", f"spinup_time={SPINUP}", "--set",
+                        f"average_time={AVERAGE}", "--threads", "2", "--out", str(out)],
                        check=True, capture_output=True)
         summary = json.loads((out / "summary.json").read_text())
-    wong_parker = 3.97 * (THETA - 0.0495) ** 1.5
-    meyer_peter = 8.0 * (THETA - 0.047) ** 1.5
-    qs_star = summary["qs_star"]
-    print(f"theta {THETA}: Q_s* = {qs_star:.3f} +- {summary['qs_star_stderr']:.3f} (band {wong_parker:.2f} .. "
-          f"{meyer_peter:.2f}), theta_reynolds {summary['theta_reynolds']:.3f}, {summary['n_particles']} grains, "
-          f"{summary['wall_seconds']:.0f} s wall")
-    if not 0.5 * wong_parker <= qs_star <= 2.0 * meyer_peter:
-        raise SystemExit(f"Q_s* = {qs_star:.3f} is outside [{0.5 * wong_parker:.2f}, {2 * meyer_peter:.2f}]")
+    qs_star, slip = summary["qs_star"], summary["basal_slip_ratio"]
+    print(f"theta {THETA}, {SPINUP:g}-{SPINUP + AVERAGE:g} s: Q_s* = {qs_star:.3f} +- {summary['qs_star_stderr']:.3f} "
+          f"(band {QS_BAND[0]} .. {QS_BAND[1]}), basal slip {100 * slip:.3g} % of the surface velocity "
+          f"{summary['surface_velocity']:.3g} m/s, layering order {summary['layering_order']:.3f}, theta_reynolds "
+          f"{summary['theta_reynolds']:.3f}, {summary['wall_seconds']:.0f} s wall")
+    problems = []
+    if not QS_BAND[0] <= qs_star <= QS_BAND[1]:
+        problems.append(f"Q_s* = {qs_star:.3f} is outside {QS_BAND}")
+    if not abs(slip) < SLIP_LIMIT:
+        problems.append(f"the lowest layer moves at {100 * slip:.3g} % of the surface velocity (limit 1 %)")
+    if problems:
+        raise SystemExit("; ".join(problems))
 
 
 main()

@@ -79,25 +79,37 @@ double BedLayers::maxPressure(double fluid_density, double gravity, double slope
   return (density - fluid_density) * packing_fraction * gravity * std::cos(std::atan(slope)) * height();
 }
 
+std::size_t BedLayers::smallCount(const PeriodicBox& box) const {
+  return layerCount(packing_fraction, box, n_small_layers, d_small);
+}
+
+std::size_t BedLayers::largeCount(const PeriodicBox& box) const {
+  return layerCount(packing_fraction, box, n_large_layers, d_large);
+}
+
+double BedLayers::bottomDiameterIn(const PeriodicBox& box) const {
+  if (bottom_diameter > 0.0) return bottom_diameter;
+  return smallCount(box) > 0 ? d_small : d_large;
+}
+
 BedClasses addBedClasses(Particles& particles, const BedLayers& bed) {
   BedClasses classes;
-  classes.bottom = particles.addClass({"bottom", bed.d_small, bed.density, true});
-  if (bed.n_small_layers > 0.0) classes.small = particles.addClass({"small", bed.d_small, bed.density, false});
-  if (bed.n_large_layers > 0.0) classes.large = particles.addClass({"large", bed.d_large, bed.density, false});
+  classes.bottom = particles.addClass({"bottom", bed.bottomDiameterIn(particles.box), bed.density, true});
+  if (bed.smallCount(particles.box) > 0) classes.small = particles.addClass({"small", bed.d_small, bed.density, false});
+  if (bed.largeCount(particles.box) > 0) classes.large = particles.addClass({"large", bed.d_large, bed.density, false});
   return classes;
 }
 
 std::pair<std::size_t, std::size_t> placeLooseBed(Particles& particles, const BedLayers& bed,
                                                   const BedClasses& classes, std::mt19937_64& generator) {
   double top = addRoughBottom(particles, classes.bottom, 0.0, generator);
-  const auto place = [&](int class_index, double layers, double diameter) -> std::size_t {
+  const auto place = [&](int class_index, std::size_t count) -> std::size_t {
     if (class_index < 0) return 0;
-    const std::size_t count = layerCount(bed.packing_fraction, particles.box, layers, diameter);
     top = addLooseLattice(particles, class_index, count, top, bed.lattice_spacing, generator);
     return count;
   };
-  const std::size_t small = place(classes.small, bed.n_small_layers, bed.d_small);
-  const std::size_t large = place(classes.large, bed.n_large_layers, bed.d_large);
+  const std::size_t small = place(classes.small, bed.smallCount(particles.box));
+  const std::size_t large = place(classes.large, bed.largeCount(particles.box));
   return {small, large};
 }
 

@@ -39,15 +39,30 @@ BEDLOAD_API double addLooseLattice(Particles& particles, int class_index, std::s
                                    double spacing, std::mt19937_64& generator);
 
 // A bed of N_s layers of small over N_l layers of large spheres on a rough
-// bottom of fixed small spheres (the paper's bed before it is rained).
+// bottom of fixed spheres (the paper's bed before it is rained).
+//
+// The bottom's spheres have the diameter of the grains that rest on it (the
+// small ones, or the large ones when the bed holds no small grain) unless
+// `bottom_diameter` is given. A bottom of spheres smaller than the grains on
+// it is nearly flat for them: 6 mm grains over fixed 3 mm spheres order into
+// layers and slide at the base after ~10 s of bedload, Q_s* climbing to 11,
+// where the same bed on a bottom of 6 mm spheres stays at rest below a few
+// diameters with Q_s* steady at about 1.6 (README, "The rough bottom").
 struct BEDLOAD_API BedLayers {
   double d_small = 3.0e-3, d_large = 6.0e-3;
   double n_small_layers = 0.0, n_large_layers = 0.0;
   double density = 2500.0;
   double packing_fraction = 0.61;  // phi_max of the layer rule
   double lattice_spacing = 1.2;
+  double bottom_diameter = 0.0;    // 0: that of the grains resting on the bottom
 
   double height() const { return n_small_layers * d_small + n_large_layers * d_large; }
+  // Grains of each class by the layer rule in `box` (a residue of layers rounds to none).
+  std::size_t smallCount(const PeriodicBox& box) const;
+  std::size_t largeCount(const PeriodicBox& box) const;
+  // Diameter of the fixed bottom's spheres in `box`: `bottom_diameter`, or d_small when
+  // the box holds small grains, else d_large.
+  double bottomDiameterIn(const PeriodicBox& box) const;
   // The largest static granular pressure, P_max = (rho_p - rho_f) phi_max |g| cos(a) H (Pa),
   // for the rigid-grain stiffness rule; rho_f = 0 for a dry bed.
   double maxPressure(double fluid_density, double gravity, double slope) const;
@@ -58,7 +73,8 @@ struct BEDLOAD_API BedClasses {
   int bottom = -1, small = -1, large = -1;
 };
 
-// Declares the classes "bottom" (fixed), "small" and "large" (those with layers).
+// Declares the classes "bottom" (fixed), "small" and "large" (those with at least one
+// grain in the box, so no class exists for a rounding residue of layers).
 BEDLOAD_API BedClasses addBedClasses(Particles& particles, const BedLayers& bed);
 // Places the rough bottom from z = 0 and the loose lattices of small, then large,
 // spheres above it; returns the number of mobile spheres of each class.
