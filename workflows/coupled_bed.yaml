@@ -1,7 +1,7 @@
 # yaml-language-server: $schema=../schemas/workflow.schema.json
 #
 # A small two-way coupled bed: four layers of 6 mm grains over a rough bottom
-# of fixed 3 mm spheres in a 36 mm x 36 mm periodic box, on a 10 % slope,
+# of fixed 6 mm spheres in a 36 mm x 36 mm periodic box, on a 10 % slope,
 # under a turbulent flow of depth h_w = 4.07 cm above the bed (theta = 0.45).
 # The grains rain onto the bottom, the flow spins up and sets the top layers
 # in motion. Paper's physics: spring-dashpot contacts at the rigid-grain

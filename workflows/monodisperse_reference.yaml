@@ -1,9 +1,11 @@
 # yaml-language-server: $schema=../schemas/workflow.schema.json
 #
 # The paper's monodisperse reference: bidisperse_bedload.yaml with every mobile
-# grain large (d_l = 6 mm) and the same bed height H(theta), over the same
-# rough bottom of fixed small spheres. The additional transport of a mixture
-# is measured against this run at the same theta.
+# grain large (d_l = 6 mm) and the same bed height H(theta), over a rough
+# bottom of fixed 6 mm spheres (the grains' own size: on 3 mm spheres this bed
+# orders into layers and slides after ~10 s, see README "The rough bottom").
+# The additional transport of a mixture is measured against this run at the
+# same theta.
 #   bedload run workflows/monodisperse_reference.yaml --set theta=0.45
 format: bedload-workflow/1
 extends: bidisperse_bedload.yaml

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """A short two-way coupled run on a small bed (workflows/coupled_bed.yaml at
 theta = 0.2: free surface 4.5 cm, 10 s, averaged from 3 s) must balance, in
-every slice from the top of the fixed bottom (z >= 6 mm) to the surface,
+every slice above the fixed bottom (z >= 2 d_b, the bottom's spheres of diameter d_b
+having centres within [0, d_b)) to the surface,
     fluid shear + grain shear = integral_z^h (rho_f (1 - phi) + rho_p phi) g sin(a) dz'
 within 3 % (PHYSICS section 5), and through the bed (where the grains above weigh
 more than 5 % of the whole)
@@ -64,7 +65,9 @@ def main():
     h = z[1] - z[0]
     weight = (rho_f * (1 - phi) + rho_p * phi) * drive * h
     above = above_of(weight)
-    checked = z >= 6e-3
+    bed = resolved["components"]["bed"]["params"]
+    resting = bed["d_small"] if bed["n_small_layers"] > 0 else bed["d_large"]
+    checked = z >= 2.0 * (bed["bottom_diameter"] or resting)
     ratio = (fluid_shear + grain_shear)[checked] / above[checked]
     print(f"(fluid + grain shear) / weight above, {checked.sum()} slices: {ratio.min():.4f} .. {ratio.max():.4f}")
     slope = np.arctan(params["slope"])
