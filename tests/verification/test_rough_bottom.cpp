@@ -12,7 +12,8 @@
 //    it, the lowest layer at more than 10 % of the surface velocity. Measured:
 //    own-size bottom at rest up to tan 0.45, flowing without basal slip at 0.5
 //    (0.3 % of the surface velocity); 3 mm bottom flowing from 0.4 on with
-//    the lowest layer at 15-25 % of the surface velocity.
+//    the lowest layer at 14-16 % of the surface velocity (slice profiles of
+//    workflows/dry_incline.yaml, 3 s).
 #include <gtest/gtest.h>
 #include <fmt/format.h>
 
