@@ -145,7 +145,8 @@ std::string BedloadBed::cacheKey(std::uint64_t seed) const {
   key.precision(17);
   key << kVersion << ' ' << seed << ' ' << bed_.d_small << ' ' << bed_.d_large << ' ' << bed_.n_small_layers << ' '
       << bed_.n_large_layers << ' ' << bed_.density << ' ' << bed_.packing_fraction << ' ' << particles_->box.length_x
-      << ' ' << fluid_density_ << ' ' << gravity_ << ' ' << slope_ << ' ' << settle_energy_ << ' ' << settle_time_max_ << ' ' << bed_.bottomDiameterIn(particles_->box);
+      << ' ' << fluid_density_ << ' ' << gravity_ << ' ' << slope_ << ' ' << settle_energy_ << ' ' << settle_time_max_
+      << ' ' << bed_.bottomDiameterIn(particles_->box);
   for (const auto& a : particles_->classes)
     for (const auto& b : particles_->classes)
       key << ' ' << law_->binaryContactTime(0.5 * a.diameter, a.mass(), 0.5 * b.diameter, b.fixed ? kInfiniteMass : b.mass());

@@ -7,8 +7,9 @@
 //    `mixture: monodisperse` is the reference: the same H, all large (N_l = H / d_l).
 //  - A rough fixed bottom of spheres at random heights within one diameter, of the
 //    diameter of the grains resting on it (d_s, or d_l for the monodisperse
-//    reference; `bottom_diameter` overrides it), then the grains on loose lattices, rained and settled with the workflow's
-//    contact law under the buoyant bed-normal gravity (1 - rho_f / rho_p) g cos(a)
+//    reference; `bottom_diameter` overrides it), then the grains on loose
+//    lattices, rained and settled with the workflow's contact law under the
+//    buoyant bed-normal gravity (1 - rho_f / rho_p) g cos(a)
 //    until the kinetic energy per grain is below `settle_energy` m_s g d_s (or
 //    `settle_time_max`); then shifted so that z = 0 is the top of the bed at rest
 //    (the height where phi falls to half its bulk value).
