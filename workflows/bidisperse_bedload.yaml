@@ -86,7 +86,7 @@ components:
   structure:  # layering of the deep bed and slip of its lowest layer: warns when the bed orders or slides
     kind: post_processor
     type: bed_structure
-    params: {window_depth: "${2.5 * d_large}", average_start: "${spinup_time}"}
+    params: {average_start: "${spinup_time}"}
   structure_writer:
     kind: post_processor
     type: series_writer
@@ -113,6 +113,7 @@ graph:
   - {from: dem.series, to: transport.dem_series}
   - {from: slices.profiles, to: surface.profiles}
   - {from: dem.particles, to: structure.particles}
+  - {from: bed.scene, to: structure.scene}
   - {from: structure.series, to: structure_writer.series}
   - {from: dem.particles, to: snapshots.particles}
   - {from: transport.series, to: series_writer.series}

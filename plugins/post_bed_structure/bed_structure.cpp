@@ -6,7 +6,6 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
-#include <numeric>
 
 #include "bedload/dem/packing.hpp"
 #include "bedload/io/state_archive.hpp"
@@ -62,12 +61,8 @@ void BedStructure::Sums::add(const BedStructureSample& s) {
 
 ParamDecl BedStructure::validParams() {
   ParamDecl decl("Layering order of the deep bed and basal slip velocity, with a warning when either grows");
-  decl.addDouble("window_depth", "the layering order counts grains below z = -window_depth").unit("m")
-      .defaultValue(1.5e-2).greaterThan(0.0);
-  decl.addDouble("packing_fraction", "phi_max of the layer rule (one layer of grains)").unit("1").defaultValue(0.61)
-      .greaterThan(0.0).lessThan(0.75);
-  decl.addDouble("gravity", "|g| (the surface moves when faster than 0.05 sqrt(g d_b))").unit("m/s^2")
-      .defaultValue(9.81).greaterThan(0.0);
+  decl.addDouble("window_layers", "the layering order counts grains below z = -window_layers d_l").unit("1")
+      .defaultValue(2.5).greaterThan(0.0);
   decl.addDouble("average_start", "samples from this time on enter the summary's means").unit("s").defaultValue(0.0)
       .atLeast(0.0);
   decl.addDouble("warning_window", "the warnings look at means over windows of this length").unit("s")
@@ -82,14 +77,13 @@ ParamDecl BedStructure::validParams() {
 Ports BedStructure::ports() {
   return Ports()
       .input<Particles>("particles", "the grains, z = 0 at the bed top at rest")
+      .input<BedScene>("scene", "d_l, phi_max of the layer rule and |g|")
       .output<TimeSeries>("series", "t, layering_order, basal_slip_velocity, surface_velocity");
 }
 
 BedStructure::BedStructure(const ParamSet& params)
-    : window_depth_(params.getDouble("window_depth")),
-      packing_fraction_(params.getDouble("packing_fraction")),
+    : window_layers_(params.getDouble("window_layers")),
       average_start_(params.getDouble("average_start")),
-      gravity_(params.getDouble("gravity")),
       warning_window_(params.getDouble("warning_window")),
       layering_warning_(params.getDouble("layering_warning")),
       slip_warning_(params.getDouble("slip_warning")) {
@@ -101,13 +95,15 @@ BedStructure::BedStructure(const ParamSet& params)
 }
 
 void BedStructure::execute(RunContext& context) {
-  const BedStructureSample sample = sampleBedStructure(input<Particles>("particles"), window_depth_, packing_fraction_);
+  const BedScene& scene = input<BedScene>("scene");
+  const BedStructureSample sample =
+      sampleBedStructure(input<Particles>("particles"), window_layers_ * scene.d_large, scene.packing_fraction);
   series_->appendRow({context.time(), sample.layering_order, sample.basal_slip_velocity, sample.surface_velocity});
   if (context.time() + 1e-12 >= average_start_) averaged_.add(sample);
-  checkWindow(context, sample);
+  checkWindow(context, sample, scene);
 }
 
-void BedStructure::checkWindow(RunContext& context, const BedStructureSample& sample) {
+void BedStructure::checkWindow(RunContext& context, const BedStructureSample& sample, const BedScene& scene) {
   if (window_start_ < 0.0) window_start_ = context.time();
   window_.add(sample);
   if (context.time() - window_start_ + 1e-12 < warning_window_) return;
@@ -117,9 +113,9 @@ void BedStructure::checkWindow(RunContext& context, const BedStructureSample& sa
     layering_onset_ = context.time();
     log().warn("t = {:.4g} s: the bed below z = {:.3g} m orders into layers: layering order {:.3g} over the last "
                "{:.3g} s (above {:.3g}; an amorphous bed gives ~0.05)",
-               context.time(), -window_depth_, layering, warning_window_, layering_warning_);
+               context.time(), -window_layers_ * scene.d_large, layering, warning_window_, layering_warning_);
   }
-  const bool flowing = surface > 0.05 * std::sqrt(gravity_ * sample.basal_diameter);
+  const bool flowing = surface > 0.05 * std::sqrt(scene.gravity * sample.basal_diameter);
   if (slip_onset_ < 0.0 && flowing && std::abs(slip) > slip_warning_ * surface) {
     slip_onset_ = context.time();
     log().warn("t = {:.4g} s: the lowest layer of grains slides on the rough bottom at {:.3g} m/s over the last {:.3g} "

@@ -3,7 +3,7 @@
 // bottom is seen while the run goes on.
 //
 //  - Layering order of the deep bed: over the mobile grains whose centre lies
-//    below z = -window_depth (z = 0 at the bed top at rest), less the lowest
+//    below z = -window_layers d_l (z = 0 at the bed top at rest), less the lowest
 //    layer (the bottom imprints its own order on it),
 //        S = | sum_j exp(2 pi i z_j / d_j) | / N,
 //    0 for an amorphous packing (about 1 / sqrt(N) from sampling noise), 1 for
@@ -13,6 +13,7 @@
 //    (pi d_b^3 / 6) with d_b the diameter of the lowest grain (one layer by
 //    the paper's layer rule); against it the surface velocity, the mean of
 //    the highest layer's worth of grains (d of the highest grain).
+// d_l, phi_max and |g| are the scene's (the bed's `scene` port).
 // Series (t, layering_order, basal_slip_velocity, surface_velocity). Over
 // windows of `warning_window` s a warning is logged, once for each, when the
 // window's mean layering order exceeds `layering_warning`, or its basal slip
@@ -25,6 +26,7 @@
 #include <memory>
 
 #include "bedload/core/registry.hpp"
+#include "bedload/data/bed_scene.hpp"
 #include "bedload/data/particles.hpp"
 #include "bedload/data/time_series.hpp"
 
@@ -58,10 +60,9 @@ class BedStructure : public Node {
     double layering = 0.0, slip = 0.0, surface = 0.0, count = 0.0;
     void add(const BedStructureSample& s);
   };
-  void checkWindow(RunContext& context, const BedStructureSample& sample);
+  void checkWindow(RunContext& context, const BedStructureSample& sample, const BedScene& scene);
 
-  double window_depth_, packing_fraction_, average_start_, gravity_;
-  double warning_window_, layering_warning_, slip_warning_;
+  double window_layers_, average_start_, warning_window_, layering_warning_, slip_warning_;
   std::shared_ptr<TimeSeries> series_;
   Sums window_, averaged_;
   double window_start_ = -1.0;

@@ -131,7 +131,7 @@ BedloadBed::BedloadBed(const ParamSet& params)
   scene_->interface_depth = -bed_.n_large_layers * bed_.d_large;
   scene_->d_small = bed_.d_small;
   scene_->d_large = bed_.d_large;
-  scene_->bottom_diameter = bed_.bottomDiameterIn(particles_->box);
+  scene_->packing_fraction = bed_.packing_fraction;
   scene_->density = bed_.density;
   scene_->fluid_density = fluid_density_;
   scene_->gravity = gravity_;
@@ -140,13 +140,17 @@ BedloadBed::BedloadBed(const ParamSet& params)
 
 void BedloadBed::connected() { law_->prepare(*particles_); }
 
+double BedloadBed::bottomDiameter() const {
+  return particles_->classes.at(static_cast<std::size_t>(classes_.bottom)).diameter;
+}
+
 std::string BedloadBed::cacheKey(std::uint64_t seed) const {
   std::ostringstream key;
   key.precision(17);
   key << kVersion << ' ' << seed << ' ' << bed_.d_small << ' ' << bed_.d_large << ' ' << bed_.n_small_layers << ' '
       << bed_.n_large_layers << ' ' << bed_.density << ' ' << bed_.packing_fraction << ' ' << particles_->box.length_x
       << ' ' << fluid_density_ << ' ' << gravity_ << ' ' << slope_ << ' ' << settle_energy_ << ' ' << settle_time_max_
-      << ' ' << bed_.bottomDiameterIn(particles_->box);
+      << ' ' << bottomDiameter();
   for (const auto& a : particles_->classes)
     for (const auto& b : particles_->classes)
       key << ' ' << law_->binaryContactTime(0.5 * a.diameter, a.mass(), 0.5 * b.diameter, b.fixed ? kInfiniteMass : b.mass());
@@ -157,7 +161,7 @@ void BedloadBed::initialize(RunContext& context) {
   std::mt19937_64 generator(context.seed());
   const auto [small, large] = placeLooseBed(*particles_, bed_, classes_, generator);
   log().info("{} small and {} large grains over {} fixed of {:.3g} mm; H = {:.4g} m ({:.3g} small + {:.3g} large layers)",
-             small, large, particles_->size() - small - large, 1e3 * scene_->bottom_diameter, bed_.height(),
+             small, large, particles_->size() - small - large, 1e3 * bottomDiameter(), bed_.height(),
              bed_.n_small_layers, bed_.n_large_layers);
   std::filesystem::path file;
   if (!cache_folder_.empty()) {

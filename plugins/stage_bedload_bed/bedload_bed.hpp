@@ -53,6 +53,7 @@ class BedloadBed : public Node {
 
  private:
   std::string cacheKey(std::uint64_t seed) const;
+  double bottomDiameter() const;  // of the rough bottom's fixed spheres
   void settle();
   double bedTop() const;
   void stateFixedBottom();

@@ -31,7 +31,7 @@ class BEDLOAD_API BedScene : public PortData {
   double bed_height = 0.0;       // H = N_s d_s + N_l d_l (m)
   double interface_depth = 0.0;  // z_i = -N_l d_l (m)
   double d_small = 0.0, d_large = 0.0;  // (m)
-  double bottom_diameter = 0.0;         // of the rough bottom's fixed spheres (m)
+  double packing_fraction = 0.0;        // phi_max of the layer rule (N layers of a class fill N d at phi_max)
   double density = 0.0, fluid_density = 0.0;  // rho_p, rho_f (kg/m^3)
   double gravity = 0.0, slope = 0.0;          // |g| (m/s^2), tan(a)
   bool settled = false;          // the geometry is final (set in the producer's initialize)
