@@ -83,6 +83,9 @@ add_test(NAME workflows.campaign
 add_test(NAME workflows.restart
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_restart.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows)
+add_test(NAME workflows.branch
+         COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_branch.py ${BEDLOAD_EXE}
+                 ${PROJECT_SOURCE_DIR}/workflows)
 add_test(NAME workflows.failures
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_failures.py ${BEDLOAD_EXE}
                  ${CMAKE_CURRENT_SOURCE_DIR}/workflows/faults/fault_injection.yaml ${PROJECT_SOURCE_DIR}/workflows
@@ -95,10 +98,10 @@ add_test(NAME workflows.monodisperse_time_step
                  ${PROJECT_SOURCE_DIR}/workflows/monodisperse_reference.yaml)
 set_tests_properties(workflows.invalid_corpus workflows.swap_closure workflows.shipped_run_check schemas.up_to_date
                      workflows.binary_collision workflows.coupled_balance workflows.transport_rate
-                     workflows.additional_transport workflows.campaign workflows.restart workflows.failures
+                     workflows.additional_transport workflows.campaign workflows.restart workflows.branch workflows.failures
                      workflows.monodisperse_time_step PROPERTIES LABELS workflows)
 # These run their cases on 2 threads (or 2 processes): ctest -j 2 gives them the machine.
-set_tests_properties(workflows.coupled_balance workflows.campaign workflows.restart workflows.shipped_run_check
+set_tests_properties(workflows.coupled_balance workflows.campaign workflows.restart workflows.branch workflows.shipped_run_check
                      PROPERTIES PROCESSORS 2)
 # Slow checks: ctest --test-dir build -L slow
 add_test(NAME slow.dry_incline

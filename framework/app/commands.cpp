@@ -186,6 +186,7 @@ int runCommand(const RunArguments& arguments) {
     Workflow workflow = load(arguments, registry);
     RunOptions options;
     if (!arguments.restart.empty()) options.restart = checkpointPath(arguments.restart);
+    if (!arguments.branch_from.empty()) options.branch_from = checkpointPath(arguments.branch_from);
     options.out_dir = !arguments.out_dir.empty()   ? arguments.out_dir
                       : !options.restart.empty() ? options.restart.parent_path()
                                                  : std::filesystem::path("runs") / workflow.name;

@@ -23,6 +23,7 @@ struct RunArguments {
   std::optional<double> until;
   std::optional<double> checkpoint_every;
   std::filesystem::path restart;  // a run folder or a checkpoint file
+  std::filesystem::path branch_from;  // a run folder or a checkpoint file whose state a new run starts from
   bool resume = false;  // continue the run in out_dir from its checkpoint when it can, else start afresh
 };
 

@@ -31,9 +31,15 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   auto* restart = run->add_option("--restart", run_arguments.restart, "continue from a checkpoint: a run folder or a checkpoint file")
       ->check(CLI::ExistingPath);
-  run->add_flag("--resume", run_arguments.resume,
-                "continue the run in --out from its checkpoint if it can, leave it if completed, else start afresh")
-      ->excludes(restart);
+  auto* resume = run->add_flag("--resume", run_arguments.resume,
+                               "continue the run in --out from its checkpoint if it can, leave it if completed, else start afresh")
+                      ->excludes(restart);
+  run->add_option("--branch-from", run_arguments.branch_from,
+                  "start a new run in --out from a checkpoint's state (a run folder or a checkpoint file): the same "
+                  "workflow with another time step or averaging start; time goes on from the checkpoint's")
+      ->check(CLI::ExistingPath)
+      ->excludes(restart)
+      ->excludes(resume);
 
   bedload::app::RunArguments check_arguments;
   auto* check = cli.add_subcommand("check", "validate a workflow without running it (exit 0 valid, 2 invalid)");

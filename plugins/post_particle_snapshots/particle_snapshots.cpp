@@ -92,8 +92,11 @@ void ParticleSnapshots::saveState(const StateWriter& out) const {
 void ParticleSnapshots::restoreState(const StateReader& in, RunContext&) {
   std::vector<double> times;
   in.get("times", times);
-  written_.clear();
-  for (const double time : times) written_.emplace_back(time, snapshotName(written_.size()));
+  written_.clear();  // a branch's new folder holds none of the snapshots its checkpoint's run wrote
+  for (const double time : times) {
+    const std::string file = snapshotName(written_.size());
+    if (std::filesystem::exists(folder_ / file)) written_.emplace_back(time, file);
+  }
   next_time_ = in.getDouble("next_time");
   writeIndex();
 }

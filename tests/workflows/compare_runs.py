@@ -2,9 +2,10 @@
 """Compares two run folders bit for bit: every dataset of profiles.h5 outside
 /meta/, every dataset of the final checkpoint.h5 outside /checkpoint/, the
 particle snapshots, and the summary's results (not the wall-clock facts).
-Prints the first differences and exits 1 when there are any.
+Prints the first differences and exits 1 when there are any. --no-snapshots
+leaves the snapshots out (a branch's folder holds only those after its start).
 
-    compare_runs.py RUN_A RUN_B
+    compare_runs.py RUN_A RUN_B [--no-snapshots]
 """
 import json
 import pathlib
@@ -16,7 +17,8 @@ import numpy as np
 # Facts of how a run went, not of what it computed.
 RUN_FACTS = {"wall_seconds", "stepping_seconds", "particle_steps_per_second", "restarted_at_step", "checkpoint",
              "bed_reused", "settle_time", "settled_bed_top", "snapshots", "stage_seconds", "dem_phase_seconds",
-             "peak_rss_bytes", "dem_memory_bytes"}
+             "peak_rss_bytes", "dem_memory_bytes", "simulated_seconds_per_wall_second", "branched_from",
+             "branched_at_time"}
 
 
 def datasets(file, skip):
@@ -41,10 +43,10 @@ def compare_h5(a, b, skip, label):
     return problems, len(da)
 
 
-def compare_summaries(a, b):
+def compare_summaries(a, b, skip):
     sa = json.loads((a / "summary.json").read_text())
     sb = json.loads((b / "summary.json").read_text())
-    keys = (set(sa) | set(sb)) - RUN_FACTS
+    keys = (set(sa) | set(sb)) - RUN_FACTS - skip
     return [f"summary: {k}: {sa.get(k)!r} vs {sb.get(k)!r}" for k in sorted(keys) if sa.get(k) != sb.get(k)]
 
 
@@ -61,11 +63,13 @@ def compare_snapshots(a, b):
 
 def main():
     a, b = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2])
+    with_snapshots = "--no-snapshots" not in sys.argv[3:]
     problems, outputs = compare_h5(a / "profiles.h5", b / "profiles.h5", "meta", "profiles.h5")
-    more, states = compare_h5(a / "checkpoint.h5", b / "checkpoint.h5", "checkpoint", "checkpoint.h5")
+    state_skip = ("checkpoint",) if with_snapshots else ("checkpoint", "nodes/snapshots/state")
+    more, states = compare_h5(a / "checkpoint.h5", b / "checkpoint.h5", state_skip, "checkpoint.h5")
     problems += more
-    problems += compare_summaries(a, b)
-    more, snapshots = compare_snapshots(a, b)
+    problems += compare_summaries(a, b, set() if with_snapshots else {"snapshot_count"})
+    more, snapshots = compare_snapshots(a, b) if with_snapshots else ([], 0)
     problems += more
     for problem in problems[:20]:
         print(problem)

@@ -73,7 +73,7 @@ void writeCheckpoint(const std::filesystem::path& file, const CheckpointHeader& 
   std::filesystem::rename(temporary, file);
 }
 
-CheckpointFile::CheckpointFile(const std::filesystem::path& file) : file_(file) {
+CheckpointFile::CheckpointFile(const std::filesystem::path& file, BuildMatch build) : file_(file) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   if (!std::filesystem::is_regular_file(file)) throw CheckpointError("no checkpoint at " + file.string());
   if (H5Fis_hdf5(file.c_str()) <= 0)
@@ -88,11 +88,14 @@ CheckpointFile::CheckpointFile(const std::filesystem::path& file) : file_(file) 
     throw CheckpointError("checkpoint " + file.string() + " has format " + std::to_string(format) +
                           "; this program reads format " + std::to_string(kCheckpointFormat));
   header_ = readHeader(top, file);
-  if (header_.version != kVersion || header_.git_revision != kGitRevision)
+  if (build == BuildMatch::Required && !sameBuild())
     throw CheckpointError("checkpoint " + file.string() + " was written by bedload " + header_.version + " (" +
                           header_.git_revision + "); this is bedload " + kVersion + " (" + kGitRevision +
-                          "): a restart continues bit-identically only with the same build");
+                          "): a restart continues bit-identically only with the same build (--branch-from starts a new run "
+                          "from its state)");
 }
+
+bool CheckpointFile::sameBuild() const { return header_.version == kVersion && header_.git_revision == kGitRevision; }
 
 StateReader CheckpointFile::root() const { return StateReader(handle_, file_, "/"); }
 

@@ -4,6 +4,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -154,6 +155,59 @@ nlohmann::json restartRecord(nlohmann::json resolved) {
   return resolved;
 }
 
+// The workflow record a branch must match: a restart's, less the time step,
+// the parameters that set it and the start of the averages.
+nlohmann::json branchRecord(nlohmann::json resolved) {
+  resolved = restartRecord(std::move(resolved));
+  for (const char* key : {"time_step", "time_step_auto"}) resolved["run"].erase(key);
+  for (auto& [name, component] : resolved["components"].items())
+    for (const char* key : {"time_step_fraction", "average_start"}) component["params"].erase(key);
+  return resolved;
+}
+
+// Where the records of two workflows first differ, for a message; "" when they match.
+std::string recordDifference(const nlohmann::json& checkpoint_record, const nlohmann::json& record) {
+  const auto patch = nlohmann::json::diff(checkpoint_record, record);
+  if (patch.empty()) return "";
+  return patch.front().value("path", std::string("/")) + " (" + std::to_string(patch.size()) + " difference(s))";
+}
+
+// What restarts and branches both refuse: a failed checkpoint, or a workflow
+// whose `record` differs from the checkpoint's (`allowed` says what may differ).
+template <class Record>
+std::string stateProblem(const Workflow& workflow, const CheckpointFile& checkpoint, Record&& record,
+                         const std::string& allowed) {
+  const CheckpointHeader& header = checkpoint.header();
+  if (header.failed)
+    return "checkpoint " + checkpoint.file().string() + " holds the state at a failure (" + header.message +
+           "), for inspection; start from the last good checkpoint, checkpoint.h5 in the run folder";
+  const std::string difference = recordDifference(record(header.workflow), record(workflow.resolved()));
+  if (difference.empty()) return "";
+  return "the workflow differs from the one checkpoint " + checkpoint.file().string() + " was written by, at " +
+         difference + "; " + allowed;
+}
+
+std::string endTimeProblem(const CheckpointFile& checkpoint, const Workflow& workflow, const RunOptions& options) {
+  const double time = checkpoint.header().time;
+  if (!reachesEnd(time, workflow, options)) return "";
+  return "checkpoint " + checkpoint.file().string() + " is at t = " + std::to_string(time) +
+         " s, already at or past the end time " + std::to_string(options.until.value_or(workflow.run.end_time)) +
+         " s (extend the run with --until)";
+}
+
+// The earliest start of an average in a resolved workflow (infinity without averages).
+double earliestAverageStart(const nlohmann::json& resolved) {
+  double earliest = HUGE_VAL;
+  for (const auto& [name, component] : resolved["components"].items())
+    if (const auto params = component.find("params"); params != component.end() && params->contains("average_start"))
+      earliest = std::min(earliest, (*params)["average_start"].get<double>());
+  return earliest;
+}
+
+bool sameFolder(const std::filesystem::path& file, const std::filesystem::path& folder) {
+  return std::filesystem::weakly_canonical(file).parent_path() == std::filesystem::weakly_canonical(folder);
+}
+
 // The periodic checkpoints: at each multiple of `every` simulated seconds (none without `every`).
 class CheckpointClock {
  public:
@@ -175,8 +229,10 @@ class CheckpointClock {
 
 class Runner {
  public:
-  Runner(Workflow& workflow, const RunOptions& options, const CheckpointFile* restart)
-      : workflow_(workflow), options_(options), restart_(restart), output_(options.out_dir / "profiles.h5"),
+  // `source`: the checkpoint a restart continues or a branch starts from (null: a new run).
+  Runner(Workflow& workflow, const RunOptions& options, const CheckpointFile* source)
+      : workflow_(workflow), options_(options), source_(source), branch_(!options.branch_from.empty()),
+        output_(options.out_dir / "profiles.h5"),
         context_(workflow.run.time_step, workflow.run.seed, options.threads, options.out_dir, output_),
         log_(componentLogger("bedload.run")) {}
 
@@ -216,8 +272,8 @@ class Runner {
   void stepThrough(std::int64_t total_steps, double end_time) {
     for (const auto& name : workflow_.nodesInGraphOrder()) asNode(workflow_, name)->initialize(context_);
     std::int64_t step = 0;
-    if (restart_ != nullptr) {
-      step = restoreAll(*restart_);
+    if (source_ != nullptr) {
+      step = restoreAll(*source_);
     } else {
       runOnce(nodesAt(workflow_, ScheduleEntry::When::Start));
     }
@@ -302,6 +358,13 @@ class Runner {
     }
   }
 
+  // The step the restored state is at: the checkpoint's, or for a branch the
+  // nearest step of this run's time step to the checkpoint's time.
+  std::int64_t continuingStep(const CheckpointHeader& header) const {
+    if (!branch_) return header.step;
+    return static_cast<std::int64_t>(std::llround(header.time / workflow_.run.time_step));
+  }
+
   // Restores ports, then nodes (whose restore may read their inputs); returns the next step.
   std::int64_t restoreAll(const CheckpointFile& checkpoint) {
     const StateReader nodes = checkpoint.root().group("nodes");
@@ -311,12 +374,21 @@ class Runner {
       for (const auto& [port, data] : asNode(workflow_, name)->providedOutputs()) data->restoreState(ports.group(port));
     }
     const CheckpointHeader& header = checkpoint.header();
-    context_.advanceTo(header.step);
+    const std::int64_t step = continuingStep(header);
+    context_.advanceTo(step);
     context_.summary() = header.summary;
     for (const auto& name : order) asNode(workflow_, name)->restoreState(nodes.group(name).group("state"), context_);
-    output_.writeInt("/meta/restarted_at_step", header.step);
-    log_->info("restarted from {} at step {}, t = {:.6g} s", checkpoint.file().string(), header.step, header.time);
-    return header.step;
+    if (branch_) {
+      output_.writeString("/meta/branched_from", checkpoint.file().string());
+      output_.writeDoubles("/meta/branched_at_time", {header.time}, "s");
+      log_->info("branched from {} (t = {:.6g} s, step {} of {:.4g} s) at step {} of {:.4g} s", checkpoint.file().string(),
+                 header.time, header.step, header.workflow["run"].value("time_step", 0.0), step,
+                 workflow_.run.time_step);
+    } else {
+      output_.writeInt("/meta/restarted_at_step", header.step);
+      log_->info("restarted from {} at step {}, t = {:.6g} s", checkpoint.file().string(), header.step, header.time);
+    }
+    return step;
   }
 
   // Every node finalises, even after a failure, so that its outputs are complete.
@@ -345,15 +417,21 @@ class Runner {
     summary["threads"] = options_.threads;
     summary["wall_seconds"] = wall_seconds;  // of this run (since the restart, for a restarted one)
     summary["simulated_time"] = context_.time();
-    summary["time_step"] = workflow_.run.time_step;
+    summary["dt"] = workflow_.run.time_step;
     summary["steps"] = steps_done_;
     summary["n_particles"] = particles;
     summary["stepping_seconds"] = stepping_seconds_;  // the time loop alone, without set-up and finalising
+    summary["simulated_seconds_per_wall_second"] =  // of the time loop: the figure a user pays by
+        static_cast<double>(stepped) * workflow_.run.time_step / std::max(stepping_seconds_, 1e-9);
     summary["particle_steps_per_second"] =
         static_cast<double>(particles) * static_cast<double>(stepped) / std::max(stepping_seconds_, 1e-9);
     summary["stage_seconds"] = stage_seconds_;  // wall time of each node's steps in the time loop
     summary["peak_rss_bytes"] = peakResidentBytes();
-    if (restart_ != nullptr) summary["restarted_at_step"] = first_step_;
+    if (source_ != nullptr && !branch_) summary["restarted_at_step"] = first_step_;
+    if (source_ != nullptr && branch_) {
+      summary["branched_from"] = source_->file().string();
+      summary["branched_at_time"] = source_->header().time;
+    }
     summary["checkpoint"] = checkpointFile().string();
     summary["status"] = statusName(result.status);
     if (!result.message.empty()) summary["message"] = result.message;
@@ -362,7 +440,8 @@ class Runner {
 
   Workflow& workflow_;
   const RunOptions& options_;
-  const CheckpointFile* restart_;
+  const CheckpointFile* source_;
+  bool branch_;
   OutputStore output_;
   RunContext context_;
   std::shared_ptr<spdlog::logger> log_;
@@ -380,50 +459,83 @@ std::int64_t stepCount(double end_time, double time_step) {
 
 std::string restartProblem(const Workflow& workflow, const CheckpointFile& checkpoint, const RunOptions& options) {
   const std::filesystem::path& file = checkpoint.file();
-  const CheckpointHeader& header = checkpoint.header();
-  if (header.failed)
-    return "checkpoint " + file.string() + " holds the state at a failure (" + header.message +
-           "), for inspection; restart from the last good checkpoint, checkpoint.h5 in the run folder";
-  const auto patch = nlohmann::json::diff(restartRecord(header.workflow), restartRecord(workflow.resolved()));
-  if (!patch.empty())
-    return "the workflow differs from the one checkpoint " + file.string() + " was written by, at " +
-           patch.front().value("path", std::string("/")) + " (" + std::to_string(patch.size()) +
-           " difference(s)); a restart must run the same components, graph, schedule, time step and seed";
-  const auto folder = std::filesystem::weakly_canonical(file).parent_path();
-  if (folder != std::filesystem::weakly_canonical(options.out_dir))
-    return "a restart continues in the checkpoint's run folder " + folder.string() + ", not in " +
-           options.out_dir.string();
-  if (reachesEnd(header.time, workflow, options))
-    return "checkpoint " + file.string() + " is at t = " + std::to_string(header.time) +
-           " s, already at or past the end time " + std::to_string(options.until.value_or(workflow.run.end_time)) +
-           " s (extend the run with --until)";
-  return "";
+  const std::string problem = stateProblem(workflow, checkpoint, restartRecord,
+                                           "a restart must run the same components, graph, schedule, time step and "
+                                           "seed (--branch-from starts a new run from the state with another time "
+                                           "step or averaging start)");
+  if (!problem.empty()) return problem;
+  if (!sameFolder(file, options.out_dir))
+    return "a restart continues in the checkpoint's run folder " +
+           std::filesystem::weakly_canonical(file).parent_path().string() + ", not in " + options.out_dir.string();
+  return endTimeProblem(checkpoint, workflow, options);
+}
+
+std::string branchProblem(const Workflow& workflow, const CheckpointFile& checkpoint, const RunOptions& options) {
+  const std::filesystem::path& file = checkpoint.file();
+  const std::string problem = stateProblem(workflow, checkpoint, branchRecord,
+                                           "a branch may change only the time step (run.time_step, "
+                                           "time_step_fraction), the end time and the averaging start "
+                                           "(average_start)");
+  if (!problem.empty()) return problem;
+  // The checkpoint's last step ran at time - dt: averages starting later than that have no sample.
+  const double started = earliestAverageStart(checkpoint.header().workflow);
+  const double last_step_time = checkpoint.header().time - checkpoint.header().workflow["run"].value("time_step", 0.0);
+  if (started <= last_step_time)
+    return "checkpoint " + file.string() + " is at t = " + std::to_string(checkpoint.header().time) +
+           " s, after its run's averages started (t = " + std::to_string(started) +
+           " s): a branch starts from a state before any average (write one at the end of the spin-up with "
+           "--until)";
+  if (sameFolder(file, options.out_dir))
+    return "a branch starts a new run folder: give an --out other than the checkpoint's folder " +
+           options.out_dir.string() + " (--restart continues that run)";
+  return endTimeProblem(checkpoint, workflow, options);
 }
 
 bool reachesEnd(double time, const Workflow& workflow, const RunOptions& options) {
   return time >= options.until.value_or(workflow.run.end_time) * (1.0 - 1e-12);
 }
 
-RunResult runWorkflow(Workflow& workflow, const RunOptions& options) {
-  std::optional<CheckpointFile> restart;
+namespace {
+
+// The checkpoint a restart continues or a branch starts from, checked; none for a new run.
+std::optional<CheckpointFile> openSource(const Workflow& workflow, const RunOptions& options) {
+  std::optional<CheckpointFile> source;
   if (!options.restart.empty()) {
-    restart.emplace(options.restart);  // throws CheckpointError for an unusable file
-    if (const std::string problem = restartProblem(workflow, *restart, options); !problem.empty())
+    source.emplace(options.restart);  // throws CheckpointError for an unusable file
+    if (const std::string problem = restartProblem(workflow, *source, options); !problem.empty())
+      throw CheckpointError(problem);
+  } else if (!options.branch_from.empty()) {
+    source.emplace(options.branch_from, BuildMatch::Any);
+    if (const std::string problem = branchProblem(workflow, *source, options); !problem.empty())
       throw CheckpointError(problem);
   }
+  return source;
+}
+
+void warnOfDifferences(const CheckpointFile& source, const RunOptions& options) {
+  const auto log = componentLogger("bedload.run");
+  if (source.header().threads != options.threads && options.branch_from.empty())
+    log->warn("the checkpoint was written with {} thread(s), this run uses {}: the sums of contact forces go in "
+              "another order, so the results are not bit-identical to the uninterrupted run",
+              source.header().threads, options.threads);
+  if (!source.sameBuild())
+    log->warn("the checkpoint was written by bedload {} ({}), this is {} ({}): the branch starts from its state",
+              source.header().version, source.header().git_revision, kVersion, kGitRevision);
+}
+
+}  // namespace
+
+RunResult runWorkflow(Workflow& workflow, const RunOptions& options) {
+  const std::optional<CheckpointFile> source = openSource(workflow, options);
   std::filesystem::create_directories(options.out_dir);
-  logToFile(options.out_dir / "run.log", restart.has_value());
+  logToFile(options.out_dir / "run.log", !options.restart.empty());
 #ifdef _OPENMP
   omp_set_num_threads(options.threads);
 #endif
-  if (restart && restart->header().threads != options.threads)
-    componentLogger("bedload.run")
-        ->warn("the checkpoint was written with {} thread(s), this run uses {}: the sums of contact forces go in "
-               "another order, so the results are not bit-identical to the uninterrupted run",
-               restart->header().threads, options.threads);
+  if (source) warnOfDifferences(*source, options);
   writeJsonAtomically(options.out_dir / "resolved_workflow.json", workflow.resolved());
   SignalGuard signals;
-  RunResult result = Runner(workflow, options, restart ? &*restart : nullptr).run();
+  RunResult result = Runner(workflow, options, source ? &*source : nullptr).run();
   closeLogFile();
   return result;
 }

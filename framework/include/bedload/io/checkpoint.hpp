@@ -7,6 +7,8 @@
 // /nodes/<node>/state, /nodes/<node>/ports/<port> written by the nodes and
 // the data they provide. Opening checks the format and the program version
 // and refuses a damaged file, each with a CheckpointError naming the file.
+// A restart needs the build that wrote the file; a branch (a new run from
+// the state) reads the state of another build too.
 #pragma once
 
 #include <cstdint>
@@ -39,11 +41,15 @@ struct BEDLOAD_API CheckpointHeader {
 BEDLOAD_API void writeCheckpoint(const std::filesystem::path& file, const CheckpointHeader& header,
                                  const std::function<void(const StateWriter&)>& body);
 
+enum class BuildMatch { Required, Any };
+
 class BEDLOAD_API CheckpointFile {
  public:
   // Opens and checks the header; throws CheckpointError when the file is not
-  // a readable checkpoint or is of another format or program version.
-  explicit CheckpointFile(const std::filesystem::path& file);
+  // a readable checkpoint or is of another format, or (BuildMatch::Required)
+  // of another program version.
+  explicit CheckpointFile(const std::filesystem::path& file, BuildMatch build = BuildMatch::Required);
+  bool sameBuild() const;
   const CheckpointHeader& header() const { return header_; }
   const std::filesystem::path& file() const { return file_; }
   StateReader root() const;

@@ -10,6 +10,13 @@
 // stays the last good one. A restart initialises the nodes as usual, restores
 // every node's state and port data, and continues at the checkpoint's step:
 // bit-identical to the uninterrupted run for the same build and thread count.
+//
+// A branch starts a new run folder from a checkpoint's state: the same
+// workflow (components, graph, schedule, physics, seed) except the time step,
+// what sets it and when the averages start. Simulated time goes on from the
+// checkpoint's, at the step nearest to it on the new step's grid (at most
+// half a step off), so one spun-up bed serves several time steps or
+// averaging windows without a spin-up of its own each.
 #pragma once
 
 #include <filesystem>
@@ -27,6 +34,7 @@ struct BEDLOAD_API RunOptions {
   std::optional<double> until;  // overrides run.end_time
   std::optional<double> checkpoint_every;  // simulated seconds between checkpoints
   std::filesystem::path restart;  // checkpoint file to continue from (empty: a new run)
+  std::filesystem::path branch_from;  // checkpoint file whose state a new run starts from (empty: none)
 };
 
 enum class RunStatus { Completed, Failed, Interrupted };
@@ -45,6 +53,12 @@ BEDLOAD_API RunResult runWorkflow(Workflow& workflow, const RunOptions& options)
 // (another workflow, a failed checkpoint, another run folder), or "" when it can.
 BEDLOAD_API std::string restartProblem(const Workflow& workflow, const CheckpointFile& checkpoint,
                                        const RunOptions& options);
+
+// The reason the workflow cannot branch from `checkpoint` into options.out_dir
+// (a failed checkpoint, another workflow than the step and averaging start
+// allow, the checkpoint's own folder, a time at or past the end), or "".
+BEDLOAD_API std::string branchProblem(const Workflow& workflow, const CheckpointFile& checkpoint,
+                                      const RunOptions& options);
 
 // True when simulated time `time` is at or past the run's end (--until or the workflow's end time).
 BEDLOAD_API bool reachesEnd(double time, const Workflow& workflow, const RunOptions& options);

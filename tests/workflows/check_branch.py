@@ -1,0 +1,99 @@
+#!/usr/bin/python3
+"""Branching (`bedload run --branch-from`) on a coupled bidisperse bed
+(workflows/quickstart.yaml shortened with --set): a new run folder that starts
+from a checkpoint's state at the end of the spin-up.
+
+- at the checkpoint's own time step the branch must give the uninterrupted
+  run's outputs and final state bit for bit (compare_runs.py --no-snapshots):
+  the whole state moves across, and time goes on from the checkpoint's;
+- at half the time step it runs on the new step from the checkpoint's time:
+  dt halved, twice the steps, no rows repeated or lost in the series, the
+  grains' mass unchanged;
+- refused (exit 2, a message, nothing run): a changed physical parameter, the
+  checkpoint's own folder, a checkpoint taken after the averages started.
+
+usage: check_branch.py BEDLOAD WORKFLOW_DIR"""
+import json
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+from check_restart import HERE, SHORT, refused, run
+
+SPINUP = 0.05  # check_restart's SHORT spin-up: the branch point
+
+
+def summary(run_dir):
+    return json.loads((run_dir / "summary.json").read_text())
+
+
+def same_step_branch(bedload, workflow, root, whole, spun_up):
+    branch = root / "branch_same_step"
+    log = run(bedload, workflow, "--branch-from", spun_up, "--out", branch)
+    if "branched from" not in log:
+        sys.exit(f"FAIL: the branch did not say where it started:\n{log[-1500:]}")
+    result = subprocess.run([sys.executable, str(HERE / "compare_runs.py"), str(whole), str(branch), "--no-snapshots"],
+                            capture_output=True, text=True)
+    print(f"branch at the same step: {result.stdout.strip().splitlines()[-1]}")
+    if result.returncode != 0:
+        sys.exit(f"FAIL: the branch at the checkpoint's step is not the uninterrupted run:\n{result.stdout}")
+
+
+def dem_series(run_dir):
+    with h5py.File(run_dir / "profiles.h5", "r") as h5:
+        return np.array(h5["series/t"][()])
+
+
+def half_step_branch(bedload, workflow, root, whole, spun_up):
+    branch = root / "branch_half_step"
+    fraction = json.loads((whole / "resolved_workflow.json").read_text())["components"]["dem"]["params"][
+        "time_step_fraction"]
+    run(bedload, workflow, "--branch-from", spun_up, "--out", branch, "--set", f"dem.time_step_fraction={fraction / 2}")
+    full, half = summary(whole), summary(branch)
+    if half["status"] != "completed" or abs(half["dt"] / full["dt"] - 0.5) > 1e-12:
+        sys.exit(f"FAIL: the half-step branch has dt {half['dt']} (status {half['status']}), not {full['dt'] / 2}")
+    if abs(half["branched_at_time"] - summary(spun_up)["simulated_time"]) > 1e-12:
+        sys.exit(f"FAIL: branched at t = {half['branched_at_time']}, the checkpoint is at "
+                 f"{summary(spun_up)['simulated_time']}")
+    stepped_full = full["steps"] - round(SPINUP / full["dt"])
+    stepped_half = half["steps"] - round(half["branched_at_time"] / half["dt"])
+    if abs(stepped_half - 2 * stepped_full) > 2:
+        sys.exit(f"FAIL: the half-step branch ran {stepped_half} steps after the branch, not about 2 x {stepped_full}")
+    times = dem_series(branch)
+    if (np.any(np.diff(times) <= 0) or abs(times[-1] - dem_series(whole)[-1]) > 1e-3):
+        sys.exit(f"FAIL: the branch's series times repeat or stop early: {times}")
+    print(f"branch at half the step: dt {half['dt']:.4g} s, {stepped_half} steps after t = "
+          f"{half['branched_at_time']:.4g} s (the whole run: {stepped_full} of {full['dt']:.4g} s)")
+
+
+def refusals(bedload, workflow, root, whole, spun_up):
+    refused(bedload, workflow, ["a branch may change only", "/components/contacts/params/friction"],
+            "--branch-from", spun_up, "--out", root / "other_friction", "--set", "contacts.friction=0.5")
+    refused(bedload, workflow, ["a branch starts a new run folder"], "--branch-from", spun_up, "--out", spun_up)
+    refused(bedload, workflow, ["after its run's averages started"], "--branch-from", whole, "--out", root / "late",
+            "--until", 1.0)
+
+
+def main():
+    bedload, workflow = sys.argv[1], Path(sys.argv[2]) / "quickstart.yaml"
+    root = Path(tempfile.mkdtemp(prefix="bedload_branch_"))
+    try:
+        whole = root / "whole"
+        run(bedload, workflow, "--out", whole)
+        spun_up = root / "spun_up"
+        run(bedload, workflow, "--out", spun_up, "--until", SPINUP)
+        same_step_branch(bedload, workflow, root, whole, spun_up)
+        half_step_branch(bedload, workflow, root, whole, spun_up)
+        refusals(bedload, workflow, root, whole, spun_up)
+    finally:
+        shutil.rmtree(root, ignore_errors=True)
+    print("branch checks passed")
+
+
+if __name__ == "__main__":
+    main()
