@@ -18,7 +18,7 @@ ParamDecl DemStage::validParams() {
   decl.addDouble("skin_ratio", "Verlet skin as a fraction of the smallest diameter").unit("1").defaultValue(0.3)
       .greaterThan(0.0).atMost(2.0);
   decl.addDouble("time_step_fraction", "`time_step: auto` = this fraction of the smallest binary contact time")
-      .unit("1").defaultValue(0.1).greaterThan(0.0).atMost(kStableContactTimeFraction);
+      .unit("1").defaultValue(0.15).greaterThan(0.0).atMost(kStableContactTimeFraction);
   decl.addDouble("max_overlap_ratio", "stop the run when an overlap exceeds this fraction of the diameter")
       .unit("1").defaultValue(0.25).greaterThan(0.0).atMost(1.0);
   decl.addDouble("max_step_displacement_ratio", "stop the run when a particle moves more than this fraction of its "

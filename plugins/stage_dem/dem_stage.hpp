@@ -29,7 +29,7 @@ class DemStage : public Node {
  public:
   static constexpr Kind kind = Kind::Stage;
   static constexpr const char* type_name = "dem";
-  static constexpr double kStableContactTimeFraction = 0.2;
+  static constexpr double kStableContactTimeFraction = 0.3;
   static ParamDecl validParams();
   static Ports ports();
   explicit DemStage(const ParamSet& params);
