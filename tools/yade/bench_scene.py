@@ -5,7 +5,8 @@
 #
 # MATCH.json (written by tools/bench): checkpoint (a bedload checkpoint after
 # the warm-up), steps, warmup_steps, bottom and free_surface (m, the fluid's
-# domain), normal_stiffness (k_n of two large grains, N/m), out (result JSON).
+# domain), normal_stiffness (k_n of two large grains, N/m), own_time_step
+# (true: YADE's own step, below), out (result JSON).
 # From the checkpoint: every sphere's position, radius, velocity and fixed
 # flag, the fluid velocity profile, and the resolved workflow (contact law,
 # time step, coupling period, fluid grid, slope, densities). Matched, as far
@@ -18,7 +19,10 @@
 #     spheres) reported against our rule k_n = R P_max 2 d_i d_j / (d_i + d_j),
 #     k_s / k_n = our tangential ratio, our e_n (YADE's dashpot comes from e_n
 #     without our correction for the clipped force), our Coulomb friction;
-#   - our fixed time step (no time stepper);
+#   - our fixed time step, or with own_time_step YADE's default step as its
+#     HydroForceEngine example scripts set it: GlobalStiffnessTimeStepper
+#     (viscEl, timestepSafetyCoefficient 0.7) in the engine list, every
+#     100 steps (its cost is timed with the rest);
 #   - HydroForceEngine: Dallavalle drag with the Richardson-Zaki exponent 3.1,
 #     mixing-length turbulence, our number of cells over our depth, solved every
 #     coupling period with our fluid time step, starting from our profile;
@@ -127,6 +131,9 @@ def main(match):
         NewtonIntegrator(damping=0.0, gravity=gravity),
     ]
     O.dt = workflow["run"]["time_step"]
+    if match.get("own_time_step"):
+        O.engines = O.engines[:-1] + [GlobalStiffnessTimeStepper(defaultDt=O.dt, viscEl=True, timeStepUpdateInterval=100,
+                                                                 timestepSafetyCoefficient=0.7), O.engines[-1]]
     hydro.initialization()  # sizes the engine's profiles from nCell
     profile = scene["fluid_velocity"]
     hydro.vxFluid = [0.0, *profile, profile[-1]]
@@ -142,13 +149,14 @@ def main(match):
         O.run(1, True)
         measured_kn = large_pair_stiffness(large_radius)
     O.run(match["warmup_steps"], True)
-    start = time.perf_counter()
+    start, simulated_start = time.perf_counter(), O.time
     O.run(match["steps"], True)
-    seconds = time.perf_counter() - start
+    seconds, simulated = time.perf_counter() - start, O.time - simulated_start
     particles = len(mobile_ids)  # mobile spheres, as bedload's n_particles counts them
     result = {"steps": match["steps"], "stepping_seconds": seconds, "n_particles": particles,
               "particle_steps_per_second": particles * match["steps"] / seconds,
-              "steps_per_second": match["steps"] / seconds, "time_step": O.dt,
+              "steps_per_second": match["steps"] / seconds, "dt": simulated / match["steps"],
+              "wall_seconds_per_simulated_second": seconds / simulated,
               "coupling_period": COUPLING["period"], "fluid_cells": n_cells,
               "large_pair_normal_stiffness": measured_kn, "target_normal_stiffness": target_kn,
               "largest_stiffness_mismatch": largest_stiffness_mismatch(target_kn, large_radius),
