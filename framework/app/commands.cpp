@@ -38,7 +38,7 @@ int guarded(Body&& body) {
     std::cerr << "simulation failed: " << e.what() << '\n';
     return kSimulationFailed;
   } catch (const CheckpointError& e) {
-    std::cerr << "cannot restart: " << e.what() << "\nnothing was run.\n";
+    std::cerr << "cannot start from the checkpoint: " << e.what() << "\nnothing was run.\n";
     return kInvalidInput;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';
