@@ -7,8 +7,8 @@ from a checkpoint's state at the end of the spin-up.
   run's outputs and final state bit for bit (compare_runs.py --no-snapshots):
   the whole state moves across, and time goes on from the checkpoint's;
 - at half the time step it runs on the new step from the checkpoint's time:
-  dt halved, twice the steps, no rows repeated or lost in the series, the
-  grains' mass unchanged;
+  dt halved, twice the steps after the branch, the series' times increasing
+  and reaching the uninterrupted run's last row;
 - refused (exit 2, a message, nothing run): a changed physical parameter, the
   checkpoint's own folder, a checkpoint taken after the averages started.
 
@@ -44,7 +44,7 @@ def same_step_branch(bedload, workflow, root, whole, spun_up):
         sys.exit(f"FAIL: the branch at the checkpoint's step is not the uninterrupted run:\n{result.stdout}")
 
 
-def dem_series(run_dir):
+def series_times(run_dir):
     with h5py.File(run_dir / "profiles.h5", "r") as h5:
         return np.array(h5["series/t"][()])
 
@@ -64,8 +64,8 @@ def half_step_branch(bedload, workflow, root, whole, spun_up):
     stepped_half = half["steps"] - round(half["branched_at_time"] / half["dt"])
     if abs(stepped_half - 2 * stepped_full) > 2:
         sys.exit(f"FAIL: the half-step branch ran {stepped_half} steps after the branch, not about 2 x {stepped_full}")
-    times = dem_series(branch)
-    if (np.any(np.diff(times) <= 0) or abs(times[-1] - dem_series(whole)[-1]) > 1e-3):
+    times = series_times(branch)
+    if np.any(np.diff(times) <= 0) or abs(times[-1] - series_times(whole)[-1]) > 1e-3:
         sys.exit(f"FAIL: the branch's series times repeat or stop early: {times}")
     print(f"branch at half the step: dt {half['dt']:.4g} s, {stepped_half} steps after t = "
           f"{half['branched_at_time']:.4g} s (the whole run: {stepped_full} of {full['dt']:.4g} s)")

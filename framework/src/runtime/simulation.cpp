@@ -198,14 +198,17 @@ std::string endTimeProblem(const CheckpointFile& checkpoint, const Workflow& wor
 // The earliest start of an average in a resolved workflow (infinity without averages).
 double earliestAverageStart(const nlohmann::json& resolved) {
   double earliest = HUGE_VAL;
-  for (const auto& [name, component] : resolved["components"].items())
-    if (const auto params = component.find("params"); params != component.end() && params->contains("average_start"))
-      earliest = std::min(earliest, (*params)["average_start"].get<double>());
+  for (const auto& [name, component] : resolved.at("components").items())
+    earliest = std::min(earliest, component.at("params").value("average_start", HUGE_VAL));
   return earliest;
 }
 
-bool sameFolder(const std::filesystem::path& file, const std::filesystem::path& folder) {
-  return std::filesystem::weakly_canonical(file).parent_path() == std::filesystem::weakly_canonical(folder);
+std::filesystem::path folderOf(const CheckpointFile& checkpoint) {
+  return std::filesystem::weakly_canonical(checkpoint.file()).parent_path();
+}
+
+bool inFolder(const CheckpointFile& checkpoint, const std::filesystem::path& folder) {
+  return folderOf(checkpoint) == std::filesystem::weakly_canonical(folder);
 }
 
 // The periodic checkpoints: at each multiple of `every` simulated seconds (none without `every`).
@@ -458,15 +461,14 @@ std::int64_t stepCount(double end_time, double time_step) {
 }
 
 std::string restartProblem(const Workflow& workflow, const CheckpointFile& checkpoint, const RunOptions& options) {
-  const std::filesystem::path& file = checkpoint.file();
   const std::string problem = stateProblem(workflow, checkpoint, restartRecord,
                                            "a restart must run the same components, graph, schedule, time step and "
                                            "seed (--branch-from starts a new run from the state with another time "
                                            "step or averaging start)");
   if (!problem.empty()) return problem;
-  if (!sameFolder(file, options.out_dir))
-    return "a restart continues in the checkpoint's run folder " +
-           std::filesystem::weakly_canonical(file).parent_path().string() + ", not in " + options.out_dir.string();
+  if (!inFolder(checkpoint, options.out_dir))
+    return "a restart continues in the checkpoint's run folder " + folderOf(checkpoint).string() + ", not in " +
+           options.out_dir.string();
   return endTimeProblem(checkpoint, workflow, options);
 }
 
@@ -485,7 +487,7 @@ std::string branchProblem(const Workflow& workflow, const CheckpointFile& checkp
            " s, after its run's averages started (t = " + std::to_string(started) +
            " s): a branch starts from a state before any average (write one at the end of the spin-up with "
            "--until)";
-  if (sameFolder(file, options.out_dir))
+  if (inFolder(checkpoint, options.out_dir))
     return "a branch starts a new run folder: give an --out other than the checkpoint's folder " +
            options.out_dir.string() + " (--restart continues that run)";
   return endTimeProblem(checkpoint, workflow, options);
