@@ -86,6 +86,9 @@ add_test(NAME workflows.restart
 add_test(NAME workflows.branch
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_branch.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows)
+add_test(NAME workflows.replicas
+         COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_replicas.py ${BEDLOAD_EXE}
+                 ${PROJECT_SOURCE_DIR}/workflows ${CMAKE_CURRENT_SOURCE_DIR}/workflows/campaigns)
 add_test(NAME workflows.failures
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_failures.py ${BEDLOAD_EXE}
                  ${CMAKE_CURRENT_SOURCE_DIR}/workflows/faults/fault_injection.yaml ${PROJECT_SOURCE_DIR}/workflows
@@ -99,10 +102,10 @@ add_test(NAME workflows.monodisperse_time_step
 set_tests_properties(workflows.invalid_corpus workflows.swap_closure workflows.shipped_run_check schemas.up_to_date
                      workflows.binary_collision workflows.coupled_balance workflows.transport_rate
                      workflows.additional_transport workflows.campaign workflows.restart workflows.branch workflows.failures
-                     workflows.monodisperse_time_step PROPERTIES LABELS workflows)
+                     workflows.monodisperse_time_step workflows.replicas PROPERTIES LABELS workflows)
 # These run their cases on 2 threads (or 2 processes): ctest -j 2 gives them the machine.
 set_tests_properties(workflows.coupled_balance workflows.campaign workflows.restart workflows.branch workflows.shipped_run_check
-                     PROPERTIES PROCESSORS 2)
+                     workflows.replicas PROPERTIES PROCESSORS 2)
 # Slow checks: ctest --test-dir build -L slow
 add_test(NAME slow.dry_incline
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_dry_incline.py ${BEDLOAD_EXE}

@@ -1,13 +1,18 @@
 # The paper's campaign (Chassagne et al. 2020, figs. 7-11): the bidisperse
 # scene for theta from 0.1 to 1 and N_l in {0.5, 1, 2, 3, 4}, the monodisperse
 # reference of each theta, and the size-ratio sweep r = d_l / d_s from 1.5 to
-# 4 at theta = 0.45, N_l = 2 (d_l = 6 mm fixed). Each case is a 300 s run of
-# the paper's 30 d_s box: days of computing; the campaign resumes where it
-# stopped when run again.
+# 4 at theta = 0.45, N_l = 2 (d_l = 6 mm fixed), in the paper's 30 d_s box.
+# Each case is 4 replicas (seeds 1-4) of 20 s spin-up + 70 s of averages
+# instead of the paper's one bed of 20 + 280 s: beds differ by more than one
+# bed's time average can resolve (README "Replicas"), so four beds give half
+# the error for 20 % more simulated time. Days of computing; the campaign
+# resumes where it stopped when run again.
 #   bedload campaign workflows/campaign_mobility.yaml --threads 8
 format: bedload-campaign/1
 name: campaign_mobility
 workflow: bidisperse_bedload.yaml
+set: {average_time: 70.0}
+replicas: 4
 grid:
   theta: [0.1, 0.2, 0.3, 0.4, 0.45, 0.5, 0.6, 0.7, 0.8, 1.0]
   n_large_layers: [0.5, 1, 2, 3, 4]

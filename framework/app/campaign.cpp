@@ -14,6 +14,7 @@
 #include "campaign_spec.hpp"
 #include "case_pool.hpp"
 #include "commands.hpp"
+#include "ensemble.hpp"
 
 namespace bedload::app {
 
@@ -36,22 +37,6 @@ schedule:
 run: {time_step: 1.0, end_time: 1.0, seed: 0}
 )";
 
-std::string lastLine(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  return last;
-}
-
-// What came of a case, from its exit status and summary: completed, interrupted or failed: why.
-std::string caseOutcome(const std::filesystem::path& folder, const std::filesystem::path& log, int wait_status) {
-  const int code = WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : 128 + WTERMSIG(wait_status);
-  const std::string status = runStatus(folder);
-  if (code == 0 && (status == "completed" || status == "interrupted")) return status;
-  return "failed: exit " + std::to_string(code) + ": " + lastLine(log);
-}
-
 class CampaignRunner {
  public:
   CampaignRunner(CampaignSpec spec, std::filesystem::path out, int threads)
@@ -61,15 +46,17 @@ class CampaignRunner {
   // Runs the unfinished cases (spread over the ranks of `mpi` when given), then the analysis and table.
   int run(const MpiSession* mpi) {
     checkCases(spec_, cases_);
+    runs_ = runsOf(spec_, cases_);
     std::filesystem::create_directories(out_ / "cases");
     std::vector<std::size_t> pending;
-    for (std::size_t k = 0; k < cases_.size(); ++k)
-      if (runStatus(caseFolder(out_, cases_[k].name)) != "completed") pending.push_back(k);
+    for (std::size_t k = 0; k < runs_.size(); ++k)
+      if (runStatus(out_ / runs_[k].folder) != "completed") pending.push_back(k);
     const int ranks = mpi != nullptr ? mpi->size() : 1;
     const bool coordinator = mpi == nullptr || mpi->rank() == 0;
     if (coordinator)
-      log_->info("campaign '{}': {} cases, {} finished already, {} to run, {} at a time{}", spec_.name, cases_.size(),
-                 cases_.size() - pending.size(), pending.size(), slots_ * ranks,
+      log_->info("campaign '{}': {} cases{}, {} finished already, {} to run, {} at a time{}", spec_.name,
+                 cases_.size(), spec_.replicas > 1 ? fmt::format(" x {} replicas = {} runs", spec_.replicas, runs_.size()) : "",
+                 runs_.size() - pending.size(), pending.size(), slots_ * ranks,
                  ranks > 1 ? fmt::format(" ({} ranks x {})", ranks, slots_) : "");
     const auto source = caseSource(mpi, std::move(pending));
     runCases(*source, {[this](std::size_t k) { return start(k); },
@@ -81,6 +68,7 @@ class CampaignRunner {
 
   // The analysis and table of the cases finished so far (`--collect`, and the end of a run).
   int collect() {
+    writeEnsembles();
     analyse();
     if (campaignStopSignal() != 0) {
       log_->warn("stopped by signal {}; run the campaign again to finish the remaining cases", campaignStopSignal());
@@ -92,12 +80,12 @@ class CampaignRunner {
  private:
   std::unique_ptr<CaseSource> caseSource([[maybe_unused]] const MpiSession* mpi, std::vector<std::size_t> pending) {
     const auto started = [this](std::size_t k, int rank, const std::string&) {
-      const bool resuming = std::filesystem::exists(caseFolder(out_, cases_[k].name) / "checkpoint.h5");
-      log_->info("case {}: {}{}", cases_[k].name, resuming ? "resumed from its checkpoint" : "started", onRank(rank));
+      const bool resuming = std::filesystem::exists(out_ / runs_[k].folder / "checkpoint.h5");
+      log_->info("case {}: {}{}", runs_[k].label, resuming ? "resumed from its checkpoint" : "started", onRank(rank));
     };
     const auto finished = [this](std::size_t k, int rank, const std::string& outcome) {
-      if (outcome.rfind("failed", 0) == 0) log_->warn("case {}: {}{}", cases_[k].name, outcome, onRank(rank));
-      else log_->info("case {}: {}{}", cases_[k].name, outcome, onRank(rank));
+      if (outcome.rfind("failed", 0) == 0) log_->warn("case {}: {}{}", runs_[k].label, outcome, onRank(rank));
+      else log_->info("case {}: {}{}", runs_[k].label, outcome, onRank(rank));
     };
 #ifdef BEDLOAD_HAVE_MPI
     if (mpi != nullptr && mpi->size() > 1) return mpiCaseSource(*mpi, std::move(pending), started, finished);
@@ -109,18 +97,33 @@ class CampaignRunner {
 
   static std::string onRank(int rank) { return rank < 0 ? "" : " on rank " + std::to_string(rank); }
 
+  // The log of a run, next to its folder (for a case without replicas, its case's log).
+  std::filesystem::path runLog(const CaseRun& run) const { return out_ / (run.folder.string() + ".out"); }
   std::filesystem::path caseLog(const std::string& name) const { return out_ / "cases" / (name + ".out"); }
 
   pid_t start(std::size_t k) const {
-    std::vector<std::string> arguments = {"run", spec_.workflow.string(), "--out", caseFolder(out_, cases_[k].name).string(),
+    const CaseRun& run = runs_[k];
+    std::filesystem::create_directories((out_ / run.folder).parent_path());
+    std::vector<std::string> arguments = {"run", spec_.workflow.string(), "--out", (out_ / run.folder).string(),
                                           "--threads", std::to_string(spec_.threads_per_case)};
     for (const auto& word : resumeArguments(spec_)) arguments.push_back(word);
-    for (const auto& set : cases_[k].sets) arguments.insert(arguments.end(), {"--set", set});
-    return launchProcess(bedloadProgram(), arguments, caseLog(cases_[k].name));
+    for (const auto& set : run.sets) arguments.insert(arguments.end(), {"--set", set});
+    return launchProcess(bedloadProgram(), arguments, runLog(run));
   }
 
   std::string outcome(std::size_t k, int wait_status) const {
-    return caseOutcome(caseFolder(out_, cases_[k].name), caseLog(cases_[k].name), wait_status);
+    return runOutcome(out_ / runs_[k].folder, runLog(runs_[k]), wait_status);
+  }
+
+  // Each case's ensemble from its replicas (with `replicas: K`), whatever of them has finished.
+  void writeEnsembles() const {
+    for (const auto& c : cases_) {
+      const auto seeds = caseSeeds(spec_, c);
+      if (seeds.empty()) continue;
+      const auto summary = writeEnsemble(caseFolder(out_, c.name), seeds);
+      if (summary.value("status", "") != "completed")
+        log_->warn("case {}: {}", c.name, summary.value("message", std::string("ensemble incomplete")));
+    }
   }
 
   // Compares each finished mixture with its reference and writes the table.
@@ -180,6 +183,7 @@ class CampaignRunner {
   std::filesystem::path out_;
   int slots_;
   std::vector<CaseSpec> cases_;
+  std::vector<CaseRun> runs_;
   std::shared_ptr<spdlog::logger> log_;
 };
 

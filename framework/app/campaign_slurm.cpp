@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "bedload/workflow/workflow.hpp"
@@ -22,16 +23,23 @@ std::string quoted(const std::string& word) {
 
 bool isComponentSetting(const std::string& set) { return set.substr(0, set.find('=')).find('.') != std::string::npos; }
 
-// DIR/cases/<case>.yaml: the campaign's workflow with the case's parameter values as defaults.
-void writeCaseWorkflow(const CampaignSpec& spec, const CaseSpec& c, const std::filesystem::path& file) {
+// The name of a run's workflow file: its folder under cases/, "/" replaced by "_".
+std::string runFileName(const CaseRun& run) {
+  std::string name = run.folder.lexically_relative("cases").string();
+  std::replace(name.begin(), name.end(), '/', '_');
+  return name;
+}
+
+// DIR/cases/<run>.yaml: the campaign's workflow with the run's parameter values as defaults.
+void writeCaseWorkflow(const CampaignSpec& spec, const CaseRun& run, const std::filesystem::path& file) {
   Registry registry = builtinRegistry();
-  const Workflow workflow = loadWithSets(spec.workflow, c.sets, registry);
+  const Workflow workflow = loadWithSets(spec.workflow, run.sets, registry);
   YAML::Emitter yaml;
-  yaml << YAML::Comment(fmt::format("case {} of campaign {} (bedload campaign --emit-slurm)", c.name, spec.name))
+  yaml << YAML::Comment(fmt::format("case {} of campaign {} (bedload campaign --emit-slurm)", run.label, spec.name))
        << YAML::Newline << YAML::BeginMap << YAML::Key << "format" << YAML::Value << kWorkflowFormat << YAML::Key
        << "extends" << YAML::Value << std::filesystem::absolute(spec.workflow).lexically_normal().string() << YAML::Key
-       << "name" << YAML::Value << spec.name + "_" + c.name << YAML::Key << "description" << YAML::Value
-       << fmt::format("{} with the values of case {}", workflow.description, c.name) << YAML::Key << "parameters"
+       << "name" << YAML::Value << spec.name + "_" + runFileName(run) << YAML::Key << "description" << YAML::Value
+       << fmt::format("{} with the values of case {}", workflow.description, run.label) << YAML::Key << "parameters"
        << YAML::Value << YAML::BeginMap;
   for (const auto& parameter : workflow.parameters) {
     if (!parameter.overridden) continue;
@@ -43,11 +51,11 @@ void writeCaseWorkflow(const CampaignSpec& spec, const CaseSpec& c, const std::f
   std::ofstream(file) << yaml.c_str() << '\n';
 }
 
-std::string arrayScript(const CampaignSpec& spec, const std::vector<CaseSpec>& cases, const std::filesystem::path& dir,
+std::string arrayScript(const CampaignSpec& spec, const std::vector<CaseRun>& runs, const std::filesystem::path& dir,
                         const std::filesystem::path& out, const std::filesystem::path& program) {
   std::string script = fmt::format(
       "#!/bin/bash\n"
-      "# SLURM job array of campaign '{0}': one task per case ({1} cases), written by\n"
+      "# SLURM job array of campaign '{0}': one task per run of a case ({1} runs), written by\n"
       "#   bedload campaign ... --emit-slurm {2}\n"
       "# Submit with {2}/submit.sh (the array, then the table once it has ended),\n"
       "# or `sbatch {2}/campaign.slurm` alone. Resubmitting is safe: a completed\n"
@@ -65,23 +73,24 @@ std::string arrayScript(const CampaignSpec& spec, const std::vector<CaseSpec>& c
       "out={6}\n"
       "workflows={7}\n"
       "case \"${{SLURM_ARRAY_TASK_ID:?run this as a SLURM array task, or set SLURM_ARRAY_TASK_ID}}\" in\n",
-      spec.name, cases.size(), dir.string(), cases.size() - 1, spec.threads_per_case, quoted(program.string()),
+      spec.name, runs.size(), dir.string(), runs.size() - 1, spec.threads_per_case, quoted(program.string()),
       quoted(out.string()), quoted((dir / "cases").string()));
-  for (std::size_t k = 0; k < cases.size(); ++k) {
+  for (std::size_t k = 0; k < runs.size(); ++k) {
     std::string sets;
-    for (const auto& set : cases[k].sets)
+    for (const auto& set : runs[k].sets)
       if (isComponentSetting(set)) sets += " --set " + quoted(set);
-    script += fmt::format("  {}) name={}; sets=({}) ;;\n", k, quoted(cases[k].name), sets);
+    script += fmt::format("  {}) name={}; folder={}; sets=({}) ;;\n", k, quoted(runFileName(runs[k])),
+                          quoted(runs[k].folder.string()), sets);
   }
   std::string resume;
   for (const auto& word : resumeArguments(spec)) resume += " " + word;
   script += fmt::format(
-      "  *) echo \"task $SLURM_ARRAY_TASK_ID: the campaign has {} cases (0 to {})\" >&2; exit 2 ;;\n"
+      "  *) echo \"task $SLURM_ARRAY_TASK_ID: the campaign has {} runs (0 to {})\" >&2; exit 2 ;;\n"
       "esac\n"
-      "mkdir -p \"$out/cases\"\n"
-      "exec \"$bedload\" run \"$workflows/$name.yaml\" --out \"$out/cases/$name\" "
+      "mkdir -p \"$(dirname \"$out/$folder\")\"\n"
+      "exec \"$bedload\" run \"$workflows/$name.yaml\" --out \"$out/$folder\" "
       "--threads \"${{SLURM_CPUS_PER_TASK:-{}}}\"{} \"${{sets[@]}}\"\n",
-      cases.size(), cases.size() - 1, spec.threads_per_case, resume);
+      runs.size(), runs.size() - 1, spec.threads_per_case, resume);
   return script;
 }
 
@@ -123,18 +132,19 @@ void writeScript(const std::filesystem::path& file, const std::string& text) {
 int emitSlurm(const CampaignSpec& spec, const CampaignArguments& arguments, const std::filesystem::path& out) {
   const auto cases = casesOf(spec);
   checkCases(spec, cases);
+  const auto runs = runsOf(spec, cases);
   const auto dir = std::filesystem::absolute(arguments.slurm_dir).lexically_normal();
   const auto out_dir = std::filesystem::absolute(out).lexically_normal();
   const auto program = bedloadProgram();
   std::filesystem::create_directories(dir / "cases");
   std::filesystem::create_directories(dir / "logs");
-  for (const auto& c : cases) writeCaseWorkflow(spec, c, dir / "cases" / (c.name + ".yaml"));
-  writeScript(dir / "campaign.slurm", arrayScript(spec, cases, dir, out_dir, program));
+  for (const auto& run : runs) writeCaseWorkflow(spec, run, dir / "cases" / (runFileName(run) + ".yaml"));
+  writeScript(dir / "campaign.slurm", arrayScript(spec, runs, dir, out_dir, program));
   writeScript(dir / "collect.slurm", collectScript(spec, arguments, dir, out_dir, program));
   writeScript(dir / "submit.sh", kSubmitScript);
-  fmt::print("wrote a job array of {} cases ({}), their workflows ({}) and the table job ({})\n"
+  fmt::print("wrote a job array of {} runs ({}), their workflows ({}) and the table job ({})\n"
              "submit with: bash {}; results in {}\n",
-             cases.size(), (dir / "campaign.slurm").string(), (dir / "cases").string(),
+             runs.size(), (dir / "campaign.slurm").string(), (dir / "cases").string(),
              (dir / "collect.slurm").string(), (dir / "submit.sh").string(), out_dir.string());
   return kSuccess;
 }

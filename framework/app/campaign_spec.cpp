@@ -4,11 +4,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "bedload/workflow/workflow.hpp"
 #include "bedload/workflow/yaml_values.hpp"
 #include "commands.hpp"
+#include "ensemble.hpp"
 
 namespace bedload::app {
 
@@ -17,7 +19,7 @@ namespace {
 constexpr const char* kCampaignFormat = "bedload-campaign/1";
 const std::vector<std::string> kCampaignKeys = {"format",    "name",      "workflow",         "set",
                                                 "grid",      "size_ratio", "reference",       "threads_per_case",
-                                                "checkpoint_every", "regimes"};
+                                                "replicas",  "checkpoint_every", "regimes"};
 
 class SpecReader {
  public:
@@ -46,6 +48,7 @@ class SpecReader {
     readGrid(root["grid"], spec);
     readSizeRatio(root["size_ratio"], spec);
     if (root["threads_per_case"]) spec.threads_per_case = static_cast<int>(number(root["threads_per_case"], "threads_per_case", 1.0));
+    if (root["replicas"]) readReplicas(root["replicas"], spec);
     if (root["checkpoint_every"]) spec.checkpoint_every = number(root["checkpoint_every"], "checkpoint_every", 1e-6);
     readThresholds(root["regimes"], spec.thresholds);
     diagnostics_.throwIfAny();
@@ -95,6 +98,25 @@ class SpecReader {
     }
     spec.workflow = file_.parent_path() / node.Scalar();
     if (!std::filesystem::exists(spec.workflow)) error(node, "workflow", "no such file: " + spec.workflow.string());
+  }
+
+  // `replicas: K` needs a whole K >= 1 and, for K > 1, a workflow that declares the parameter `seed`.
+  void readReplicas(const YAML::Node& node, CampaignSpec& spec) {
+    const double value = number(node, "replicas", 1.0);
+    if (value != std::floor(value)) error(node, "replicas", fmt::format("expected a whole number >= 1, got {}", describeNode(node)));
+    spec.replicas = static_cast<int>(value);
+    if (spec.replicas < 2 || spec.workflow.empty() || !std::filesystem::exists(spec.workflow)) return;
+    try {
+      Registry registry = builtinRegistry();
+      const Workflow workflow = loadWithSets(spec.workflow, {}, registry);
+      const bool has_seed = std::any_of(workflow.parameters.begin(), workflow.parameters.end(),
+                                        [](const auto& parameter) { return parameter.name == "seed"; });
+      if (!has_seed)
+        error(node, "replicas", "replicas differ by their seed, but " + spec.workflow.string() +
+                                    " declares no parameter `seed` (add `seed: {default: 1}` to its parameters)");
+    } catch (const InputError&) {
+      // the workflow's own problems are reported for each case by checkCases
+    }
   }
 
   void readGrid(const YAML::Node& node, CampaignSpec& spec) {
@@ -181,6 +203,27 @@ void checkCases(const CampaignSpec& spec, const std::vector<CaseSpec>& cases) {
 
 std::filesystem::path caseFolder(const std::filesystem::path& out, const std::string& case_name) {
   return out / "cases" / case_name;
+}
+
+std::vector<std::uint64_t> caseSeeds(const CampaignSpec& spec, const CaseSpec& c) {
+  if (spec.replicas < 2) return {};
+  Registry registry = builtinRegistry();
+  return replicaSeeds(loadWithSets(spec.workflow, c.sets, registry).run.seed, spec.replicas);
+}
+
+std::vector<CaseRun> runsOf(const CampaignSpec& spec, const std::vector<CaseSpec>& cases) {
+  std::vector<CaseRun> runs;
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const auto seeds = caseSeeds(spec, cases[k]);
+    if (seeds.empty()) runs.push_back({cases[k].name, caseFolder("", cases[k].name), cases[k].sets, k});
+    for (const auto seed : seeds) {
+      auto sets = cases[k].sets;
+      sets.push_back(fmt::format("seed={}", seed));
+      runs.push_back({fmt::format("{} seed {}", cases[k].name, seed), replicaFolder(caseFolder("", cases[k].name), seed),
+                      std::move(sets), k});
+    }
+  }
+  return runs;
 }
 
 std::vector<std::string> resumeArguments(const CampaignSpec& spec) {

@@ -8,10 +8,12 @@
 //   size_ratio: {theta: 0.45, n_large_layers: 2, d_small: [2.4e-3, 4.0e-3]}   # optional, d_large fixed
 //   reference: {mixture: monodisperse}     # what turns a case into its monodisperse reference
 //   threads_per_case: 1
+//   replicas: 1                            # beds (seeds) per case, averaged into one result (ensemble.hpp)
 //   checkpoint_every: 10                   # simulated seconds between a case's checkpoints
 //   regimes: {mixed_surface_below: 0.95, model_error_percent: 10, creeping_gap: 1.0}
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -35,6 +37,7 @@ struct CampaignSpec {
   double size_theta = 0.0, size_layers = 0.0;
   std::vector<double> small_diameters;
   int threads_per_case = 1;
+  int replicas = 1;  // runs per case with seeds seed, seed + 1, ...; their ensemble is the case's result
   double checkpoint_every = 10.0;  // simulated seconds
   RegimeThresholds thresholds;
 };
@@ -48,8 +51,23 @@ std::vector<CaseSpec> casesOf(const CampaignSpec& spec);
 // Every case passes `bedload check`; throws InputError naming the case otherwise.
 void checkCases(const CampaignSpec& spec, const std::vector<CaseSpec>& cases);
 
-// The run folder of a case in the campaign folder `out`.
+// The run folder of a case in the campaign folder `out` (with replicas, the folder of their ensemble).
 std::filesystem::path caseFolder(const std::filesystem::path& out, const std::string& case_name);
+
+// One `bedload run` of a campaign: a case, or one replica of a case.
+struct CaseRun {
+  std::string label;                    // "theta0.45_nl2", or "theta0.45_nl2 seed 3"
+  std::filesystem::path folder;         // relative to the campaign folder
+  std::vector<std::string> sets;        // the case's, and `seed=S` for a replica
+  std::size_t case_index = 0;
+};
+
+// The runs of the cases: one per case, or `replicas` per case with the seeds
+// of replicaSeeds(the case's seed, replicas) in their replica folders.
+std::vector<CaseRun> runsOf(const CampaignSpec& spec, const std::vector<CaseSpec>& cases);
+
+// The seeds of case `c`'s replicas (empty without replicas).
+std::vector<std::uint64_t> caseSeeds(const CampaignSpec& spec, const CaseSpec& c);
 
 // The `bedload run` options that make a case resumable: --resume and its checkpoint period.
 std::vector<std::string> resumeArguments(const CampaignSpec& spec);

@@ -9,9 +9,12 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <fstream>
 #include <map>
 #include <stdexcept>
 #include <thread>
+
+#include "commands.hpp"
 
 namespace bedload::app {
 
@@ -75,6 +78,21 @@ void runCases(CaseSource& source, const CaseLauncher& launcher, int slots) {
     source.serve();
     std::this_thread::sleep_for(kPollInterval);
   }
+}
+
+std::string lastLine(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last;
+}
+
+std::string runOutcome(const std::filesystem::path& folder, const std::filesystem::path& log, int wait_status) {
+  const int code = WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : 128 + WTERMSIG(wait_status);
+  const std::string status = runStatus(folder);
+  if (code == 0 && (status == "completed" || status == "interrupted")) return status;
+  return "failed: exit " + std::to_string(code) + ": " + lastLine(log);
 }
 
 std::filesystem::path bedloadProgram() { return std::filesystem::read_symlink("/proc/self/exe"); }

@@ -61,6 +61,13 @@ struct CaseLauncher {
 // case and passes the signal to the running ones, which checkpoint and stop.
 void runCases(CaseSource& source, const CaseLauncher& launcher, int slots);
 
+// The last non-empty line of a case's log (the reason a failed run gives).
+std::string lastLine(const std::filesystem::path& file);
+
+// What came of a run in `folder`, from its exit status and summary:
+// "completed", "interrupted" or "failed: exit N: <last line of log>".
+std::string runOutcome(const std::filesystem::path& folder, const std::filesystem::path& log, int wait_status);
+
 // This program (/proc/self/exe): cases run the same build as the campaign.
 std::filesystem::path bedloadProgram();
 

@@ -22,11 +22,7 @@ Registry builtinRegistry() {
   return registry;
 }
 
-namespace {
-
-// Runs `body`, mapping the framework's exceptions to exit codes and messages.
-template <class Body>
-int guarded(Body&& body) {
+int guardedCommand(const std::function<int()>& body) {
   try {
     return body();
   } catch (const InputError& e) {
@@ -45,6 +41,8 @@ int guarded(Body&& body) {
     return kOtherError;
   }
 }
+
+namespace {
 
 Workflow load(const RunArguments& arguments, Registry& registry) {
   return loadWithSets(arguments.workflow, arguments.overrides, registry);
@@ -83,7 +81,8 @@ void printType(const TypeInfo& info) {
   }
 }
 
-// The results a reader looks for first, when the run has them (bedload scenes).
+}  // namespace
+
 void printHeadline(const nlohmann::json& summary, const std::filesystem::path& out_dir) {
   const auto number = [&summary](const char* key) {
     return summary.contains(key) && summary[key].is_number() ? fmt::format("{:.4g}", summary[key].get<double>()) : "-";
@@ -103,6 +102,8 @@ void printHeadline(const nlohmann::json& summary, const std::filesystem::path& o
     fmt::print("profile plots: /usr/bin/python3 tools/plot_profiles {}  (PNGs in {})\n", out_dir.string(),
                (out_dir / "plots").string());
 }
+
+namespace {
 
 enum class ResumePoint { Start, Checkpoint, AlreadyCompleted };
 
@@ -181,7 +182,8 @@ nlohmann::json describeTypes(const Registry& registry) {
 }
 
 int runCommand(const RunArguments& arguments) {
-  return guarded([&] {
+  if (arguments.replicas > 1) return replicasCommand(arguments);
+  return guardedCommand([&] {
     Registry registry = builtinRegistry();
     Workflow workflow = load(arguments, registry);
     RunOptions options;
@@ -217,7 +219,7 @@ int runCommand(const RunArguments& arguments) {
 }
 
 int checkCommand(const RunArguments& arguments) {
-  return guarded([&] {
+  return guardedCommand([&] {
     Registry registry = builtinRegistry();
     const Workflow workflow = load(arguments, registry);
     fmt::print("{}: valid: {} components, time step {:.4g} s{}, {} steps to t = {:.4g} s\n",
@@ -229,7 +231,7 @@ int checkCommand(const RunArguments& arguments) {
 }
 
 int pluginsCommand(bool as_json) {
-  return guarded([&] {
+  return guardedCommand([&] {
     const Registry registry = fullRegistry();
     if (as_json) {
       nlohmann::json plugins = nlohmann::json::array();
@@ -247,7 +249,7 @@ int pluginsCommand(bool as_json) {
 }
 
 int schemaCommand(const std::filesystem::path& out_dir) {
-  return guarded([&] {
+  return guardedCommand([&] {
     const Registry registry = fullRegistry();
     for (const auto& [name, schema] : generateSchemas(registry)) {
       const auto file = out_dir / name;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,9 +26,12 @@ struct RunArguments {
   std::filesystem::path restart;  // a run folder or a checkpoint file
   std::filesystem::path branch_from;  // a run folder or a checkpoint file whose state a new run starts from
   bool resume = false;  // continue the run in out_dir from its checkpoint when it can, else start afresh
+  int replicas = 1;  // K > 1: K runs with seeds seed ... seed + K - 1 and their ensemble (ensemble.hpp)
 };
 
 int runCommand(const RunArguments& arguments);
+// `bedload run --replicas K` (replicas.cpp).
+int replicasCommand(const RunArguments& arguments);
 int checkCommand(const RunArguments& arguments);
 int pluginsCommand(bool as_json);
 int schemaCommand(const std::filesystem::path& out_dir);
@@ -39,6 +43,12 @@ Workflow loadWithSets(const std::filesystem::path& file, const std::vector<std::
 // A run folder's summary.json (null when missing or unreadable), and its status ("" without one).
 nlohmann::json readRunSummary(const std::filesystem::path& run_dir);
 std::string runStatus(const std::filesystem::path& run_dir);
+
+// Prints the results a reader looks for first, when the run has them (bedload scenes).
+void printHeadline(const nlohmann::json& summary, const std::filesystem::path& out_dir);
+
+// Runs `body`, mapping the framework's exceptions to exit codes and messages.
+int guardedCommand(const std::function<int()>& body);
 
 // Registry with the built-in types only (a workflow loads the plugins it lists).
 Registry builtinRegistry();

@@ -40,6 +40,12 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingPath)
       ->excludes(restart)
       ->excludes(resume);
+  run->add_option("--replicas", run_arguments.replicas,
+                  "run K beds (seeds seed ... seed + K - 1) in OUT/replicas/ and write their ensemble to OUT: "
+                  "Q_s* and profiles averaged, the standard error between replicas, each replica's result")
+      ->check(CLI::Range(1, 10000))
+      ->excludes(restart)
+      ->excludes("--branch-from");
 
   bedload::app::RunArguments check_arguments;
   auto* check = cli.add_subcommand("check", "validate a workflow without running it (exit 0 valid, 2 invalid)");

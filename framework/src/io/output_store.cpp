@@ -139,27 +139,113 @@ void OutputStore::appendDoubles(const std::string& path, const std::vector<doubl
 
 void OutputStore::flush() { check(H5Fflush(handle_, H5F_SCOPE_GLOBAL), "flush " + file_.string()); }
 
+namespace {
+
+// An HDF5 file of a finished run, open for reading.
+class ReadOnlyFile {
+ public:
+  explicit ReadOnlyFile(const std::filesystem::path& file) : name_(file.string()) {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    handle_ = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (handle_ < 0) throw std::runtime_error("cannot open " + name_ + " (not an HDF5 file of a finished run?)");
+  }
+  ~ReadOnlyFile() { H5Fclose(handle_); }
+  ReadOnlyFile(const ReadOnlyFile&) = delete;
+  ReadOnlyFile& operator=(const ReadOnlyFile&) = delete;
+
+  // The open dataset `path`; throws naming the file when it is missing.
+  hid_t open(const std::string& path) const {
+    if (!exists(handle_, path)) throw std::runtime_error(name_ + " has no dataset " + path);
+    return checkId(H5Dopen2(handle_, path.c_str(), H5P_DEFAULT), "open " + path + " of " + name_);
+  }
+  hid_t handle() const { return handle_; }
+  const std::string& name() const { return name_; }
+
+ private:
+  std::string name_;
+  hid_t handle_ = -1;
+};
+
+std::vector<double> readDoublesOf(hid_t dataset, const std::string& what) {
+  const hid_t space = H5Dget_space(dataset);
+  const hssize_t count = H5Sget_simple_extent_npoints(space);
+  H5Sclose(space);
+  std::vector<double> values(static_cast<std::size_t>(std::max<hssize_t>(count, 0)));
+  const herr_t status = H5Dread(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+  check(status, "read " + what);
+  return values;
+}
+
+std::string unitOf(hid_t dataset) {
+  if (H5Aexists(dataset, "unit") <= 0) return "";
+  const hid_t attribute = H5Aopen(dataset, "unit", H5P_DEFAULT);
+  const hid_t type = H5Aget_type(attribute);
+  std::string unit(H5Tget_size(type), '\0');
+  H5Aread(attribute, type, unit.data());
+  H5Tclose(type);
+  H5Aclose(attribute);
+  return unit;
+}
+
+bool isDoubleVector(hid_t dataset) {
+  const hid_t type = H5Dget_type(dataset), space = H5Dget_space(dataset);
+  const bool is = H5Tget_class(type) == H5T_FLOAT && H5Sget_simple_extent_ndims(space) == 1;
+  H5Sclose(space);
+  H5Tclose(type);
+  return is;
+}
+
+}  // namespace
+
 std::vector<double> readDoubles(const std::filesystem::path& file, const std::string& path) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  const hid_t handle = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (handle < 0) throw std::runtime_error("cannot open " + file.string() + " (not an HDF5 file of a finished run?)");
-  std::vector<double> values;
-  std::string problem;
-  if (!exists(handle, path)) {
-    problem = file.string() + " has no dataset " + path;
-  } else {
-    const hid_t dataset = H5Dopen2(handle, path.c_str(), H5P_DEFAULT);
-    const hid_t space = H5Dget_space(dataset);
-    const hssize_t count = H5Sget_simple_extent_npoints(space);
-    values.resize(static_cast<std::size_t>(std::max<hssize_t>(count, 0)));
-    if (H5Dread(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
-      problem = "cannot read " + path + " of " + file.string();
-    H5Sclose(space);
+  const ReadOnlyFile input(file);
+  const hid_t dataset = input.open(path);
+  try {
+    auto values = readDoublesOf(dataset, path + " of " + input.name());
+    H5Dclose(dataset);
+    return values;
+  } catch (...) {
+    H5Dclose(dataset);
+    throw;
+  }
+}
+
+std::string readString(const std::filesystem::path& file, const std::string& path) {
+  const ReadOnlyFile input(file);
+  const hid_t dataset = input.open(path);
+  const hid_t type = H5Dget_type(dataset);
+  char* data = nullptr;
+  const herr_t status = H5Tis_variable_str(type) > 0
+                            ? H5Dread(dataset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, &data)
+                            : -1;
+  std::string text = status >= 0 && data != nullptr ? data : "";
+  if (data != nullptr) H5free_memory(data);
+  H5Tclose(type);
+  H5Dclose(dataset);
+  check(status, "read the string " + path + " of " + input.name());
+  return text;
+}
+
+std::vector<NamedValues> readGroup(const std::filesystem::path& file, const std::string& group) {
+  const ReadOnlyFile input(file);
+  if (!exists(input.handle(), group)) throw std::runtime_error(input.name() + " has no group " + group);
+  std::vector<std::string> names;
+  const auto collect = [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
+    static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+    return 0;
+  };
+  check(H5Literate_by_name(input.handle(), group.c_str(), H5_INDEX_NAME, H5_ITER_INC, nullptr, collect, &names,
+                           H5P_DEFAULT),
+        "list " + group + " of " + input.name());
+  std::vector<NamedValues> datasets;
+  for (const auto& name : names) {
+    const std::string path = group + "/" + name;
+    const hid_t dataset = H5Dopen2(input.handle(), path.c_str(), H5P_DEFAULT);
+    if (dataset < 0) continue;  // a subgroup
+    if (isDoubleVector(dataset)) datasets.push_back({name, unitOf(dataset), readDoublesOf(dataset, path)});
     H5Dclose(dataset);
   }
-  H5Fclose(handle);
-  if (!problem.empty()) throw std::runtime_error(problem);
-  return values;
+  return datasets;
 }
 
 }  // namespace bedload

@@ -119,15 +119,6 @@ void writeMeta(OutputStore& output, const Workflow& workflow, const RunContext& 
   output.flush();
 }
 
-void writeJsonAtomically(const std::filesystem::path& file, const nlohmann::json& value) {
-  const auto temporary = file.string() + ".tmp";
-  {
-    std::ofstream out(temporary);
-    out << value.dump(2) << '\n';
-  }
-  std::filesystem::rename(temporary, file);
-}
-
 std::size_t particleCount(const Workflow& workflow) {
   std::size_t count = 0;
   for (const auto& instance : workflow.components)
@@ -540,6 +531,15 @@ RunResult runWorkflow(Workflow& workflow, const RunOptions& options) {
   RunResult result = Runner(workflow, options, source ? &*source : nullptr).run();
   closeLogFile();
   return result;
+}
+
+void writeJsonAtomically(const std::filesystem::path& file, const nlohmann::json& value) {
+  const auto temporary = file.string() + ".tmp";
+  {
+    std::ofstream out(temporary);
+    out << value.dump(2) << '\n';
+  }
+  std::filesystem::rename(temporary, file);
 }
 
 }  // namespace bedload

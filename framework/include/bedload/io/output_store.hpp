@@ -42,4 +42,14 @@ class BEDLOAD_API OutputStore {
 // throws std::runtime_error naming the file and the dataset when either is missing.
 BEDLOAD_API std::vector<double> readDoubles(const std::filesystem::path& file, const std::string& path);
 
+// The string dataset `path` (e.g. /meta/workflow); throws like readDoubles.
+BEDLOAD_API std::string readString(const std::filesystem::path& file, const std::string& path);
+
+// Every 1-D double dataset directly in `group` (e.g. /profiles), in name order, with its unit.
+struct NamedValues {
+  std::string name, unit;
+  std::vector<double> values;
+};
+BEDLOAD_API std::vector<NamedValues> readGroup(const std::filesystem::path& file, const std::string& group);
+
 }  // namespace bedload

@@ -66,4 +66,7 @@ BEDLOAD_API bool reachesEnd(double time, const Workflow& workflow, const RunOpti
 // Number of base steps to reach `end_time` with `time_step`.
 BEDLOAD_API std::int64_t stepCount(double end_time, double time_step);
 
+// Writes `value` to `file` through a temporary file and a rename, so a reader never sees half a file.
+BEDLOAD_API void writeJsonAtomically(const std::filesystem::path& file, const nlohmann::json& value);
+
 }  // namespace bedload
