@@ -106,15 +106,23 @@ double interpolate(const std::vector<double>& z, const std::vector<double>& valu
   return (1.0 - w) * values[upper - 1] + w * values[upper];
 }
 
+// The dataset `name` of a replica's /profiles/ on `axis` (empty when it has none of the length of its z).
+std::vector<double> profileOn(const std::vector<NamedValues>& group, const std::string& name,
+                              const std::vector<double>& axis) {
+  const auto find = [&group](const std::string& wanted) {
+    return std::find_if(group.begin(), group.end(), [&](const NamedValues& d) { return d.name == wanted; });
+  };
+  const auto z = find("z"), values = find(name);
+  if (z == group.end() || values == group.end() || values->values.size() != z->values.size()) return {};
+  std::vector<double> on_axis;
+  for (const double at : axis) on_axis.push_back(interpolate(z->values, values->values, at));
+  return on_axis;
+}
+
 void writeEnsembleProfiles(const std::filesystem::path& folder, const std::vector<Replica>& replicas) {
   std::vector<std::vector<NamedValues>> groups;
   for (const auto& r : replicas) groups.push_back(readGroup(r.folder / "profiles.h5", "/profiles"));
-  const auto z_of = [](const std::vector<NamedValues>& group) -> const std::vector<double>& {
-    for (const auto& d : group)
-      if (d.name == "z") return d.values;
-    throw std::runtime_error("a replica's profiles.h5 has no /profiles/z");
-  };
-  const std::vector<double>& axis = z_of(groups.front());
+  const std::vector<double> axis = readDoubles(replicas.front().folder / "profiles.h5", "/profiles/z");
   OutputStore store(folder / "profiles.h5");
   for (const auto& first : groups.front()) {
     if (first.values.size() != axis.size()) continue;
@@ -122,14 +130,13 @@ void writeEnsembleProfiles(const std::filesystem::path& folder, const std::vecto
       store.writeDoubles("/profiles/z", axis, first.unit);
       continue;
     }
+    std::vector<std::vector<double>> profiles;
+    for (const auto& group : groups)
+      if (auto profile = profileOn(group, first.name, axis); !profile.empty()) profiles.push_back(std::move(profile));
     std::vector<double> average(axis.size()), error(axis.size());
     for (std::size_t i = 0; i < axis.size(); ++i) {
       std::vector<double> at_z;
-      for (const auto& group : groups) {
-        const auto d = std::find_if(group.begin(), group.end(), [&](const NamedValues& v) { return v.name == first.name; });
-        if (d != group.end() && d->values.size() == z_of(group).size())
-          at_z.push_back(interpolate(z_of(group), d->values, axis[i]));
-      }
+      for (const auto& profile : profiles) at_z.push_back(profile[i]);
       average[i] = mean(at_z);
       error[i] = standardError(at_z);
     }
