@@ -106,6 +106,11 @@ double interpolate(const std::vector<double>& z, const std::vector<double>& valu
   return (1.0 - w) * values[upper - 1] + w * values[upper];
 }
 
+// Profiles that are means over the grains at a height: their ensemble is weighted by each
+// replica's solid fraction there, as a run's own time average is (a replica with no grain at
+// a height does not pull the mean to 0).
+constexpr const char* kGrainAverages[] = {"vx", "vz", "d_mean", "shear_rate", "mu_p", "inertial_number"};
+
 // The dataset `name` of a replica's /profiles/ on `axis` (empty when it has none of the length of its z).
 std::vector<double> profileOn(const std::vector<NamedValues>& group, const std::string& name,
                               const std::vector<double>& axis) {
@@ -130,14 +135,26 @@ void writeEnsembleProfiles(const std::filesystem::path& folder, const std::vecto
       store.writeDoubles("/profiles/z", axis, first.unit);
       continue;
     }
-    std::vector<std::vector<double>> profiles;
-    for (const auto& group : groups)
-      if (auto profile = profileOn(group, first.name, axis); !profile.empty()) profiles.push_back(std::move(profile));
+    const bool of_grains = std::find(std::begin(kGrainAverages), std::end(kGrainAverages), first.name) !=
+                           std::end(kGrainAverages);
+    std::vector<std::vector<double>> profiles, weights;
+    for (const auto& group : groups) {
+      auto profile = profileOn(group, first.name, axis);
+      if (profile.empty()) continue;
+      profiles.push_back(std::move(profile));
+      weights.push_back(of_grains ? profileOn(group, "phi", axis) : std::vector<double>(axis.size(), 1.0));
+    }
     std::vector<double> average(axis.size()), error(axis.size());
     for (std::size_t i = 0; i < axis.size(); ++i) {
       std::vector<double> at_z;
-      for (const auto& profile : profiles) at_z.push_back(profile[i]);
-      average[i] = mean(at_z);
+      double weighted = 0.0, weight = 0.0;
+      for (std::size_t k = 0; k < profiles.size(); ++k) {
+        if (weights[k].empty() || weights[k][i] <= 0.0) continue;  // no grain of this replica ever here
+        at_z.push_back(profiles[k][i]);
+        weighted += weights[k][i] * profiles[k][i];
+        weight += weights[k][i];
+      }
+      average[i] = weight > 0.0 ? weighted / weight : 0.0;
       error[i] = standardError(at_z);
     }
     store.writeDoubles("/profiles/" + first.name, average, first.unit);

@@ -23,8 +23,10 @@
 //     replicas that did not.
 // FOLDER/profiles.h5 holds each /profiles/ dataset averaged over the replicas
 // on the first replica's z axis (the others interpolated linearly onto it,
-// their bed tops differ by a fraction of a grain), /profiles_stderr/ with the
-// standard error between replicas, and /meta/ (the first replica's resolved
+// their bed tops differ by a fraction of a grain; the grain averages v_x, v_z,
+// d_mean, shear rate, mu_p and I weighted by each replica's phi),
+// /profiles_stderr/ with the standard error between replicas (those with grains
+// there, for the grain averages), and /meta/ (the first replica's resolved
 // workflow, versions, the seeds). Each replica's series stays in its folder.
 #pragma once
 

@@ -6,8 +6,9 @@
   Q_s* their mean, `qs_star_stderr` the standard error between them (|a - b| / 2
   for two), `qs_star_stderr_within` sqrt(e_1^2 + e_2^2) / 2 from their own series
   errors, `wall_seconds` their sum; every /profiles/ dataset the mean of the
-  replicas' profiles on the first one's z axis (the second interpolated onto it)
-  and /profiles_stderr/ the standard error between them, to 1e-12. A wrong
+  replicas' profiles on the first one's z axis (the second interpolated onto it;
+  grain averages such as v_x weighted by each replica's phi) and /profiles_stderr/
+  the standard error between them, to 1e-12. A wrong
   average (one replica counted twice, the stderr of the mean taken as the standard
   deviation, or no interpolation) fails these tolerances.
 - `--resume` on the finished ensemble runs nothing and writes the same result.
@@ -35,6 +36,7 @@ import h5py  # noqa: E402
 import numpy as np  # noqa: E402
 
 SHORT = ["--set", "spinup_time=0.05", "--set", "average_time=0.1", "--set", "domain_length=9"]
+GRAIN_AVERAGES = {"vx", "vz", "d_mean", "shear_rate", "mu_p", "inertial_number"}
 failures = []
 
 
@@ -81,14 +83,27 @@ def check_profiles(out):
         z = files[0]["/profiles/z"][:]
         expect(np.array_equal(ensemble["/profiles/z"][:], z), "the ensemble's z is the first replica's")
         worst = 0.0
+        on_z = [lambda name: files[0]["/profiles"][name][:],
+                lambda name: np.interp(z, files[1]["/profiles/z"][:], files[1]["/profiles"][name][:])]
+        phi = np.array([replica("phi") for replica in on_z])
         for name in files[0]["/profiles"]:
             if name == "z":
                 continue
-            values = [files[0]["/profiles"][name][:], np.interp(z, files[1]["/profiles/z"][:], files[1]["/profiles"][name][:])]
+            values = np.array([replica(name) for replica in on_z])
+            weights = phi if name in GRAIN_AVERAGES else np.ones_like(values)
+            total = weights.sum(axis=0)
+            average = np.where(total > 0, (weights * values).sum(axis=0) / np.where(total > 0, total, 1), 0.0)
+            both = (weights > 0).all(axis=0)
+            error = np.where(both, np.abs(values[0] - values[1]) / 2, 0.0)
             scale = max(1e-300, np.abs(values).max())
-            worst = max(worst, np.abs(ensemble["/profiles"][name][:] - (values[0] + values[1]) / 2).max() / scale,
-                        np.abs(ensemble["/profiles_stderr"][name][:] - np.abs(values[0] - values[1]) / 2).max() / scale)
-        expect(worst < 1e-12, f"every profile and its stderr match the replicas' mean (worst {worst:.2g} of the scale)")
+            worst = max(worst, np.abs(ensemble["/profiles"][name][:] - average).max() / scale,
+                        np.abs(ensemble["/profiles_stderr"][name][:] - error).max() / scale)
+        expect(worst < 1e-12, f"every profile and its stderr match the replicas' (phi-weighted for grain averages) "
+                              f"mean (worst {worst:.2g} of the scale)")
+        top = z[(phi > 0).any(axis=0)].max()
+        vx = ensemble["/profiles/vx"][:]
+        expect(vx[np.searchsorted(z, top)] > 0, "v_x at the highest grain is a grain velocity, not pulled to 0 by an "
+                                               "empty replica")
         expect(json.loads(ensemble["/meta/seeds"][()]) == [1, 2] and "run" in json.loads(ensemble["/meta/workflow"][()]),
                "profiles.h5 records the seeds and the resolved workflow")
     for f in files:
