@@ -109,9 +109,7 @@ class SpecReader {
     try {
       Registry registry = builtinRegistry();
       const Workflow workflow = loadWithSets(spec.workflow, {}, registry);
-      const bool has_seed = std::any_of(workflow.parameters.begin(), workflow.parameters.end(),
-                                        [](const auto& parameter) { return parameter.name == "seed"; });
-      if (!has_seed)
+      if (!declaresSeed(workflow))
         error(node, "replicas", "replicas differ by their seed, but " + spec.workflow.string() +
                                     " declares no parameter `seed` (add `seed: {default: 1}` to its parameters)");
     } catch (const InputError&) {

@@ -177,6 +177,11 @@ std::filesystem::path replicaFolder(const std::filesystem::path& folder, std::ui
   return folder / "replicas" / fmt::format("seed{}", seed);
 }
 
+bool declaresSeed(const Workflow& workflow) {
+  const auto names = workflow.parameterNames();
+  return std::find(names.begin(), names.end(), "seed") != names.end();
+}
+
 std::vector<std::uint64_t> replicaSeeds(std::uint64_t first_seed, int replicas) {
   std::vector<std::uint64_t> seeds;
   for (int k = 0; k < replicas; ++k) seeds.push_back(first_seed + static_cast<std::uint64_t>(k));

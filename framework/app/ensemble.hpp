@@ -37,10 +37,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bedload/workflow/workflow.hpp"
+
 namespace bedload::app {
 
 // The run folder of the replica with seed `seed` of the ensemble in `folder`.
 std::filesystem::path replicaFolder(const std::filesystem::path& folder, std::uint64_t seed);
+
+// True when `workflow` declares the parameter `seed`, the one replicas vary.
+bool declaresSeed(const Workflow& workflow);
 
 // The seeds of K replicas from the workflow's seed.
 std::vector<std::uint64_t> replicaSeeds(std::uint64_t first_seed, int replicas);

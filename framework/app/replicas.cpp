@@ -46,9 +46,7 @@ struct EnsembleStart {
 EnsembleStart ensembleStart(const RunArguments& arguments) {
   Registry registry = builtinRegistry();
   const Workflow workflow = loadWithSets(arguments.workflow, arguments.overrides, registry);
-  const bool has_seed = std::any_of(workflow.parameters.begin(), workflow.parameters.end(),
-                                    [](const auto& parameter) { return parameter.name == "seed"; });
-  if (!has_seed)
+  if (!declaresSeed(workflow))
     throw InputError({arguments.workflow.string(), 1, 1}, "parameters.seed",
                      "--replicas runs the workflow with seeds seed, seed + 1, ..., but it declares no parameter "
                      "`seed` (add `seed: {default: 1}` to its parameters and use ${seed} as run.seed)");
