@@ -30,6 +30,9 @@ parameters:
   sample_steps: {default: 200, unit: "1", doc: DEM steps between profile samples}
   snapshot_interval: {default: 1.0, unit: s, doc: simulated time between particle snapshots}
   seed: {default: 1, unit: "1", doc: random seed of the bed}
+  drag_constant: {default: 0.4, unit: "1", doc: "a of the drag closure, C_D = (a + b / Re_p) (1 - phi)^-3.1 (the paper's 0.4; YADE's code has 0.44)"}
+  fluid_sampling: {default: sphere_average, doc: "fluid seen by a grain: sphere_average (over its volume) or centre_cell (YADE's)"}
+  drag_on_fixed: {default: true, doc: "the fixed bottom spheres take drag (false: mobile grains only, as YADE's scripts)"}
 plugins: [averager_slices, contact_spring_dashpot, drag_dallavalle, post_bed_structure, post_particle_snapshots, post_surface_diameter,
           post_transport_rate, stage_bedload_bed, stage_dem, stage_fluid_1d, stage_fluid_forces, turbulence_mixing_length]
 components:
@@ -40,6 +43,7 @@ components:
   drag:
     kind: drag_closure
     type: dallavalle_richardson_zaki
+    params: {a: "${drag_constant}"}
   mixing:
     kind: turbulence_model
     type: li_sawamoto
@@ -58,7 +62,7 @@ components:
   forces:
     kind: stage
     type: fluid_forces
-    params: {drag: drag, slope: 0.1}
+    params: {drag: drag, slope: 0.1, sampling: "${fluid_sampling}", drag_on_fixed: "${drag_on_fixed}"}
   dem:
     kind: stage
     type: dem

@@ -21,6 +21,12 @@ ParamDecl FluidForces::validParams() {
       .defaultValue(std::string("local"));
   decl.addDouble("imposed_solid_fraction", "phi for `hindrance: imposed`").unit("1").defaultValue(0.0).atLeast(0.0)
       .lessThan(0.74);
+  decl.addChoice("sampling", {"sphere_average", "centre_cell"},
+                 "fluid velocity and solid fraction seen by a sphere: averaged over its volume, or those of the cell "
+                 "holding its centre (YADE's)")
+      .defaultValue(std::string("sphere_average"));
+  decl.addBool("drag_on_fixed", "fixed spheres take drag (false: the mobile grains only, as YADE's scripts)")
+      .defaultValue(true);
   decl.addDouble("gravity", "|g|").unit("m/s^2").defaultValue(9.81).atLeast(0.0);
   decl.addDouble("slope", "tan(a) of the bed").unit("1").defaultValue(0.1).atLeast(0.0);
   return decl;
@@ -37,6 +43,8 @@ FluidForces::FluidForces(const ParamSet& params)
     : drag_(params.reference<DragClosure>("drag")),
       full_buoyancy_(params.getString("buoyancy") == "full"),
       imposed_hindrance_(params.getString("hindrance") == "imposed"),
+      centre_sampling_(params.getString("sampling") == "centre_cell"),
+      drag_on_fixed_(params.getBool("drag_on_fixed")),
       imposed_solid_fraction_(params.getDouble("imposed_solid_fraction")),
       gravity_(params.getDouble("gravity")),
       slope_(params.getDouble("slope")) {
@@ -93,6 +101,14 @@ double FluidForces::averageOver(const ColumnIntegrals::Moments& profile, std::si
   return column_->integrate(profile, placement_[i]) / placement_[i].volume;
 }
 
+// The fluid velocity and solid fraction that wet sphere i sees.
+FluidForces::SeenFluid FluidForces::seenFluid(const ColumnIntegrals::Moments& velocity,
+                                              const ColumnIntegrals::Moments& solid_fraction, std::size_t i) const {
+  if (!centre_sampling_) return {averageOver(velocity, i), averageOver(solid_fraction, i)};
+  const std::size_t cell = fluid_->grid.cellOf(particles_->position(2, static_cast<Eigen::Index>(i)));
+  return {fluid_->velocity[cell], exchange_->solid_fraction[cell]};
+}
+
 void FluidForces::execute(RunContext& context) {
   const double dt = context.nodeTimeStep();
   Particles& p = *particles_;
@@ -108,14 +124,21 @@ void FluidForces::execute(RunContext& context) {
   // Each particle on its own below (no sums across particles): any thread count gives the same values.
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    const double phi = isWet(i) ? averageOver(solid_fraction, i) : 0.0;
-    if (isWet(i)) fluid_velocity_[i] = averageOver(velocity, i);
+    double phi = 0.0;
+    if (isWet(i)) {
+      const SeenFluid seen = seenFluid(velocity, solid_fraction, i);
+      fluid_velocity_[i] = seen.velocity;
+      phi = seen.solid_fraction;
+    }
     const auto c = static_cast<Eigen::Index>(i);
     speed_[i] = (Eigen::Vector3d(fluid_velocity_[i], 0.0, 0.0) - p.velocity.col(c)).norm();
     diameter_[i] = 2.0 * p.radius[i];
     phi_[i] = std::min(imposed_hindrance_ ? imposed_solid_fraction_ : phi, 0.74);
   }
   drag_->dragFactors(speed_, diameter_, phi_, {fluid_->density, fluid_->kinematic_viscosity}, beta_);
+  if (!drag_on_fixed_)
+    for (std::size_t i = 0; i < n; ++i)
+      if (p.fixed[i] != 0) beta_[i] = 0.0;  // no drag, no share of the exchange or of its correction
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const auto c = static_cast<Eigen::Index>(i);

@@ -8,11 +8,19 @@
 //    of phi over the slices times the area equals the spheres' volume to 1e-12,
 //    and that of n<f_x> the total drag, for random positions crossing periodic
 //    boundaries and slice edges.
+//  - Sampling: in a fluid whose velocity steps from cell to cell, a sphere at
+//    rest takes the drag of the closure's formula at the exact volume average
+//    of the cells it spans (`sphere_average`, the shares from the cap volumes
+//    written out here) or at the value of its centre's cell (`centre_cell`),
+//    to 1e-12 relative (the two differ by 11 % here); with `drag_on_fixed:
+//    false` a fixed sphere takes none, and the exchange holds exactly the
+//    mobile sphere's momentum.
 //  - Ledger: in a two-way coupled run, momentum given to the grains (with what
 //    they are owed) equals momentum taken from the fluid at every coupling step
 //    to 1e-11 relative.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -53,6 +61,20 @@ double terminalVelocity(double d, double phi) {
   return (-b + std::sqrt(b * b + 4.0 * a * weight)) / (2.0 * a);
 }
 
+// fluid_forces with the closure above, full buoyancy on a level bed, the fluid sampled over each sphere.
+ParamSet forcesParams() {
+  ParamSet params;
+  params.setReference("drag", "drag", dallavalle());
+  params.set("buoyancy", std::string("full"));
+  params.set("hindrance", std::string("local"));
+  params.set("imposed_solid_fraction", 0.0);
+  params.set("sampling", std::string("sphere_average"));
+  params.set("drag_on_fixed", true);
+  params.set("gravity", kG);
+  params.set("slope", 0.0);
+  return params;
+}
+
 double settle(double d, const std::string& hindrance, double phi) {
   const double dt = 1.0e-4;
   test::NodeContext node_context(dt);
@@ -64,13 +86,9 @@ double settle(double d, const std::string& hindrance, double phi) {
   auto fluid = std::make_shared<FluidProfile>();  // water at rest from z = -3 m to 0.1 m
   fluid->grid = Grid1D::uniform(-3.0, 0.1, 310);
   fluid->velocity.assign(fluid->grid.cells(), 0.0);
-  ParamSet params;
-  params.setReference("drag", "drag", dallavalle());
-  params.set("buoyancy", std::string("full"));
+  ParamSet params = forcesParams();
   params.set("hindrance", hindrance);
   params.set("imposed_solid_fraction", phi);
-  params.set("gravity", kG);
-  params.set("slope", 0.0);
   plugins::FluidForces forces(params);
   forces.connectInput("particles", particles);
   forces.connectInput("fluid", fluid);
@@ -100,6 +118,77 @@ TEST(Settling, HinderedByAnImposedSolidFraction) {
   const double expected = terminalVelocity(d, phi);
   EXPECT_LT(expected, 0.6 * terminalVelocity(d, 0.0));  // hindrance matters here
   EXPECT_NEAR(settle(d, "imposed", phi), expected, 5e-3 * expected);
+}
+
+// Drag of the closure's formula (a = 0.4, b = 24.4, no hindrance) on a sphere at rest in a fluid at speed u.
+double dragAtRest(double d, double u) {
+  return 0.5 * kRhoF * std::numbers::pi * d * d / 4.0 * (0.4 * u * u + 24.4 * kNu * u / d);
+}
+
+// Volume of a sphere of radius r centred at 0 between heights a and b (clipped to the sphere).
+double sliceVolume(double r, double a, double b) {
+  const auto below = [r](double z) {
+    z = std::clamp(z, -r, r);
+    return std::numbers::pi * (r * r * (z + r) - (z * z * z + r * r * r) / 3.0);
+  };
+  return below(b) - below(a);
+}
+
+struct SampledDrag {
+  double mobile, fixed, exchanged;  // drag on each sphere (N), and x-momentum in the exchange per unit time (N)
+};
+
+// A mobile and a fixed 6 mm sphere at rest, both centred 0.1 mm below a cell face,
+// in a fluid whose velocity is 0.1 (k + 1) m/s in cell k of 3 mm.
+SampledDrag sampledDrag(const std::string& sampling, bool drag_on_fixed) {
+  const double dt = 1.0e-4, d = 6.0e-3;
+  test::NodeContext node_context(dt);
+  RunContext& context = node_context.get();
+  auto particles = std::make_shared<Particles>();
+  particles->box = {0.1, 0.1};
+  particles->addClass({"mobile", d, test::kDensity, false});
+  particles->addClass({"fixed", d, test::kDensity, true});
+  particles->add(0, Eigen::Vector3d(0.02, 0.05, 0.0119));
+  particles->add(1, Eigen::Vector3d(0.07, 0.05, 0.0119));
+  auto fluid = std::make_shared<FluidProfile>();
+  fluid->grid = Grid1D::uniform(0.0, 0.03, 10);
+  for (std::size_t k = 0; k < fluid->grid.cells(); ++k) fluid->velocity.push_back(0.1 * static_cast<double>(k + 1));
+  ParamSet params = forcesParams();
+  params.set("hindrance", std::string("imposed"));  // phi_p = 0: the drag depends on the fluid velocity only
+  params.set("sampling", sampling);
+  params.set("drag_on_fixed", drag_on_fixed);
+  plugins::FluidForces forces(params);
+  forces.connectInput("particles", particles);
+  forces.connectInput("fluid", fluid);
+  forces.initialize(context);
+  context.setNodeTimeStep(dt);
+  forces.execute(context);
+  const auto& exchange = dynamic_cast<const DragExchange&>(*forces.output("exchange"));
+  double exchanged = 0.0;
+  for (const double momentum : exchange.momentum) exchanged += momentum / dt;
+  return {particles->fluid_drag(0, 0), particles->fluid_drag(0, 1), exchanged};
+}
+
+TEST(Sampling, SphereAverageAndCentreCellGiveTheirClosedForms) {
+  const double d = 6.0e-3, r = 0.5 * d, centre = 0.0119;
+  double average = 0.0;  // the volume average of the steps over the sphere
+  for (int k = 0; k < 10; ++k)
+    average += 0.1 * (k + 1) * sliceVolume(r, 3e-3 * k - centre, 3e-3 * (k + 1) - centre);
+  average /= 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  const double at_centre = 0.1 * 4;  // cell 3 holds z = 11.9 mm
+  ASSERT_GT(std::abs(average / at_centre - 1.0), 0.1);  // the two samplings differ here
+  const SampledDrag averaged = sampledDrag("sphere_average", true), centred = sampledDrag("centre_cell", true);
+  EXPECT_NEAR(averaged.mobile, dragAtRest(d, average), 1e-12 * dragAtRest(d, average));
+  EXPECT_NEAR(centred.mobile, dragAtRest(d, at_centre), 1e-12 * dragAtRest(d, at_centre));
+  EXPECT_NEAR(centred.fixed, centred.mobile, 1e-12 * centred.mobile);  // fixed spheres dragged by default
+  EXPECT_NEAR(centred.exchanged, 2.0 * centred.mobile, 1e-12 * centred.mobile);
+}
+
+TEST(Sampling, FixedSpheresUndraggedWhenAsked) {
+  const SampledDrag drag = sampledDrag("sphere_average", false);
+  EXPECT_GT(drag.mobile, 0.0);
+  EXPECT_EQ(drag.fixed, 0.0);
+  EXPECT_NEAR(drag.exchanged, drag.mobile, 1e-12 * drag.mobile);
 }
 
 // A column of the slice profile of `particles` on slices of thickness h from z_bottom to z_top.

@@ -1,0 +1,19 @@
+# yaml-language-server: $schema=../schemas/workflow.schema.json
+#
+# The monodisperse reference with the modelling choices of YADE's
+# HydroForceEngine scripts, the code of the paper's runs, where ours differ
+# (README "Agreement with YADE" measures each): YADE's drag constant
+# a = 0.44 (the paper's text says 0.4), the fluid velocity and solid fraction
+# of the cell holding a grain's centre (ours: averaged over its volume), and
+# drag on the mobile grains only (ours: the fixed bottom spheres too).
+# tools/compare_yade runs it against YADE on the same beds:
+#   tools/compare_yade --workflow workflows/yade_equivalent.yaml --set drag_constant=0.44
+#   bedload run workflows/yade_equivalent.yaml --set theta=0.45
+format: bedload-workflow/1
+extends: monodisperse_reference.yaml
+name: yade_equivalent
+description: the monodisperse reference with YADE's drag constant, centre-cell sampling and no drag on fixed spheres
+parameters:
+  drag_constant: {default: 0.44, unit: "1", doc: "a of the drag closure (YADE's HydroForceEngine: 0.44)"}
+  fluid_sampling: {default: centre_cell, doc: "fluid seen by a grain: the cell of its centre, as YADE"}
+  drag_on_fixed: {default: false, doc: "YADE's scripts drag the mobile grains only"}
