@@ -13,6 +13,7 @@ add_executable(bedload_tests
   plugins/test_drag_closures.cpp
   plugins/test_plugin_loader.cpp
   plugins/test_surface_diameter.cpp
+  plugins/test_transient.cpp
   plugins/test_predictive_model.cpp
   verification/test_settling_sphere.cpp
   verification/test_dem_contacts.cpp
@@ -32,7 +33,7 @@ target_link_libraries(bedload_tests PRIVATE bedload::framework GTest::gtest_main
   contact_spring_dashpot_objects stage_dem_objects stage_binary_collision_objects stage_granular_bed_objects
   stage_fluid_1d_objects stage_fluid_forces_objects turbulence_mixing_length_objects averager_slices_objects
   stage_bedload_bed_objects post_surface_diameter_objects post_predictive_model_objects
-  post_bed_structure_objects)
+  post_bed_structure_objects post_transport_rate_objects)
 target_compile_definitions(bedload_tests PRIVATE
   BEDLOAD_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_plugins"
   BEDLOAD_BUILD_PLUGIN_DIR="${BEDLOAD_PLUGIN_OUTPUT_DIRECTORY}")

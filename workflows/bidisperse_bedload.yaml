@@ -33,6 +33,7 @@ parameters:
   drag_constant: {default: 0.4, unit: "1", doc: "a of the drag closure, C_D = (a + b / Re_p) (1 - phi)^-3.1 (the paper's 0.4; YADE's code has 0.44)"}
   fluid_sampling: {default: sphere_average, doc: "fluid seen by a grain: sphere_average (over its volume) or centre_cell (YADE's)"}
   drag_on_fixed: {default: true, doc: "the fixed bottom spheres take drag (false: mobile grains only, as YADE's scripts)"}
+  mixing_phi_max: {default: 0.61, unit: "1", doc: "phi_max of the Li & Sawamoto mixing length (the paper's 0.61; YADE's HydroForceEngine default 0.64)"}
 plugins: [averager_slices, contact_spring_dashpot, drag_dallavalle, post_bed_structure, post_particle_snapshots, post_surface_diameter,
           post_transport_rate, stage_bedload_bed, stage_dem, stage_fluid_1d, stage_fluid_forces, turbulence_mixing_length]
 components:
@@ -47,6 +48,7 @@ components:
   mixing:
     kind: turbulence_model
     type: li_sawamoto
+    params: {phi_max: "${mixing_phi_max}"}
   bed:
     kind: stage
     type: bedload_bed

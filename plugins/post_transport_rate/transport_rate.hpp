@@ -9,6 +9,13 @@
 // Schedule it right after the averager, at the same interval. With the DEM's
 // series connected (`dem_series`), each row also carries the DEM's latest
 // kinetic energy and largest overlap, so /series/ holds the run's one record.
+// Steady state: the series (spin-up included) in batch means of
+// `transient_batch` samples gives the transient's end by MSER (transient.hpp),
+// `transient_end` in the summary. When `average_start` falls before it, the
+// summary gives the transient's bias of the mean (against the mean of the
+// steady part, `transient_bias_qs_star`), and the run warns (log and the
+// summary's `warnings`) when that exceeds twice the steady part's standard
+// error (10 block means).
 #pragma once
 
 #include <memory>
@@ -34,9 +41,15 @@ class TransportRate : public Node {
   void restoreState(const StateReader& in, RunContext& context) override;
 
  private:
+  void addToBatch(double time, double rate);
+  void checkSteadyState(RunContext& context, double mean) const;
+
   double scale_, average_start_;
-  std::int64_t blocks_;
+  std::int64_t blocks_, transient_batch_;
   std::vector<double> averaged_;  // Q_s of the samples in the average
+  std::vector<double> batch_means_, batch_start_times_;  // of the whole series, for the transient
+  double batch_sum_ = 0.0;
+  std::int64_t batch_count_ = 0;
   std::shared_ptr<TimeSeries> series_;
   const TimeSeries* dem_series_ = nullptr;
 };

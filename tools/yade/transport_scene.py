@@ -104,10 +104,15 @@ def main(match):
     START_TIME = O.time
     SCENE.match_stiffness()
     steps_before = O.iter
+    reported = 0
     while O.time - START_TIME < match["end_time"] - 1e-12:
         O.run(1000, True)
         if not all(math.isfinite(q) for q in RECORD["qs_star"][-5:]):
             raise SystemExit(f"transport_scene: Q_s* not finite at t = {O.time - START_TIME:.4g} s")
+        if int(O.time - START_TIME) > reported:  # progress, once per simulated second
+            reported = int(O.time - START_TIME)
+            print(f"transport_scene: t = {reported} s of {match['end_time']:.4g}, Q_s* {RECORD['qs_star'][-1]:.3f}, "
+                  f"{time.perf_counter() - start:.0f} s wall", flush=True)
     with open(match["out"], "w") as stream:
         json.dump(result(time.perf_counter() - start, O.iter - steps_before), stream)
 
