@@ -75,6 +75,16 @@ ParamSet forcesParams() {
   return params;
 }
 
+// fluid_forces with `params`, connected to the spheres and the fluid and initialised.
+std::unique_ptr<plugins::FluidForces> connectedForces(const ParamSet& params, std::shared_ptr<Particles> particles,
+                                                      std::shared_ptr<FluidProfile> fluid, RunContext& context) {
+  auto forces = std::make_unique<plugins::FluidForces>(params);
+  forces->connectInput("particles", std::move(particles));
+  forces->connectInput("fluid", std::move(fluid));
+  forces->initialize(context);
+  return forces;
+}
+
 double settle(double d, const std::string& hindrance, double phi) {
   const double dt = 1.0e-4;
   test::NodeContext node_context(dt);
@@ -89,17 +99,14 @@ double settle(double d, const std::string& hindrance, double phi) {
   ParamSet params = forcesParams();
   params.set("hindrance", hindrance);
   params.set("imposed_solid_fraction", phi);
-  plugins::FluidForces forces(params);
-  forces.connectInput("particles", particles);
-  forces.connectInput("fluid", fluid);
-  forces.initialize(context);
+  const auto forces = connectedForces(params, particles, fluid, context);
   auto law = test::springDashpot(0.5, 0.4, 1.0e4);
   law->prepare(*particles);
   DemEngine engine(*particles, law, test::settingsWithGravity(Eigen::Vector3d(0.0, 0.0, -kG), 0.3 * d));
   engine.initialize();
   context.setNodeTimeStep(dt);
   for (std::int64_t step = 1; step <= 15000; ++step) {
-    forces.execute(context);
+    forces->execute(context);
     engine.step(dt, step);
   }
   EXPECT_GT(particles->position(2, 0), -3.0 + d) << "the sphere left the fluid";
@@ -157,13 +164,10 @@ SampledDrag sampledDrag(const std::string& sampling, bool drag_on_fixed) {
   params.set("hindrance", std::string("imposed"));  // phi_p = 0: the drag depends on the fluid velocity only
   params.set("sampling", sampling);
   params.set("drag_on_fixed", drag_on_fixed);
-  plugins::FluidForces forces(params);
-  forces.connectInput("particles", particles);
-  forces.connectInput("fluid", fluid);
-  forces.initialize(context);
+  const auto forces = connectedForces(params, particles, fluid, context);
   context.setNodeTimeStep(dt);
-  forces.execute(context);
-  const auto& exchange = dynamic_cast<const DragExchange&>(*forces.output("exchange"));
+  forces->execute(context);
+  const auto& exchange = dynamic_cast<const DragExchange&>(*forces->output("exchange"));
   double exchanged = 0.0;
   for (const double momentum : exchange.momentum) exchanged += momentum / dt;
   return {particles->fluid_drag(0, 0), particles->fluid_drag(0, 1), exchanged};

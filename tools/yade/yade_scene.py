@@ -99,7 +99,7 @@ class Scene:
 
     def __init__(self, match, extra_engines=()):
         """match: checkpoint, bottom and free_surface (m, the fluid's domain), normal_stiffness (k_n of two large
-        grains, N/m), own_time_step. extra_engines: engines run before the integrator (after the fluid solve)."""
+        grains, N/m), own_time_step, optionally phi_max (of the mixing length; the engine's default is 0.64). extra_engines: engines run before the integrator (after the fluid solve)."""
         checkpoint = read_checkpoint(match["checkpoint"])
         workflow = checkpoint["workflow"]
         contacts, fluid, bed = (params_of(workflow, name) for name in ("linear_spring_dashpot", "fluid_1d",
@@ -128,6 +128,8 @@ class Scene:
             zRef=bottom + self.shift, gravity=gravity, deltaZ=self.dz, expoRZ=3.1, lift=False, nCell=self.n_cells + 1,
             vCell=self.length * self.length * self.dz, radiusPart=self.large_radius, ids=self.mobile_ids,
             ompThreads=1)
+        if "phi_max" in match:  # the mixing length's phi_max, instead of the engine's default
+            self.hydro.phiMax = match["phi_max"]
         engines = [
             ForceResetter(),
             InsertionSortCollider([Bo1_Sphere_Aabb()], allowBiggerThanPeriod=True),
