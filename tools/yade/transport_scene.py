@@ -15,7 +15,8 @@
 #     Q_s = sum_i V_i v_x,i / (L_x L_y),   Q_s* = Q_s / sqrt((rho_p / rho_f - 1) g d_l^3)
 # (the volume integral of phi <v_x>, as bedload's transport_rate), and from
 # average_start on the engine's profiles (phiPart, vPart, vxFluid, the cell
-# averages of the mobile spheres and the fluid) and the Shields number from the
+# averages of the spheres and the fluid; <v_x> averaged in time with phi as
+# weight, as bedload's) and the Shields number from the
 # largest Reynolds stress, max_z R_xz / ((rho_p - rho_f) g cos(a) d_l), as
 # bedload's theta_reynolds. Written: the Q_s* series, its mean over the
 # average with the standard error of 1 s block means, the mean profiles on
@@ -36,7 +37,7 @@ from yade_scene import Scene  # noqa: E402
 
 SAMPLE_INTERVAL = 0.1
 BLOCK_SECONDS = 1.0
-SCENE, MATCH, RECORD = None, None, {"t": [], "qs_star": [], "phi": [], "vx": [], "u_fluid": [], "theta": []}
+SCENE, MATCH, RECORD = None, None, {"t": [], "qs_star": [], "phi": [], "phi_vx": [], "u_fluid": [], "theta": []}
 
 
 def solve_fluid():
@@ -60,8 +61,10 @@ def sample():
     if t < MATCH["average_start"] - 1e-9:
         return
     cells = SCENE.n_cells
-    RECORD["phi"].append(list(SCENE.hydro.phiPart)[:cells])
-    RECORD["vx"].append([velocity[0] for velocity in SCENE.hydro.vPart][:cells])  # vxPart is not filled in 2023.02a
+    phi = list(SCENE.hydro.phiPart)[:cells]
+    RECORD["phi"].append(phi)
+    # phi <v_x>, so that the time average is phi-weighted as bedload's (vxPart is not filled in 2023.02a)
+    RECORD["phi_vx"].append([f * velocity[0] for f, velocity in zip(phi, SCENE.hydro.vPart)])
     fluid_nodes = list(SCENE.hydro.vxFluid)  # 0 at the bottom, then the cells
     RECORD["u_fluid"].append(fluid_nodes[1:cells + 1])
     fluid = SCENE.fluid
@@ -83,11 +86,12 @@ def result(wall_seconds, steps):
     t, qs = RECORD["t"], RECORD["qs_star"]
     averaged = [v for ti, v in zip(t, qs) if ti >= MATCH["average_start"] - 1e-9]
     z = [SCENE.checkpoint_bottom + (k + 0.5) * SCENE.dz for k in range(SCENE.n_cells)]
+    phi, phi_vx = np.mean(RECORD["phi"], axis=0), np.mean(RECORD["phi_vx"], axis=0)
+    vx = np.divide(phi_vx, phi, out=np.zeros_like(phi), where=phi > 0)  # phi-weighted time average
     return {"qs_star": float(np.mean(averaged)), "qs_star_stderr_within": block_error(t, qs, MATCH["average_start"]),
             "theta_reynolds": float(np.mean(RECORD["theta"])),
             "series": {"t": t, "qs_star": qs},
-            "profiles": {"z": z, "phi": np.mean(RECORD["phi"], axis=0).tolist(),
-                         "vx": np.mean(RECORD["vx"], axis=0).tolist(),
+            "profiles": {"z": z, "phi": phi.tolist(), "vx": vx.tolist(),
                          "u_fluid": np.mean(RECORD["u_fluid"], axis=0).tolist()},
             "average_start": MATCH["average_start"], "end_time": MATCH["end_time"],
             "wall_seconds": wall_seconds, "steps": steps, "dt": (O.time - START_TIME) / max(steps, 1),
