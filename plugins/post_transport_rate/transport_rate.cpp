@@ -80,7 +80,7 @@ void TransportRate::addToBatch(double time, double rate) {
 namespace {
 
 // Standard error of the mean of `values` from `blocks` consecutive block means (none if a block would be empty).
-std::optional<double> blockStandardError(const std::vector<double>& values, std::size_t blocks) {
+std::optional<double> blockStandardError(std::span<const double> values, std::size_t blocks) {
   const std::size_t per_block = values.size() / blocks;
   if (per_block == 0 || blocks < 2) return std::nullopt;
   double sum = 0.0, sum_squares = 0.0;
@@ -114,7 +114,7 @@ void TransportRate::checkSteadyState(RunContext& context, double mean) const {
   if (truncation == batch_means_.size() / 2)
     summary["transient_end_note"] = "the series drifts up to its half at least: the transient may be longer";
   if (average_start_ + 1e-12 >= end) return;
-  const std::vector<double> steady(batch_means_.begin() + static_cast<std::ptrdiff_t>(truncation), batch_means_.end());
+  const std::span<const double> steady = std::span(batch_means_).subspan(truncation);
   const double bias = mean - meanOf(steady);
   summary["transient_bias_qs_star"] = bias * scale_;
   const double noise = blockStandardError(steady, std::min<std::size_t>(10, steady.size())).value_or(0.0);

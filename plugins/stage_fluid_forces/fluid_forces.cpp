@@ -105,7 +105,7 @@ double FluidForces::averageOver(const ColumnIntegrals::Moments& profile, std::si
 FluidForces::SeenFluid FluidForces::seenFluid(const ColumnIntegrals::Moments& velocity,
                                               const ColumnIntegrals::Moments& solid_fraction, std::size_t i) const {
   if (!centre_sampling_) return {averageOver(velocity, i), averageOver(solid_fraction, i)};
-  const std::size_t cell = fluid_->grid.cellOf(particles_->position(2, static_cast<Eigen::Index>(i)));
+  const std::size_t cell = column_->cellAt(particles_->position(2, static_cast<Eigen::Index>(i)));
   return {fluid_->velocity[cell], exchange_->solid_fraction[cell]};
 }
 

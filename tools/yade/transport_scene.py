@@ -85,7 +85,7 @@ def block_error(t, values, start):
 def result(wall_seconds, steps):
     t, qs = RECORD["t"], RECORD["qs_star"]
     averaged = [v for ti, v in zip(t, qs) if ti >= MATCH["average_start"] - 1e-9]
-    z = [SCENE.checkpoint_bottom + (k + 0.5) * SCENE.dz for k in range(SCENE.n_cells)]
+    z = [SCENE.bottom + (k + 0.5) * SCENE.dz for k in range(SCENE.n_cells)]
     phi, phi_vx = np.mean(RECORD["phi"], axis=0), np.mean(RECORD["phi_vx"], axis=0)
     vx = np.divide(phi_vx, phi, out=np.zeros_like(phi), where=phi > 0)  # phi-weighted time average
     return {"qs_star": float(np.mean(averaged)), "qs_star_stderr_within": block_error(t, qs, MATCH["average_start"]),
@@ -103,7 +103,6 @@ def main(match):
     global SCENE, MATCH, START_TIME
     MATCH = match
     SCENE = Scene(match, extra_engines=[PyRunner(command="sample()", virtPeriod=SAMPLE_INTERVAL, initRun=False)])
-    SCENE.checkpoint_bottom = match["bottom"]
     start = time.perf_counter()
     START_TIME = O.time
     SCENE.match_stiffness()

@@ -111,21 +111,21 @@ class Scene:
         self.large_radius = float(checkpoint["radius"][checkpoint["fixed"] == 0].max())
         self.length = bed["domain_length"] * bed["d_small"]
         self.particle_density = bed["density"]
-        bottom, top, self.n_cells = match["bottom"], match["free_surface"], int(fluid["n_cells"])
-        self.dz = (top - bottom) / self.n_cells
+        self.bottom, top, self.n_cells = match["bottom"], match["free_surface"], int(fluid["n_cells"])
+        self.dz = (top - self.bottom) / self.n_cells
         self.target_kn = match["normal_stiffness"]
         self.material = O.materials.append(
             ViscElMat(en=contacts["restitution"], et=0.0, young=self.target_kn / (2 * self.large_radius),
                       poisson=contacts["tangential_ratio"], density=bed["density"],
                       frictionAngle=math.atan(contacts["friction"])))
         O.periodic = True
-        height = 4.0 * (top - bottom)
-        self.shift = 0.25 * height - bottom
+        height = 4.0 * (top - self.bottom)
+        self.shift = 0.25 * height - self.bottom
         O.cell.setBox(self.length, self.length, height)
         self.mobile_ids = add_spheres(checkpoint, self.material, self.shift)
         self.hydro = HydroForceEngine(
             densFluid=fluid["fluid_density"], viscoDyn=fluid["kinematic_viscosity"] * fluid["fluid_density"],
-            zRef=bottom + self.shift, gravity=gravity, deltaZ=self.dz, expoRZ=3.1, lift=False, nCell=self.n_cells + 1,
+            zRef=self.bottom + self.shift, gravity=gravity, deltaZ=self.dz, expoRZ=3.1, lift=False, nCell=self.n_cells + 1,
             vCell=self.length * self.length * self.dz, radiusPart=self.large_radius, ids=self.mobile_ids,
             ompThreads=1)
         if "phi_max" in match:  # the mixing length's phi_max, instead of the engine's default

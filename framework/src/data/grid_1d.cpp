@@ -24,11 +24,6 @@ Grid1D Grid1D::stretched(double bottom, double top, std::size_t cells, double ra
   return Grid1D(std::move(faces));
 }
 
-std::size_t Grid1D::cellOf(double z) const {
-  const auto above = static_cast<std::size_t>(std::upper_bound(faces_.begin(), faces_.end(), z) - faces_.begin());
-  return std::clamp<std::size_t>(above, 1, cells()) - 1;
-}
-
 double Grid1D::interpolate(const std::vector<double>& centred, double z) const {
   if (z <= centres_.front()) return centred.front();
   if (z >= centres_.back()) return centred.back();

@@ -22,8 +22,6 @@ class BEDLOAD_API Grid1D {
   double height(std::size_t cell) const { return faces_[cell + 1] - faces_[cell]; }
   double bottom() const { return faces_.front(); }
   double top() const { return faces_.back(); }
-  // The cell holding z (the bottom cell below the grid, the top cell above it).
-  std::size_t cellOf(double z) const;
   // Linear interpolation of cell-centred values at z (constant beyond the outer centres).
   double interpolate(const std::vector<double>& centred, double z) const;
 

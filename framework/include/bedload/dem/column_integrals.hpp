@@ -41,6 +41,9 @@ class BEDLOAD_API ColumnIntegrals {
   };
   Placement place(double z0, double r) const;
 
+  // The cell holding height z (the bottom cell below the grid, the top cell above it).
+  std::size_t cellAt(double z) const { return cellOf(z - middle_); }
+
   // Prefix moments of a profile (one value per cell), for integrate().
   struct Moments {
     std::array<std::vector<double>, 3> prefix;  // Q_j at the faces
