@@ -2,8 +2,12 @@
 //
 // li_sawamoto: the paper's (Li & Sawamoto 1995; Chassagne et al. 2020, eq. 4),
 //     l_m(z) = kappa * integral_{z_b}^{z} (phi_max - phi(z')) / phi_max dz',
-//   from the bottom z_b of the fluid domain (phi clipped to phi_max, so the
-//   length grows only where the bed is not packed); kappa = 0.41, phi_max = 0.61.
+//   kappa = 0.41, phi_max = 0.61. `origin` says where the integral starts:
+//   fluid_bottom: z_b is the bottom of the fluid domain and phi is clipped to
+//     phi_max, so the length grows in every loose pocket of the bed;
+//   top_of_packing: z_b is the highest face where phi reaches phi_max, and
+//     l_m = 0 below it: all the bed under that face counts as packed. This is
+//     YADE's HydroForceEngine (ilm = 2), the code of the paper's runs.
 // prandtl: clear water over a wall, l_m = kappa (z - z_b + z_0), with the
 //   Nikuradse roughness length z_0 = k_s / 30 for a rough wall (0: smooth).
 //   kappa = 0 gives laminar flow.
@@ -24,7 +28,10 @@ class LiSawamoto : public TurbulenceModel {
                     std::span<double> mixing_length) const override;
 
  private:
+  std::size_t firstOpenFace(std::span<const double> solid_fraction) const;
+
   double kappa_, phi_max_;
+  bool from_top_of_packing_;
 };
 
 class Prandtl : public TurbulenceModel {

@@ -143,11 +143,16 @@ TEST(ClearWater, SameSteadyStateWithStepsHundredTimesApart) {
   for (std::size_t k = 0; k < a.size(); ++k) EXPECT_NEAR(a[k], b[k], 1e-8 * b.back()) << "cell " << k;
 }
 
-TEST(MixingLength, LiSawamotoIntegratesTheOpenFraction) {
+plugins::LiSawamoto liSawamoto(const std::string& origin) {
   ParamSet params;
   params.set("kappa", 0.41);
   params.set("phi_max", 0.61);
-  const plugins::LiSawamoto model(params);
+  params.set("origin", origin);
+  return plugins::LiSawamoto(params);
+}
+
+TEST(MixingLength, LiSawamotoIntegratesTheOpenFraction) {
+  const plugins::LiSawamoto model = liSawamoto("fluid_bottom");
   const Grid1D grid = Grid1D::uniform(0.0, 0.01, 100);
   // Packed (phi_max) below z = 4 mm, then phi falling linearly to 0 at 6 mm, clear water above.
   std::vector<double> phi(grid.faces().size()), length(grid.faces().size());
@@ -160,6 +165,37 @@ TEST(MixingLength, LiSawamotoIntegratesTheOpenFraction) {
     const double z = grid.faces()[f];
     const double open = z <= 0.004 ? 0.0 : z >= 0.006 ? 0.001 + (z - 0.006) : std::pow(z - 0.004, 2) / (2.0 * 0.002);
     EXPECT_NEAR(length[f], 0.41 * open, 1e-12) << "z = " << z;
+  }
+}
+
+// A bed packed (phi_max) up to 2 mm, a loose pocket (phi 0.3) from 2 to 3 mm, packed again up to 4 mm,
+// then phi falling linearly to 0 at 6 mm. Integrated from the fluid's bottom the pocket adds
+// kappa * 0.0009 * (0.61 - 0.3) / 0.61; from the top of the packing it adds nothing. A model that
+// ignored `origin` misses by 1.9e-4 m; one that started a face late, by 1e-6 m.
+TEST(MixingLength, LiSawamotoFromTheTopOfThePacking) {
+  const Grid1D grid = Grid1D::uniform(0.0, 0.01, 100);
+  std::vector<double> phi(grid.faces().size());
+  for (std::size_t f = 0; f < phi.size(); ++f) {
+    const double z = grid.faces()[f];
+    const bool pocket = z > 0.0020 + 1e-12 && z < 0.0030 - 1e-12;
+    phi[f] = pocket ? 0.3 : z <= 0.004 ? 0.61 : z >= 0.006 ? 0.0 : 0.61 * (0.006 - z) / 0.002;
+  }
+  const auto lengths = [&](const std::string& origin) {
+    std::vector<double> length(phi.size());
+    liSawamoto(origin).mixingLength(grid, phi, length);
+    return length;
+  };
+  const auto from_bottom = lengths("fluid_bottom"), from_packing = lengths("top_of_packing");
+  // The pocket's faces at 2.1 ... 2.9 mm hold phi 0.3, and the trapezoids at its edges take half of
+  // their interval: 0.9 mm open by (0.61 - 0.3) / 0.61.
+  const double pocket = 0.0009 * (0.61 - 0.3) / 0.61;
+  for (std::size_t f = 0; f < phi.size(); ++f) {
+    const double z = grid.faces()[f];
+    const double above = z <= 0.004 ? 0.0 : z >= 0.006 ? 0.001 + (z - 0.006) : std::pow(z - 0.004, 2) / (2.0 * 0.002);
+    EXPECT_NEAR(from_packing[f], 0.41 * above, 1e-12) << "z = " << z;
+    if (z >= 0.0030 - 1e-12) {
+      EXPECT_NEAR(from_bottom[f], 0.41 * (pocket + above), 1e-12) << "z = " << z;
+    }
   }
 }
 
