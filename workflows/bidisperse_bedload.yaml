@@ -7,7 +7,8 @@
 # whose depth above the bed top sets the Shields number theta on d_l.
 # Physics: spring-dashpot contacts (e = 0.5 with the clipping, mu_g = 0.4,
 # k_n = 1e4 P_max d), Dallavalle drag with Richardson-Zaki hindrance,
-# buoyancy normal to the bed, Li & Sawamoto mixing length; the fluid is
+# buoyancy normal to the bed, Li & Sawamoto mixing length from the top of
+# the packing (as the paper's code, YADE's HydroForceEngine); the fluid is
 # solved every 1e-2 s in steps of 1e-5 s on the slices' grid, so every
 # profile in profiles.h5 shares /profiles/z (z = 0 at the bed top at rest).
 # Protocol: spin-up, then time averages over average_time (the paper: 20 s
@@ -32,8 +33,8 @@ parameters:
   seed: {default: 1, unit: "1", doc: random seed of the bed}
   drag_constant: {default: 0.4, unit: "1", doc: "a of the drag closure, C_D = (a + b / Re_p) (1 - phi)^-3.1 (the paper's 0.4; YADE's code has 0.44)"}
   fluid_sampling: {default: sphere_average, doc: "fluid seen by a grain: sphere_average (over its volume) or centre_cell (YADE's)"}
-  drag_on_fixed: {default: true, doc: "the fixed bottom spheres take drag (false: mobile grains only, as YADE's scripts)"}
   mixing_phi_max: {default: 0.61, unit: "1", doc: "phi_max of the Li & Sawamoto mixing length (the paper's 0.61; YADE's HydroForceEngine default 0.64)"}
+  mixing_origin: {default: top_of_packing, doc: "start of the mixing-length integral: top_of_packing (the highest point where phi reaches phi_max, as YADE's HydroForceEngine, the paper's code), or fluid_bottom"}
 plugins: [averager_slices, contact_spring_dashpot, drag_dallavalle, post_bed_structure, post_particle_snapshots, post_surface_diameter,
           post_transport_rate, stage_bedload_bed, stage_dem, stage_fluid_1d, stage_fluid_forces, turbulence_mixing_length]
 components:
@@ -48,7 +49,7 @@ components:
   mixing:
     kind: turbulence_model
     type: li_sawamoto
-    params: {phi_max: "${mixing_phi_max}"}
+    params: {phi_max: "${mixing_phi_max}", origin: "${mixing_origin}"}
   bed:
     kind: stage
     type: bedload_bed
@@ -64,7 +65,7 @@ components:
   forces:
     kind: stage
     type: fluid_forces
-    params: {drag: drag, slope: 0.1, sampling: "${fluid_sampling}", drag_on_fixed: "${drag_on_fixed}"}
+    params: {drag: drag, slope: 0.1, sampling: "${fluid_sampling}"}
   dem:
     kind: stage
     type: dem

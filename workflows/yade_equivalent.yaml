@@ -4,18 +4,19 @@
 # HydroForceEngine scripts, the code of the paper's runs, where ours differ
 # (README "Agreement with YADE" measures each): YADE's drag constant
 # a = 0.44 (the paper's text says 0.4), the fluid velocity and solid fraction
-# of the cell holding a grain's centre (ours: averaged over its volume), drag
-# on the mobile grains only (ours: the fixed bottom spheres too), and the
-# engine's default phi_max = 0.64 in the mixing length (the paper: 0.61).
+# of the cell holding a grain's centre (ours: averaged over its volume), and
+# the engine's default phi_max = 0.64 in the mixing length (the paper: 0.61),
+# integrated from the highest point where the bed reaches phi_max, as the
+# engine does and the paper's workflows do.
 # tools/compare_yade runs it against YADE on the same beds:
 #   tools/compare_yade --thetas 0.45
 #   bedload run workflows/yade_equivalent.yaml --set theta=0.45
 format: bedload-workflow/1
 extends: monodisperse_reference.yaml
 name: yade_equivalent
-description: the monodisperse reference with YADE's drag constant, centre-cell sampling, no drag on fixed spheres and phi_max 0.64
+description: the monodisperse reference with YADE's drag constant, centre-cell sampling and phi_max 0.64
 parameters:
   drag_constant: {default: 0.44, unit: "1", doc: "a of the drag closure (YADE's HydroForceEngine: 0.44)"}
   fluid_sampling: {default: centre_cell, doc: "fluid seen by a grain: the cell of its centre, as YADE"}
-  drag_on_fixed: {default: false, doc: "YADE's scripts drag the mobile grains only"}
+  mixing_origin: {default: top_of_packing, doc: "YADE's HydroForceEngine integrates from the highest cell at phi_max"}
   mixing_phi_max: {default: 0.64, unit: "1", doc: "phiMax of YADE's HydroForceEngine (its default)"}

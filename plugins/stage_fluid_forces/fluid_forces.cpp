@@ -25,8 +25,6 @@ ParamDecl FluidForces::validParams() {
                  "fluid velocity and solid fraction seen by a sphere: averaged over its volume, or those of the cell "
                  "holding its centre (YADE's)")
       .defaultValue(std::string("sphere_average"));
-  decl.addBool("drag_on_fixed", "fixed spheres take drag (false: the mobile grains only, as YADE's scripts)")
-      .defaultValue(true);
   decl.addDouble("gravity", "|g|").unit("m/s^2").defaultValue(9.81).atLeast(0.0);
   decl.addDouble("slope", "tan(a) of the bed").unit("1").defaultValue(0.1).atLeast(0.0);
   return decl;
@@ -44,7 +42,6 @@ FluidForces::FluidForces(const ParamSet& params)
       full_buoyancy_(params.getString("buoyancy") == "full"),
       imposed_hindrance_(params.getString("hindrance") == "imposed"),
       centre_sampling_(params.getString("sampling") == "centre_cell"),
-      drag_on_fixed_(params.getBool("drag_on_fixed")),
       imposed_solid_fraction_(params.getDouble("imposed_solid_fraction")),
       gravity_(params.getDouble("gravity")),
       slope_(params.getDouble("slope")) {
@@ -90,23 +87,26 @@ void FluidForces::depositInBlocks(Weight&& weight, std::vector<double>& out) con
   for (auto& part : parts) part.finish(out);
 }
 
-// Deposits sum_p weight(p) w_pk of the spheres into `out`, w_pk = V_pk / V_p (wet).
+// Deposits each wet sphere's weight(p) into the cells it samples: sum_p weight(p) w_pk,
+// w_pk = V_pk / V_p, or (centre_cell) all of it into the cell of its centre, in particle order.
 template <class Weight>
 void FluidForces::depositShares(Weight&& weight, std::vector<double>& out) const {
-  depositInBlocks([&](std::size_t i) { return weight(i) / placement_[i].volume; }, out);
+  if (!centre_sampling_) {
+    depositInBlocks([&](std::size_t i) { return weight(i) / placement_[i].volume; }, out);
+    return;
+  }
+  for (std::size_t i = 0; i < placement_.size(); ++i)
+    if (isWet(i)) out[centreCell(i)] += weight(i);
 }
 
-// sum_k q_k w_pk: the profile q averaged over sphere p.
-double FluidForces::averageOver(const ColumnIntegrals::Moments& profile, std::size_t i) const {
+std::size_t FluidForces::centreCell(std::size_t i) const {
+  return column_->cellAt(particles_->position(2, static_cast<Eigen::Index>(i)));
+}
+
+// What wet sphere i sees of a per-cell profile q: sum_k q_k w_pk, or (centre_cell) q of its centre's cell.
+double FluidForces::seenBy(const ColumnIntegrals::Moments& profile, std::size_t i) const {
+  if (centre_sampling_) return profile.value[centreCell(i)];
   return column_->integrate(profile, placement_[i]) / placement_[i].volume;
-}
-
-// The fluid velocity and solid fraction that wet sphere i sees.
-FluidForces::SeenFluid FluidForces::seenFluid(const ColumnIntegrals::Moments& velocity,
-                                              const ColumnIntegrals::Moments& solid_fraction, std::size_t i) const {
-  if (!centre_sampling_) return {averageOver(velocity, i), averageOver(solid_fraction, i)};
-  const std::size_t cell = column_->cellAt(particles_->position(2, static_cast<Eigen::Index>(i)));
-  return {fluid_->velocity[cell], exchange_->solid_fraction[cell]};
 }
 
 void FluidForces::execute(RunContext& context) {
@@ -126,9 +126,8 @@ void FluidForces::execute(RunContext& context) {
   for (std::size_t i = 0; i < n; ++i) {
     double phi = 0.0;
     if (isWet(i)) {
-      const SeenFluid seen = seenFluid(velocity, solid_fraction, i);
-      fluid_velocity_[i] = seen.velocity;
-      phi = seen.solid_fraction;
+      fluid_velocity_[i] = seenBy(velocity, i);
+      phi = seenBy(solid_fraction, i);
     }
     const auto c = static_cast<Eigen::Index>(i);
     speed_[i] = (Eigen::Vector3d(fluid_velocity_[i], 0.0, 0.0) - p.velocity.col(c)).norm();
@@ -136,9 +135,6 @@ void FluidForces::execute(RunContext& context) {
     phi_[i] = std::min(imposed_hindrance_ ? imposed_solid_fraction_ : phi, 0.74);
   }
   drag_->dragFactors(speed_, diameter_, phi_, {fluid_->density, fluid_->kinematic_viscosity}, beta_);
-  if (!drag_on_fixed_)
-    for (std::size_t i = 0; i < n; ++i)
-      if (p.fixed[i] != 0) beta_[i] = 0.0;  // no drag, no share of the exchange or of its correction
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const auto c = static_cast<Eigen::Index>(i);
@@ -160,7 +156,7 @@ void FluidForces::execute(RunContext& context) {
   exchange_->elapsed += dt;
 }
 
-// Hands the fluid's correction of each cell to its grains, in proportion to w_pk beta_p.
+// Hands the fluid's correction of each cell to the grains that sample it, in proportion to w_pk beta_p.
 void FluidForces::deliverCorrection(double dt) {
   const auto& owed = exchange_->correction;
   // Between solves nothing is owed where grains are (phi_k > 0); what is kept in
@@ -175,7 +171,7 @@ void FluidForces::deliverCorrection(double dt) {
     if (weight_sum[k] > 0.0) per_weight[k] = owed[k] / weight_sum[k];
   const auto correction = column_->moments(per_weight);
   for (std::size_t i = 0; i < particles_->size(); ++i)
-    if (isWet(i)) particles_->fluid_drag(0, static_cast<Eigen::Index>(i)) += beta_[i] * averageOver(correction, i) / dt;
+    if (isWet(i)) particles_->fluid_drag(0, static_cast<Eigen::Index>(i)) += beta_[i] * seenBy(correction, i) / dt;
   for (std::size_t k = 0; k < weight_sum.size(); ++k)
     if (weight_sum[k] > 0.0) exchange_->correction[k] = 0.0;  // delivered; kept where no grain can take it
 }

@@ -12,17 +12,19 @@
 // w_pk of the sphere's volume inside it (exact caps), normalised over the part
 // inside the fluid domain (a sphere wholly above the free surface feels no
 // fluid); the sums over a sphere's cells are done in O(1) per sphere
-// (bedload/dem/column_integrals.hpp). `sampling: centre_cell` takes instead the
+// (bedload/dem/column_integrals.hpp). The same weights put the drag back into
+// the cells: the exchange accumulates the momentum given to the grains and the
+// integral of w_pk beta_p for the fluid's implicit drag, and the correction the
+// fluid leaves after a solve is handed to the grains of each cell at the next
+// step in proportion to w_pk beta_p. `sampling: centre_cell` takes instead the
 // values of the cell holding the sphere's centre, as YADE's HydroForceEngine
-// does (Maurin et al. 2015); the exchange is the same. The same weights put
-// the drag back into the cells: the exchange accumulates the momentum given
-// to the grains and the integral of w_pk beta_p for the fluid's implicit drag,
-// and the correction the fluid leaves after a solve is handed to the grains
-// of each cell at the next step in proportion to w_pk beta_p. Fixed spheres
-// feel and exert drag like the others (they do not move), unless
-// `drag_on_fixed: false` (YADE's scripts drag the mobile grains only): then
-// they take no drag and the fluid gives them no momentum; they still count in
-// the solid fraction.
+// does (Maurin et al. 2015), and puts the sphere's whole drag back into that
+// cell (w_pk = 1 there), so the fluid's implicit drag is the linearisation of
+// the drag the grains feel. (Spreading it over the sphere's cells while
+// sampling one cell left the other cells' fluid with no restoring drag, and
+// the fluid in a bed with no eddy viscosity diverged.) Fixed spheres exert
+// drag on the fluid like the others (they do not move): the fluid seeping
+// through the rough bottom needs it, and YADE's engine counts them too.
 #pragma once
 
 #include <memory>
@@ -54,12 +56,8 @@ class FluidForces : public Node {
   void depositInBlocks(Weight&& weight, std::vector<double>& out) const;
   template <class Weight>
   void depositShares(Weight&& weight, std::vector<double>& out) const;
-  double averageOver(const ColumnIntegrals::Moments& profile, std::size_t i) const;
-  struct SeenFluid {
-    double velocity, solid_fraction;
-  };
-  SeenFluid seenFluid(const ColumnIntegrals::Moments& velocity, const ColumnIntegrals::Moments& solid_fraction,
-                      std::size_t i) const;
+  std::size_t centreCell(std::size_t i) const;
+  double seenBy(const ColumnIntegrals::Moments& profile, std::size_t i) const;
   void deliverCorrection(double dt);
   // A sphere with some volume inside the fluid domain.
   bool isWet(std::size_t i) const { return placement_[i].volume > 0.0; }
@@ -68,7 +66,7 @@ class FluidForces : public Node {
   std::shared_ptr<DragExchange> exchange_;
   Particles* particles_ = nullptr;
   const FluidProfile* fluid_ = nullptr;
-  bool full_buoyancy_, imposed_hindrance_, centre_sampling_, drag_on_fixed_;
+  bool full_buoyancy_, imposed_hindrance_, centre_sampling_;
   double imposed_solid_fraction_, gravity_, slope_;
   std::optional<ColumnIntegrals> column_;  // of the fluid's grid
   std::vector<ColumnIntegrals::Placement> placement_;  // of each sphere, this step

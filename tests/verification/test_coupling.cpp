@@ -12,9 +12,10 @@
 //    rest takes the drag of the closure's formula at the exact volume average
 //    of the cells it spans (`sphere_average`, the shares from the cap volumes
 //    written out here) or at the value of its centre's cell (`centre_cell`),
-//    to 1e-12 relative (the two differ by 11 % here); with `drag_on_fixed:
-//    false` a fixed sphere takes none, and the exchange holds exactly the
-//    mobile sphere's momentum.
+//    to 1e-12 relative (the two differ by 11 % here). The exchange holds both
+//    spheres' momentum, spread over the cells each spans (`sphere_average`)
+//    or all in its centre's cell (`centre_cell`, where the grain's drag
+//    depends on that cell's velocity only).
 //  - Ledger: in a two-way coupled run, momentum given to the grains (with what
 //    they are owed) equals momentum taken from the fluid at every coupling step
 //    to 1e-11 relative.
@@ -69,7 +70,6 @@ ParamSet forcesParams() {
   params.set("hindrance", std::string("local"));
   params.set("imposed_solid_fraction", 0.0);
   params.set("sampling", std::string("sphere_average"));
-  params.set("drag_on_fixed", true);
   params.set("gravity", kG);
   params.set("slope", 0.0);
   return params;
@@ -142,12 +142,13 @@ double sliceVolume(double r, double a, double b) {
 }
 
 struct SampledDrag {
-  double mobile, fixed, exchanged;  // drag on each sphere (N), and x-momentum in the exchange per unit time (N)
+  double mobile, fixed;                     // drag on each sphere (N)
+  std::vector<double> exchanged, implicit;  // per cell: x-momentum per unit time (N) and beta (kg/s) in the exchange
 };
 
 // A mobile and a fixed 6 mm sphere at rest, both centred 0.1 mm below a cell face,
 // in a fluid whose velocity is 0.1 (k + 1) m/s in cell k of 3 mm.
-SampledDrag sampledDrag(const std::string& sampling, bool drag_on_fixed) {
+SampledDrag sampledDrag(const std::string& sampling) {
   const double dt = 1.0e-4, d = 6.0e-3;
   test::NodeContext node_context(dt);
   RunContext& context = node_context.get();
@@ -163,14 +164,14 @@ SampledDrag sampledDrag(const std::string& sampling, bool drag_on_fixed) {
   ParamSet params = forcesParams();
   params.set("hindrance", std::string("imposed"));  // phi_p = 0: the drag depends on the fluid velocity only
   params.set("sampling", sampling);
-  params.set("drag_on_fixed", drag_on_fixed);
   const auto forces = connectedForces(params, particles, fluid, context);
   context.setNodeTimeStep(dt);
   forces->execute(context);
   const auto& exchange = dynamic_cast<const DragExchange&>(*forces->output("exchange"));
-  double exchanged = 0.0;
-  for (const double momentum : exchange.momentum) exchanged += momentum / dt;
-  return {particles->fluid_drag(0, 0), particles->fluid_drag(0, 1), exchanged};
+  SampledDrag drag{particles->fluid_drag(0, 0), particles->fluid_drag(0, 1), {}, {}};
+  for (const double momentum : exchange.momentum) drag.exchanged.push_back(momentum / dt);
+  for (const double beta : exchange.drag_coefficient) drag.implicit.push_back(beta / dt);
+  return drag;
 }
 
 TEST(Sampling, SphereAverageAndCentreCellGiveTheirClosedForms) {
@@ -181,18 +182,22 @@ TEST(Sampling, SphereAverageAndCentreCellGiveTheirClosedForms) {
   average /= 4.0 / 3.0 * std::numbers::pi * r * r * r;
   const double at_centre = 0.1 * 4;  // cell 3 holds z = 11.9 mm
   ASSERT_GT(std::abs(average / at_centre - 1.0), 0.1);  // the two samplings differ here
-  const SampledDrag averaged = sampledDrag("sphere_average", true), centred = sampledDrag("centre_cell", true);
+  const SampledDrag averaged = sampledDrag("sphere_average"), centred = sampledDrag("centre_cell");
   EXPECT_NEAR(averaged.mobile, dragAtRest(d, average), 1e-12 * dragAtRest(d, average));
   EXPECT_NEAR(centred.mobile, dragAtRest(d, at_centre), 1e-12 * dragAtRest(d, at_centre));
-  EXPECT_NEAR(centred.fixed, centred.mobile, 1e-12 * centred.mobile);  // fixed spheres dragged by default
-  EXPECT_NEAR(centred.exchanged, 2.0 * centred.mobile, 1e-12 * centred.mobile);
-}
-
-TEST(Sampling, FixedSpheresUndraggedWhenAsked) {
-  const SampledDrag drag = sampledDrag("sphere_average", false);
-  EXPECT_GT(drag.mobile, 0.0);
-  EXPECT_EQ(drag.fixed, 0.0);
-  EXPECT_NEAR(drag.exchanged, drag.mobile, 1e-12 * drag.mobile);
+  EXPECT_NEAR(centred.fixed, centred.mobile, 1e-12 * centred.mobile);  // fixed spheres are dragged too
+  // sphere_average: the exchange spreads each sphere's drag over cells 2-4 by the cap volumes.
+  for (std::size_t k = 0; k < averaged.exchanged.size(); ++k) {
+    const double bottom = 3e-3 * static_cast<double>(k) - centre;
+    const double share = sliceVolume(r, bottom, bottom + 3e-3) / (4.0 / 3.0 * std::numbers::pi * r * r * r);
+    EXPECT_NEAR(averaged.exchanged[k], 2.0 * share * averaged.mobile, 1e-12 * averaged.mobile) << "cell " << k;
+  }
+  // centre_cell: all of it, and all of its implicit coefficient, in cell 3.
+  const double beta = centred.mobile / at_centre;
+  for (std::size_t k = 0; k < centred.exchanged.size(); ++k) {
+    EXPECT_NEAR(centred.exchanged[k], k == 3 ? 2.0 * centred.mobile : 0.0, 1e-12 * centred.mobile) << "cell " << k;
+    EXPECT_NEAR(centred.implicit[k], k == 3 ? 2.0 * beta : 0.0, 1e-12 * beta) << "cell " << k;
+  }
 }
 
 // A column of the slice profile of `particles` on slices of thickness h from z_bottom to z_top.

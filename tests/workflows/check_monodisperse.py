@@ -2,8 +2,8 @@
 """Slow check: the paper's monodisperse scene (workflows/monodisperse_reference.yaml,
 30 d_s x 30 d_s, all grains 6 mm, H = 8.5 d_l) at theta = 0.45 for 40 s, the
 last 10 s averaged. Q_s* must stay in 1.0 .. 2.5 (the Wong & Parker /
-Meyer-Peter & Mueller band at this theta, 1.0 .. 2.05, and YADE's 1.7 on the
-same scene), and the bed must rest on its rough bottom: the lowest layer of
+Meyer-Peter & Mueller band at this theta, 1.0 .. 2.05, and YADE's 1.91-1.93
+on the same beds at the paper's phi_max), and the bed must rest on its rough bottom: the lowest layer of
 grains slower than 1 % of the surface velocity. On the former bottom of 3 mm
 spheres the bed ordered into layers and slid from ~12 s on, Q_s* climbing to
 11 by 30 s (a 15 s run did not see it). Prints Q_s*, the bed-structure

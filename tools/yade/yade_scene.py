@@ -19,15 +19,18 @@
 #     (viscEl, timestepSafetyCoefficient 0.7) in the engine list, every
 #     100 steps;
 #   - HydroForceEngine: Dallavalle drag (YADE's constant 0.44) with the
-#     Richardson-Zaki exponent 3.1 on the mobile spheres only (`ids`),
-#     Li & Sawamoto mixing length (ilm 2) with the engine's default phiMax
-#     0.64 (ours: 0.61, the paper's), our number of cells over our depth,
+#     Richardson-Zaki exponent 3.1, applied to the mobile spheres (`ids`; the
+#     fluid's drag term counts every sphere, the fixed ones too), Li &
+#     Sawamoto mixing length (ilm 2: from the highest cell at phiMax) with the
+#     engine's default phiMax 0.64 (ours: 0.61, the paper's), our number of
+#     cells over our depth,
 #     solved every coupling period with our fluid time step, starting from our
 #     profile (workflows/yade_equivalent.yaml sets bedload's side to these);
 #   - one thread (ompThreads = 1 and yade -j1).
 # Not matched: YADE's sweep-and-prune collider against our cell list with a
-# skin; YADE samples the fluid at the cell of a sphere's centre where we
-# average over the sphere's volume.
+# skin; YADE samples the fluid at the cell of a sphere's centre where the
+# shipped workflows average over the sphere's volume (yade_equivalent.yaml
+# samples as YADE).
 import json
 import math
 
