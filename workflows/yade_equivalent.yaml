@@ -5,9 +5,9 @@
 # (README "Agreement with YADE" measures each): YADE's drag constant
 # a = 0.44 (the paper's text says 0.4), the fluid velocity and solid fraction
 # of the cell holding a grain's centre (ours: averaged over its volume), and
-# the engine's default phi_max = 0.64 in the mixing length (the paper: 0.61),
-# integrated from the highest point where the bed reaches phi_max, as the
-# engine does and the paper's workflows do.
+# the engine's default phi_max = 0.64 in the mixing length (the paper: 0.61).
+# The mixing length starts at the top of the packing in both (the parent's
+# mixing_origin).
 # tools/compare_yade runs it against YADE on the same beds:
 #   tools/compare_yade --thetas 0.45
 #   bedload run workflows/yade_equivalent.yaml --set theta=0.45
@@ -18,5 +18,4 @@ description: the monodisperse reference with YADE's drag constant, centre-cell s
 parameters:
   drag_constant: {default: 0.44, unit: "1", doc: "a of the drag closure (YADE's HydroForceEngine: 0.44)"}
   fluid_sampling: {default: centre_cell, doc: "fluid seen by a grain: the cell of its centre, as YADE"}
-  mixing_origin: {default: top_of_packing, doc: "YADE's HydroForceEngine integrates from the highest cell at phi_max"}
   mixing_phi_max: {default: 0.64, unit: "1", doc: "phiMax of YADE's HydroForceEngine (its default)"}
