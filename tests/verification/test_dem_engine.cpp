@@ -4,7 +4,9 @@
 //    1e5 steps (e_n = 0.98, a 2 % perturbation, loses several percent).
 //  - Neighbour search: after every rebuild and many steps of motion the touching
 //    pairs (and every pair within the Verlet range) equal the brute-force
-//    O(N^2) set, for size ratios 2 and 4 and a box that is no multiple of the cell.
+//    O(N^2) set, each pair listed once, for size ratios 2 and 4 and a box that is
+//    no multiple of the cell, and in a box so narrow (4.7 d under 2 d spheres)
+//    that the large spheres' stencil (5 cells) is wider than the box (3 cells).
 //  - A settled bidisperse bed: the force on the fixed bottom equals the weight
 //    of the grains within 1e-3, and the largest overlap stays below 1e-3 d at the
 //    rigid-grain stiffness k_n = 1e4 P_max d.
@@ -15,6 +17,7 @@
 #include <cmath>
 #include <numbers>
 #include <set>
+#include <string>
 #include <utility>
 
 #include "bedload/dem/packing.hpp"
@@ -64,41 +67,56 @@ PairSet bruteForcePairs(const Particles& p, double extra) {
   return pairs;
 }
 
-// Pairs of the Verlet list within r_i + r_j + extra (extra = 0: touching).
-PairSet listedPairs(const Particles& p, const ContactPairs& list, double extra) {
+// Pairs of the Verlet list within r_i + r_j + extra (extra = 0: touching);
+// `entries` counts the list's entries among them (more than the set: a pair listed twice).
+PairSet listedPairs(const Particles& p, const ContactPairs& list, double extra, std::size_t* entries = nullptr) {
   PairSet pairs;
+  if (entries) *entries = 0;
   for (std::size_t c = 0; c < list.size(); ++c) {
     const auto i = static_cast<std::size_t>(list.first[c]), j = static_cast<std::size_t>(list.second[c]);
     const Eigen::Vector3d shift(list.shift_x[c] * p.box.length_x, list.shift_y[c] * p.box.length_y, 0.0);
     const Eigen::Vector3d b =
         p.position.col(static_cast<Eigen::Index>(j)) + shift - p.position.col(static_cast<Eigen::Index>(i));
-    if (b.norm() < p.radius[i] + p.radius[j] + extra) pairs.insert(std::minmax(p.id[i], p.id[j]));
+    if (b.norm() < p.radius[i] + p.radius[j] + extra) {
+      pairs.insert(std::minmax(p.id[i], p.id[j]));
+      if (entries) ++*entries;
+    }
   }
   return pairs;
 }
 
 TEST(NeighbourSearch, MatchesBruteForceAfterManyStepsOfMotion) {
-  for (const double ratio : {2.0, 4.0}) {
+  struct Case {
+    double ratio, box;
+    std::size_t count;
+  };
+  // 0.0437 m: not a multiple of any cell edge. 4.7 d: just above twice the range of a large pair.
+  for (const Case& scene : {Case{2.0, 0.0437, 400}, Case{4.0, 0.0437, 400}, Case{2.0, 4.7 * test::kDiameter, 80}}) {
     std::mt19937_64 generator(11);
-    // 0.0437 m: not a multiple of any cell edge.
-    Particles gas = test::randomGas(400, ratio, ratio > 3.0 ? 20 : 4, 0.0437, 0.05, 1.0, generator);
+    Particles gas = test::randomGas(scene.count, scene.ratio, scene.ratio > 3.0 ? 20 : 4, scene.box, 0.05, 1.0,
+                                    generator);
     auto law = test::springDashpot(0.8, 0.3, 2.0e4);
     law->prepare(gas);
     const double skin = 0.3 * test::kDiameter;
     DemEngine engine(gas, law, test::settingsWithGravity(Eigen::Vector3d(0.0, 0.0, -9.81), skin));
     engine.initialize();
-    std::int64_t compared = 0;
+    const std::string label = "ratio " + std::to_string(scene.ratio) + ", box " + std::to_string(scene.box);
+    std::int64_t compared = 0, touching = 0;
     for (std::int64_t step = 1; step <= 4000; ++step) {
       engine.step(2.0e-6, step);
       if (step % 200 != 0) continue;
       const ContactPairs& list = engine.neighbours().pairs();
-      EXPECT_EQ(listedPairs(gas, list, 0.0), bruteForcePairs(gas, 0.0)) << "ratio " << ratio << ", step " << step;
-      // Every pair closer than the unused half of the skin must be listed.
       const PairSet near = bruteForcePairs(gas, 0.0);
+      std::size_t entries = 0;
+      EXPECT_EQ(listedPairs(gas, list, 0.0, &entries), near) << label << ", step " << step;
+      EXPECT_EQ(entries, near.size()) << label << ", step " << step << ": a pair listed twice";
+      // Every pair closer than the unused half of the skin must be listed.
       for (const auto& pair : near) EXPECT_TRUE(listedPairs(gas, list, skin).count(pair)) << "missing pair";
+      touching += static_cast<std::int64_t>(near.size());
       ++compared;
     }
-    EXPECT_GT(engine.neighbours().rebuildCount(), 5) << "the motion should force rebuilds";
+    EXPECT_GT(engine.neighbours().rebuildCount(), 5) << label << ": the motion should force rebuilds";
+    EXPECT_GT(touching, 20) << label << ": the spheres should collide";
     EXPECT_EQ(compared, 20);
   }
 }

@@ -9,6 +9,8 @@ from a checkpoint's state at the end of the spin-up.
 - at half the time step it runs on the new step from the checkpoint's time:
   dt halved, twice the steps after the branch, the series' times increasing
   and reaching the uninterrupted run's last row;
+- with half the Verlet skin (dem.skin_ratio) it runs, and rebuilds its
+  neighbour list more often than the branch at the checkpoint's skin;
 - refused (exit 2, a message, nothing run): a changed physical parameter, the
   checkpoint's own folder, a checkpoint taken after the averages started.
 
@@ -71,6 +73,18 @@ def half_step_branch(bedload, workflow, root, whole, spun_up):
           f"{half['branched_at_time']:.4g} s (the whole run: {stepped_full} of {full['dt']:.4g} s)")
 
 
+def half_skin_branch(bedload, workflow, root, spun_up):
+    same, branch = root / "branch_same_step", root / "branch_half_skin"
+    ratio = json.loads((spun_up / "resolved_workflow.json").read_text())["components"]["dem"]["params"]["skin_ratio"]
+    run(bedload, workflow, "--branch-from", spun_up, "--out", branch, "--set", f"dem.skin_ratio={ratio / 2}")
+    start = summary(spun_up)["neighbour_rebuilds"]
+    rebuilds_same, rebuilds_half = (summary(folder)["neighbour_rebuilds"] - start for folder in (same, branch))
+    if summary(branch)["status"] != "completed" or not rebuilds_half > rebuilds_same:
+        sys.exit(f"FAIL: the half-skin branch ({summary(branch)['status']}) rebuilt {rebuilds_half} times after the "
+                 f"branch, the same-skin branch {rebuilds_same}")
+    print(f"branch at half the skin: {rebuilds_half} rebuilds after the branch (same skin: {rebuilds_same})")
+
+
 def refusals(bedload, workflow, root, whole, spun_up):
     refused(bedload, workflow, ["a branch may change only", "/components/contacts/params/friction"],
             "--branch-from", spun_up, "--out", root / "other_friction", "--set", "contacts.friction=0.5")
@@ -89,6 +103,7 @@ def main():
         run(bedload, workflow, "--out", spun_up, "--until", SPINUP)
         same_step_branch(bedload, workflow, root, whole, spun_up)
         half_step_branch(bedload, workflow, root, whole, spun_up)
+        half_skin_branch(bedload, workflow, root, spun_up)
         refusals(bedload, workflow, root, whole, spun_up)
     finally:
         shutil.rmtree(root, ignore_errors=True)

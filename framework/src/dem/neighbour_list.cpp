@@ -50,20 +50,31 @@ int cellIndex(double coordinate, double origin, double edge, int count) {
   return std::clamp(cell, 0, count - 1);
 }
 
-// Cells to visit along one axis: all of them when the stencil wraps onto itself.
+// Cells to visit along one axis, unwrapped in a periodic one (see PeriodicCell).
 struct AxisRange {
   int first, count;
 };
 
 AxisRange axisRange(int centre, int reach, int cells, bool periodic) {
-  if (periodic && 2 * reach + 1 >= cells) return {0, cells};
   if (periodic) return {centre - reach, 2 * reach + 1};
   const int lo = std::max(0, centre - reach);
   const int hi = std::min(cells - 1, centre + reach);
   return {lo, hi - lo + 1};
 }
 
-int wrapCell(int cell, int cells) { return ((cell % cells) + cells) % cells; }
+// A stencil cell index wrapped into the box, and the periodic image it stands for:
+// the particles of `cell` seen at their position + image * L, so no pair needs a
+// minimum-image search. At most one image of a partner lies within the
+// interaction range (the box exceeds twice the range, checkScene), so a stencil
+// wider than the box visits a cell twice, at two images, and lists no pair twice.
+struct PeriodicCell {
+  int cell, image;
+};
+
+PeriodicCell periodicCell(int cell, int cells) {
+  const int image = cell >= 0 ? cell / cells : -((cells - 1 - cell) / cells);
+  return {cell - image * cells, image};
+}
 
 }  // namespace
 
@@ -169,6 +180,7 @@ void NeighbourList::findPairs(const Particles& p, ContactPairs& out) const {
   for (std::size_t i = 0; i < p.size(); ++i) {
     const auto ci = static_cast<Eigen::Index>(i);
     const double ri = p.radius[i];
+    const bool i_fixed = p.fixed[i] != 0;
     const int cell = g.cell_of[i];
     const int cx = cell % g.nx, cy = (cell / g.nx) % g.ny, cz = cell / (g.nx * g.ny);
     const double reach_length = 2.0 * ri + skin_;
@@ -177,24 +189,23 @@ void NeighbourList::findPairs(const Particles& p, ContactPairs& out) const {
     const AxisRange az = axisRange(cz, static_cast<int>(std::ceil(reach_length / g.hz)), g.nz, false);
     for (int kz = az.first; kz < az.first + az.count; ++kz) {
       for (int ky = ay.first; ky < ay.first + ay.count; ++ky) {
-        const int wy = wrapCell(ky, g.ny);
+        const PeriodicCell wy = periodicCell(ky, g.ny);
         for (int kx = ax.first; kx < ax.first + ax.count; ++kx) {
-          const auto c = static_cast<std::size_t>((kz * g.ny + wy) * g.nx + wrapCell(kx, g.nx));
+          const PeriodicCell wx = periodicCell(kx, g.nx);
+          const double shift_x = wx.image * lx, shift_y = wy.image * ly;
+          const auto c = static_cast<std::size_t>((kz * g.ny + wy.cell) * g.nx + wx.cell);
           for (auto m = g.start[c]; m < g.start[c + 1]; ++m) {
             const auto j = static_cast<std::size_t>(g.members[static_cast<std::size_t>(m)]);
             const double rj = p.radius[j];
             if (j == i || rj > ri || (rj == ri && p.id[j] < p.id[i])) continue;
-            if (p.fixed[i] != 0 && p.fixed[j] != 0) continue;
+            if (i_fixed && p.fixed[j] != 0) continue;
             const auto cj = static_cast<Eigen::Index>(j);
-            double bx = x(0, cj) - x(0, ci), by = x(1, cj) - x(1, ci);
-            const double sx = -std::nearbyint(bx / lx), sy = -std::nearbyint(by / ly);
-            bx += sx * lx;
-            by += sy * ly;
+            const double bx = x(0, cj) + shift_x - x(0, ci), by = x(1, cj) + shift_y - x(1, ci);
             const double bz = x(2, cj) - x(2, ci);
             const double range = ri + rj + skin_;
             if (bx * bx + by * by + bz * bz < range * range)
-              out.push(static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), static_cast<std::int8_t>(sx),
-                       static_cast<std::int8_t>(sy));
+              out.push(static_cast<std::int32_t>(i), static_cast<std::int32_t>(j),
+                       static_cast<std::int8_t>(wx.image), static_cast<std::int8_t>(wy.image));
           }
         }
       }
@@ -227,6 +238,7 @@ void NeighbourList::save(const StateWriter& out) const {
   walls.put("tangential", listed(walls_.tangential, walls_.size()));
   walls.put("force", listed(walls_.force, walls_.size()));
   out.put("reference_position", reference_position_);
+  out.put("skin", skin_);
   out.put("rebuilds", rebuilds_);
 }
 
@@ -244,6 +256,8 @@ void NeighbourList::restore(const StateReader& in) {
   walls.get("tangential", walls_.tangential);
   walls.get("force", walls_.force);
   in.get("reference_position", reference_position_);
+  // A list built with another skin (a branch that changes it) is rebuilt at the next update.
+  if (!in.has("skin") || in.getDouble("skin") != skin_) reference_position_.resize(3, 0);
   rebuilds_ = in.getInt("rebuilds");
 }
 
