@@ -35,6 +35,7 @@ parameters:
   fluid_sampling: {default: sphere_average, doc: "fluid seen by a grain: sphere_average (over its volume) or centre_cell (YADE's)"}
   mixing_phi_max: {default: 0.61, unit: "1", doc: "phi_max of the Li & Sawamoto mixing length (the paper's 0.61; YADE's HydroForceEngine default 0.64)"}
   mixing_origin: {default: top_of_packing, doc: "start of the mixing-length integral: top_of_packing (the highest point where phi reaches phi_max, as YADE's HydroForceEngine, the paper's code), or fluid_bottom"}
+  fluid_spinup: {default: 0.0, unit: s, doc: "fluid time solved alone over the held bed at the start of the flow, before the grains feel it (YADE's scripts: 1 s; 0: none)"}
 plugins: [averager_slices, contact_spring_dashpot, drag_dallavalle, post_bed_structure, post_particle_snapshots, post_surface_diameter,
           post_transport_rate, stage_bedload_bed, stage_dem, stage_fluid_1d, stage_fluid_forces, turbulence_mixing_length]
 components:
@@ -73,7 +74,8 @@ components:
   fluid:
     kind: stage
     type: fluid_1d
-    params: {turbulence: mixing, n_cells: "${n_cells}", slope: 0.1, average_start: "${spinup_time}"}
+    params: {turbulence: mixing, n_cells: "${n_cells}", slope: 0.1, average_start: "${spinup_time}",
+             held_bed_spinup: "${fluid_spinup}"}
   slices:
     kind: averager
     type: volume_slices

@@ -73,6 +73,10 @@ ParamDecl Fluid1D::validParams() {
   decl.addDouble("coupling_period", "simulated time between fluid solves (0: at every call)").unit("s")
       .defaultValue(1.0e-2).atLeast(0.0);
   decl.addDouble("initial_velocity", "uniform velocity at t = 0").unit("m/s").defaultValue(0.0);
+  decl.addDouble("held_bed_spinup",
+                 "fluid time solved at the first solve over the grains held as they are, before they feel the "
+                 "fluid (YADE's HydroForceEngine scripts: 1 s; 0: none); takes no simulated time")
+      .unit("s").defaultValue(0.0).atLeast(0.0);
   decl.addDouble("tolerance", "convergence of the implicit step: largest change / largest velocity").unit("1")
       .defaultValue(1.0e-10).greaterThan(0.0);
   decl.addInt("max_iterations", "iterations before the step is declared failed").unit("1").defaultValue(100)
@@ -103,6 +107,7 @@ Fluid1D::Fluid1D(const ParamSet& params)
       cells_(static_cast<std::size_t>(params.getInt("n_cells"))),
       stretching_(params.getDouble("stretching")),
       initial_velocity_(params.getDouble("initial_velocity")),
+      held_bed_spinup_(params.getDouble("held_bed_spinup")),
       domain_given_(params.has("bottom")) {
   profile_ = provide<FluidProfile>("fluid");
   profile_->density = params.getDouble("fluid_density");
@@ -266,6 +271,20 @@ void Fluid1D::endCouplingPeriod() {
   seen_velocity_.clear();
 }
 
+// The first solve's spin-up: the fluid advances `held_bed_spinup` over the
+// grains as the last period saw them (their drag coefficients, their
+// momentum), as if they were held there. What it takes from them goes to the
+// ground, not to the grains (no correction is owed), so the ledger of the
+// coupled steps is unchanged; simulated time does not advance.
+void Fluid1D::spinUpOverHeldBed() {
+  spun_up_ = true;
+  if (held_bed_spinup_ <= 0.0) return;
+  const auto steps = static_cast<std::int64_t>(std::ceil(held_bed_spinup_ / fluid_time_step_ * (1.0 - 1e-12)));
+  for (std::int64_t s = 0; s < steps; ++s) last_iterations_ = advance(held_bed_spinup_ / static_cast<double>(steps));
+  log().info("the fluid was solved alone for {:.4g} s over the held bed: surface velocity {:.4g} m/s",
+             held_bed_spinup_, profile_->velocity.back());
+}
+
 void Fluid1D::execute(RunContext& context) {
   pending_time_ += context.nodeTimeStep();
   if (pending_time_ < coupling_period_ * (1.0 - 1e-9)) return;
@@ -273,6 +292,7 @@ void Fluid1D::execute(RunContext& context) {
   pending_time_ = 0.0;
   const auto steps = static_cast<std::int64_t>(std::ceil(period / fluid_time_step_ * (1.0 - 1e-12)));
   beginCouplingPeriod();
+  if (!spun_up_) spinUpOverHeldBed();
   for (std::int64_t s = 0; s < steps; ++s) {
     const double dt = period / static_cast<double>(steps);
     last_iterations_ = advance(dt);
@@ -339,6 +359,7 @@ void Fluid1D::saveState(const StateWriter& out) const {
   out.put("largest_imbalance", largest_imbalance_);
   out.put("pending_time", pending_time_);
   out.put("last_iterations", static_cast<std::int64_t>(last_iterations_));
+  out.put("spun_up", static_cast<std::int64_t>(spun_up_));
   average_.save(out.group("average"));
 }
 
@@ -348,6 +369,7 @@ void Fluid1D::restoreState(const StateReader& in, RunContext&) {
   largest_imbalance_ = in.getDouble("largest_imbalance");
   pending_time_ = in.getDouble("pending_time");
   last_iterations_ = static_cast<int>(in.getInt("last_iterations"));
+  spun_up_ = !in.has("spun_up") || in.getInt("spun_up") != 0;  // an older checkpoint: its run had started
   average_.restore(in.group("average"));
 }
 

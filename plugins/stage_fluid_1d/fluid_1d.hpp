@@ -24,6 +24,12 @@
 // paper's; schedule it every step or every few), over that time, in steps of
 // at most `fluid_time_step` (1e-5 s by default).
 //
+// Start: with `held_bed_spinup` T > 0, the first solve first advances the
+// fluid alone for T over the grains held as they are (the drag coefficients
+// and momentum of the first period), as YADE's HydroForceEngine scripts do
+// with 1 s, so that the grains first feel a developed flow; the momentum the
+// held grains take goes to the ground, and no simulated time passes.
+//
 // Domain: [bottom, free_surface], or with the `scene` input of a bedload bed
 // [fixed bottom, h_w] (h_w from the Shields number), built once the bed is settled.
 // Grid: `n_cells` cells, uniform or stretched geometrically with the top cell
@@ -79,6 +85,7 @@ class Fluid1D : public Node {
   void beginCouplingPeriod();
   void endFluidStep(double dt);
   void endCouplingPeriod();
+  void spinUpOverHeldBed();
   template <class Self, class Visit>
   static void visitStateVectors(Self& self, Visit&& visit);
 
@@ -97,7 +104,8 @@ class Fluid1D : public Node {
   int max_iterations_;
   std::string group_;
   std::size_t cells_;
-  double stretching_, initial_velocity_;
+  double stretching_, initial_velocity_, held_bed_spinup_;
+  bool spun_up_ = false;  // the first solve (and its held-bed spin-up) is done
   bool domain_given_;  // bottom and free_surface set (else from the scene)
   std::vector<double> shear_rate_;  // du/dz at the faces
   std::vector<double> face_solid_fraction_;

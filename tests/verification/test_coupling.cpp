@@ -18,7 +18,13 @@
 //    depends on that cell's velocity only).
 //  - Ledger: in a two-way coupled run, momentum given to the grains (with what
 //    they are owed) equals momentum taken from the fluid at every coupling step
-//    to 1e-11 relative.
+//    to 1e-11 relative, also with a held-bed spin-up of the fluid (what the
+//    held grains take goes to the ground, not into the ledger).
+//  - Held-bed spin-up: a laminar film (no turbulence, no grains) spun up for
+//    40 s at its first solve, which itself covers 1e-2 s, has the surface
+//    velocity of the steady half-Poiseuille film g sin(a) h^2 / (2 nu) within
+//    1e-6 (finite volumes are exact for the parabola; a spin-up of 1 s reaches
+//    45 % of it, none 0.5 %).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -260,7 +266,33 @@ TEST(SliceAverager, IntegralOfPhiIsTheParticleVolume) {
   EXPECT_NEAR(drag_integral, drag, 1e-12 * drag);  // n<f_x> integrates to the total drag
 }
 
-TEST(Coupling, LedgerBalancesAtEveryCouplingStep) {
+// A 2 mm laminar film solved once, after a spin-up of `spinup` s: its surface velocity.
+double filmSurfaceVelocityAfterOneSolve(double spinup) {
+  test::TempDir dir;
+  const std::string text = R"(format: bedload-workflow/1
+components:
+  mixing: {kind: turbulence_model, type: prandtl, params: {kappa: 0.0}}
+  fluid: {kind: stage, type: fluid_1d, params: {turbulence: mixing, bottom: 0.0, free_surface: 2.0e-3, n_cells: 40,
+          slope: 0.1, fluid_time_step: 1.0e-2, held_bed_spinup: )" + std::to_string(spinup) + R"(}}
+schedule:
+  - {every: 1, run: [fluid]}
+run: {time_step: 1.0e-2, end_time: 1.0e-2}
+)";
+  const auto run = test::runWorkflowText(dir, text, {plugins::registerStageFluid1D, plugins::registerMixingLengthModels});
+  EXPECT_EQ(run.result.status, RunStatus::Completed) << run.result.message;
+  return run.result.summary.at("surface_velocity").get<double>();
+}
+
+TEST(HeldBedSpinup, ALaminarFilmReachesItsSteadyProfileAtTheFirstSolve) {
+  const double h = 2.0e-3, steady = kG * std::sin(std::atan(0.1)) * h * h / (2.0 * kNu);
+  EXPECT_NEAR(filmSurfaceVelocityAfterOneSolve(40.0) / steady, 1.0, 1e-6);
+  EXPECT_LT(filmSurfaceVelocityAfterOneSolve(1.0) / steady, 0.5);  // the film's time h^2 / nu is 4 s
+  EXPECT_LT(filmSurfaceVelocityAfterOneSolve(0.0) / steady, 0.01);
+}
+
+class Ledger : public ::testing::TestWithParam<double> {};
+
+TEST_P(Ledger, BalancesAtEveryCouplingStep) {
   test::TempDir dir;
   const std::string text = R"(format: bedload-workflow/1
 components:
@@ -270,7 +302,8 @@ components:
   bed: {kind: stage, type: granular_bed, params: {n_small_layers: 0.0, n_large_layers: 3.0, domain_length_x: 0.03, domain_length_y: 0.03}}
   forces: {kind: stage, type: fluid_forces, params: {drag: drag}}
   dem: {kind: stage, type: dem, params: {contact_law: contacts, slope: 0.1}}
-  fluid: {kind: stage, type: fluid_1d, params: {turbulence: mixing, bottom: 0.0, free_surface: 0.06, n_cells: 100, fluid_time_step: 1.0e-3}}
+  fluid: {kind: stage, type: fluid_1d, params: {turbulence: mixing, bottom: 0.0, free_surface: 0.06, n_cells: 100, fluid_time_step: 1.0e-3,
+          held_bed_spinup: )" + std::to_string(GetParam()) + R"(}}
 graph:
   - {from: bed.particles, to: dem.particles}
   - {from: bed.particles, to: forces.particles}
@@ -291,6 +324,8 @@ run: {time_step: 2.5e-5, end_time: 0.5}
   EXPECT_GT(run.result.summary.at("drag_momentum_from_fluid").get<double>(), 0.0);
   EXPECT_LT(run.result.summary.at("largest_momentum_imbalance").get<double>(), 1e-11);
 }
+
+INSTANTIATE_TEST_SUITE_P(Coupling, Ledger, ::testing::Values(0.0, 0.5));
 
 }  // namespace
 }  // namespace bedload
