@@ -271,6 +271,17 @@ void Fluid1D::endCouplingPeriod() {
   seen_velocity_.clear();
 }
 
+// Advances the fluid over `span` in equal steps of at most fluid_time_step;
+// `grains_feel_it`: what the implicit drag departs from is owed to the grains.
+void Fluid1D::advanceOver(double span, bool grains_feel_it) {
+  const auto steps = static_cast<std::int64_t>(std::ceil(span / fluid_time_step_ * (1.0 - 1e-12)));
+  const double dt = span / static_cast<double>(steps);
+  for (std::int64_t s = 0; s < steps; ++s) {
+    last_iterations_ = advance(dt);
+    if (grains_feel_it) endFluidStep(dt);
+  }
+}
+
 // The first solve's spin-up: the fluid advances `held_bed_spinup` over the
 // grains as the last period saw them (their drag coefficients, their
 // momentum), as if they were held there. What it takes from them goes to the
@@ -279,8 +290,7 @@ void Fluid1D::endCouplingPeriod() {
 void Fluid1D::spinUpOverHeldBed() {
   spun_up_ = true;
   if (held_bed_spinup_ <= 0.0) return;
-  const auto steps = static_cast<std::int64_t>(std::ceil(held_bed_spinup_ / fluid_time_step_ * (1.0 - 1e-12)));
-  for (std::int64_t s = 0; s < steps; ++s) last_iterations_ = advance(held_bed_spinup_ / static_cast<double>(steps));
+  advanceOver(held_bed_spinup_, false);
   log().info("the fluid was solved alone for {:.4g} s over the held bed: surface velocity {:.4g} m/s",
              held_bed_spinup_, profile_->velocity.back());
 }
@@ -290,14 +300,9 @@ void Fluid1D::execute(RunContext& context) {
   if (pending_time_ < coupling_period_ * (1.0 - 1e-9)) return;
   const double period = pending_time_;
   pending_time_ = 0.0;
-  const auto steps = static_cast<std::int64_t>(std::ceil(period / fluid_time_step_ * (1.0 - 1e-12)));
   beginCouplingPeriod();
   if (!spun_up_) spinUpOverHeldBed();
-  for (std::int64_t s = 0; s < steps; ++s) {
-    const double dt = period / static_cast<double>(steps);
-    last_iterations_ = advance(dt);
-    endFluidStep(dt);
-  }
+  advanceOver(period, true);
   endCouplingPeriod();
   const double time = context.time() + context.nodeTimeStep();
   series_->appendRow({time, profile_->velocity.back(), bedShearStress(), static_cast<double>(last_iterations_)});

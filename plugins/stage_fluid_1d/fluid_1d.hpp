@@ -85,6 +85,7 @@ class Fluid1D : public Node {
   void beginCouplingPeriod();
   void endFluidStep(double dt);
   void endCouplingPeriod();
+  void advanceOver(double span, bool grains_feel_it);
   void spinUpOverHeldBed();
   template <class Self, class Visit>
   static void visitStateVectors(Self& self, Visit&& visit);
