@@ -44,8 +44,9 @@ class BEDLOAD_API NeighbourList {
   std::int64_t rebuildCount() const { return rebuilds_; }
   // Bytes held by the pair and wall lists (with their history), the cells and the reference positions.
   std::size_t memoryBytes() const;
-  // Checkpoint: the lists with their history and the positions of the last
-  // build (which decide the next rebuild); the cells are rebuilt with the list.
+  // Checkpoint: the lists with their history, the positions of the last build
+  // (which decide the next rebuild) and the skin (a list restored with another
+  // skin is rebuilt at the next update); the cells are rebuilt with the list.
   void save(const StateWriter& out) const;
   void restore(const StateReader& in);
 
