@@ -1,6 +1,7 @@
 # One folder per plugin: <kind>_<model>/, each built by bedload_add_plugin().
 set(BEDLOAD_PLUGINS
     averager_slices
+    contact_hertz_mindlin
     contact_spring_dashpot
     post_bed_structure
     post_particle_snapshots

@@ -17,6 +17,7 @@ add_executable(bedload_tests
   plugins/test_predictive_model.cpp
   verification/test_settling_sphere.cpp
   verification/test_dem_contacts.cpp
+  verification/test_hertz_mindlin.cpp
   verification/test_dem_engine.cpp
   verification/test_fluid_1d.cpp
   verification/test_coupling.cpp
@@ -25,12 +26,13 @@ add_executable(bedload_tests
   verification/test_rough_bottom.cpp
   support/temp_files.cpp
   support/dem_scenes.cpp
+  support/collisions.cpp
   support/runs.cpp)
 target_include_directories(bedload_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/plugins
                            ${PROJECT_SOURCE_DIR}/framework/app)
 target_link_libraries(bedload_tests PRIVATE bedload::framework GTest::gtest_main
   drag_dallavalle_objects drag_stokes_objects stage_settling_sphere_objects test_nodes_objects
-  contact_spring_dashpot_objects stage_dem_objects stage_binary_collision_objects stage_granular_bed_objects
+  contact_spring_dashpot_objects contact_hertz_mindlin_objects stage_dem_objects stage_binary_collision_objects stage_granular_bed_objects
   stage_fluid_1d_objects stage_fluid_forces_objects turbulence_mixing_length_objects averager_slices_objects
   stage_bedload_bed_objects post_surface_diameter_objects post_predictive_model_objects
   post_bed_structure_objects post_transport_rate_objects)

@@ -35,14 +35,20 @@ parameters:
   fluid_sampling: {default: sphere_average, doc: "fluid seen by a grain: sphere_average (over its volume) or centre_cell (YADE's)"}
   mixing_phi_max: {default: 0.61, unit: "1", doc: "phi_max of the Li & Sawamoto mixing length (the paper's 0.61; YADE's HydroForceEngine default 0.64)"}
   mixing_origin: {default: top_of_packing, doc: "start of the mixing-length integral: top_of_packing (the highest point where phi reaches phi_max, as YADE's HydroForceEngine, the paper's code), or fluid_bottom"}
+  contact_law: {default: contacts, doc: "the grains' contact law, a component: contacts (the paper's linear spring-dashpot) or hertz_contacts (Hertz-Mindlin)"}
+  impact_velocity: {default: 1.0, unit: m/s, doc: "fastest normal impact the time step is sized for (Hertz-Mindlin's contact time falls as v^-1/5; the linear law ignores it)"}
   fluid_spinup: {default: 0.0, unit: s, doc: "fluid time solved alone over the held bed at the start of the flow, before the grains feel it (YADE's scripts: 1 s; 0: none)"}
-plugins: [averager_slices, contact_spring_dashpot, drag_dallavalle, post_bed_structure, post_particle_snapshots, post_surface_diameter,
+plugins: [averager_slices, contact_hertz_mindlin, contact_spring_dashpot, drag_dallavalle, post_bed_structure, post_particle_snapshots, post_surface_diameter,
           post_transport_rate, stage_bedload_bed, stage_dem, stage_fluid_1d, stage_fluid_forces, turbulence_mixing_length]
 components:
   contacts:
     kind: contact_law
     type: linear_spring_dashpot
     params: {restitution: 0.5, friction: 0.4, stiffness_rule: rigid_grain, stiffness_ratio: 1.0e4}
+  hertz_contacts:  # the same e_n and mu_g; E gives the linear law's overlap, 1e-4 d, under P_max = 460 Pa
+    kind: contact_law
+    type: hertz_mindlin
+    params: {young_modulus: 1.26e9, poisson_ratio: 0.3, restitution: 0.5, friction: 0.4}
   drag:
     kind: drag_closure
     type: dallavalle_richardson_zaki
@@ -55,7 +61,7 @@ components:
     kind: stage
     type: bedload_bed
     params:
-      contact_law: contacts
+      contact_law: "${contact_law}"
       mixture: ${mixture}
       theta: ${theta}
       n_large_layers: ${n_large_layers}
@@ -70,7 +76,7 @@ components:
   dem:
     kind: stage
     type: dem
-    params: {contact_law: contacts, slope: 0.1, sample_interval: 0.01}
+    params: {contact_law: "${contact_law}", slope: 0.1, sample_interval: 0.01, impact_velocity: "${impact_velocity}"}
   fluid:
     kind: stage
     type: fluid_1d

@@ -18,50 +18,71 @@
 //              `stiffness_rule: constant` uses `normal_stiffness` for every pair.
 //              k_s = (tangential_ratio) k_n, 0.5 by default.
 // Binary contact time: t_c = (w0 t_c)(zeta) / w0, w0 = sqrt(k_n / m_eff).
-// k_n, c_n, k_s and 1 / min(d_i, d_j) depend only on the two classes: `prepare`
-// tabulates them per pair of classes (and per class against a wall), so the
-// kernel does no division or square root for them.
+// k_n, c_n and k_s depend only on the two classes: the contact-law kernel
+// (pairwise_contact_law.hpp) tabulates them per pair of classes (and per class
+// against a wall), so the force does no division or square root for them.
 //
 // Validity: quasi-rigid grains (delta << d); e_n in (0, 1].
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include "bedload/core/registry.hpp"
-#include "bedload/interfaces/contact_law.hpp"
+#include "bedload/interfaces/pairwise_contact_law.hpp"
 
 namespace bedload::plugins {
 
-class LinearSpringDashpot : public ContactLaw {
+// What the force needs of a pair of classes (or of a class and a wall).
+struct SpringDashpotConstants {
+  double stiffness = 0.0, damping = 0.0, shear_stiffness = 0.0;  // k_n, c_n, k_s
+};
+
+class LinearSpringDashpot : public PairwiseContactLaw<LinearSpringDashpot, SpringDashpotConstants> {
  public:
   static constexpr const char* type_name = "linear_spring_dashpot";
   static ParamDecl validParams();
   explicit LinearSpringDashpot(const ParamSet& params);
 
-  void prepare(const Particles& scene) override;
-  double binaryContactTime(double radius_i, double mass_i, double radius_j, double mass_j) const override;
-  void addPairForces(const ContactKinematics& state, ContactPairs& pairs, std::size_t begin, std::size_t end,
-                     ContactAccumulator& out) const override;
-  void addWallForces(const ContactKinematics& state, WallContacts& contacts, std::size_t begin, std::size_t end,
-                     ContactAccumulator& out) const override;
-
+  // The duration does not depend on the impact velocity.
+  double binaryContactTime(double radius_i, double mass_i, double radius_j, double mass_j,
+                           double impact_velocity) const override;
   double dampingRatio() const { return damping_ratio_; }
-  // What the kernel needs of a pair of classes (or of a class and a wall).
-  struct PairConstants {
-    double stiffness = 0.0, damping = 0.0, shear_stiffness = 0.0, inverse_min_diameter = 0.0;
-  };
   // k_n for spheres of radii r_i, r_j (r_j infinite: a wall).
   double normalStiffness(double radius_i, double radius_j) const;
+
+  // The kernel's side of the law (see pairwise_contact_law.hpp).
+  static constexpr int history_size = 3;  // the tangential spring s (m)
+  using Constants = SpringDashpotConstants;
+  void prepareScene(const Particles& scene);
+  Constants constantsOf(const ClassPair& pair) const;
+  Eigen::Vector3d contactForce(const ContactPoint& contact, const Constants& k, double dt,
+                               ContactHistory<history_size> spring, double& elastic_energy) const;
 
  private:
   double damping_ratio_, friction_, tangential_ratio_;
   bool rigid_grain_rule_;
   double stiffness_ratio_, given_max_pressure_;
   double stiffness_scale_ = 0.0;  // R P_max (rule) or k_n (constant)
-  PairConstants constantsOf(const ParticleClass& a, const ParticleClass* b) const;  // b null: a wall
-  void requirePrepared(const Particles& scene) const;
-  std::size_t class_count_ = 0;
-  std::vector<PairConstants> pair_constants_;  // [class_i * class_count_ + class_j]
-  std::vector<PairConstants> wall_constants_;  // [class]
 };
+
+// The force of the linear law, inlined into the kernel's loops: returned
+// through the stack, the force cost a store-forwarding stall per contact
+// (contact phase 7 % shorter inlined, alternated tools/bench runs).
+[[gnu::always_inline]] inline Eigen::Vector3d LinearSpringDashpot::contactForce(
+    const ContactPoint& c, const Constants& k, double dt, ContactHistory<history_size> spring,
+    double& elastic_energy) const {
+  using Vec3 = Eigen::Vector3d;
+  const Vec3& n = c.normal;
+  const double normal_force = std::max(0.0, k.stiffness * c.overlap + k.damping * c.velocity.dot(n));
+
+  Vec3 s = advancedSpring(spring, c, dt);
+  capAtCoulomb(s, k.shear_stiffness, friction_ * normal_force);
+  spring = s;
+
+  elastic_energy = 0.5 * (k.stiffness * c.overlap * c.overlap + k.shear_stiffness * s.squaredNorm());
+  return -normal_force * n - k.shear_stiffness * s;
+}
 
 void registerContactSpringDashpot(Registrar& registrar);
 

@@ -153,7 +153,8 @@ std::string BedloadBed::cacheKey(std::uint64_t seed) const {
       << ' ' << bottomDiameter();
   for (const auto& a : particles_->classes)
     for (const auto& b : particles_->classes)
-      key << ' ' << law_->binaryContactTime(0.5 * a.diameter, a.mass(), 0.5 * b.diameter, b.fixed ? kInfiniteMass : b.mass());
+      key << ' ' << law_->binaryContactTime(0.5 * a.diameter, a.mass(), 0.5 * b.diameter, b.fixed ? kInfiniteMass : b.mass(),
+                                            settlingImpactVelocity());
   return fmt::format("{:016x}", hashOf(key.str()));
 }
 
@@ -190,14 +191,21 @@ void BedloadBed::stateFixedBottom() {
              scene_->theta, scene_->water_depth, lowest, scene_->interface_depth);
 }
 
+double BedloadBed::settlingGravity() const {
+  return (1.0 - fluid_density_ / bed_.density) * gravity_ * std::cos(std::atan(slope_));
+}
+
+// A grain that falls the bed's height under the settling gravity: the fastest impact of the rain.
+double BedloadBed::settlingImpactVelocity() const { return std::sqrt(2.0 * settlingGravity() * bed_.height()); }
+
 // Rains the bed under the buoyant bed-normal gravity until it is at rest.
 void BedloadBed::settle() {
   DemSettings settings;
-  settings.gravity = Eigen::Vector3d(0.0, 0.0, -(1.0 - fluid_density_ / bed_.density) * gravity_ * std::cos(std::atan(slope_)));
+  settings.gravity = Eigen::Vector3d(0.0, 0.0, -settlingGravity());
   settings.skin = 0.3 * bed_.d_small;
   DemEngine engine(*particles_, law_, settings);
   engine.initialize();
-  const double dt = 0.1 * smallestContactTime(*particles_, *law_);
+  const double dt = 0.1 * smallestContactTime(*particles_, *law_, settlingImpactVelocity());
   const double small_mass = bed_.density * std::numbers::pi * std::pow(bed_.d_small, 3) / 6.0;
   const double threshold =
       settle_energy_ * small_mass * gravity_ * bed_.d_small * static_cast<double>(particles_->mobileCount());

@@ -55,6 +55,8 @@ class BedloadBed : public Node {
   std::string cacheKey(std::uint64_t seed) const;
   double bottomDiameter() const;  // of the rough bottom's fixed spheres
   void settle();
+  double settlingGravity() const;         // buoyant bed-normal gravity of the rain (m/s^2)
+  double settlingImpactVelocity() const;  // sqrt(2 g' H): sizes the settling time step
   double bedTop() const;
   void stateFixedBottom();
   bool load(const std::filesystem::path& file);

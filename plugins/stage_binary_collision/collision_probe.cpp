@@ -34,6 +34,7 @@ void CollisionProbe::initialize(RunContext& context) {
   const Geometry geometry = measure();
   contact_normal_ = geometry.normal;
   approach_speed_ = geometry.relative_velocity.dot(geometry.normal);
+  impact_tangential_ = geometry.relative_velocity - approach_speed_ * geometry.normal;
   previous_overlap_ = geometry.overlap;
   previous_time_ = context.time();
   if (geometry.overlap >= 0.0 && approach_speed_ > 0.0) start_time_ = context.time();
@@ -72,6 +73,8 @@ void CollisionProbe::finalize(RunContext& context) {
   summary["max_overlap"] = max_overlap_;
   summary["rebound_angular_velocity"] = particles_->angular_velocity.col(0).norm();
   summary["rebound_tangential_velocity"] = tangential.norm();
+  if (const double impact = impact_tangential_.squaredNorm(); impact > 0.0)
+    summary["rebound_tangential_ratio"] = tangential.dot(impact_tangential_) / impact;
   if (!end_time_) {
     log().warn("the collision did not end within the run: no restitution or duration measured");
     return;
@@ -86,6 +89,13 @@ namespace {
 double orNan(const std::optional<double>& value) { return value.value_or(std::numeric_limits<double>::quiet_NaN()); }
 std::optional<double> unlessNan(double value) { return std::isnan(value) ? std::nullopt : std::optional<double>(value); }
 
+Eigen::Vector3d vectorOf(const StateReader& in, const std::string& name) {
+  in.expectLength(name, "vector components", 3);
+  std::vector<double> values;
+  in.get(name, values);
+  return Eigen::Vector3d(values[0], values[1], values[2]);
+}
+
 }  // namespace
 
 void CollisionProbe::saveState(const StateWriter& out) const {
@@ -96,6 +106,7 @@ void CollisionProbe::saveState(const StateWriter& out) const {
                                     std::pair{"end_time", orNan(end_time_)}})
     out.put(name, value);
   out.put("contact_normal", std::vector<double>(contact_normal_.data(), contact_normal_.data() + 3));
+  out.put("impact_tangential", std::vector<double>(impact_tangential_.data(), impact_tangential_.data() + 3));
 }
 
 void CollisionProbe::restoreState(const StateReader& in, RunContext&) {
@@ -108,10 +119,9 @@ void CollisionProbe::restoreState(const StateReader& in, RunContext&) {
   last_force_time_ = in.getDouble("last_force_time");
   start_time_ = unlessNan(in.getDouble("start_time"));
   end_time_ = unlessNan(in.getDouble("end_time"));
-  in.expectLength("contact_normal", "normal components", 3);
-  std::vector<double> normal;
-  in.get("contact_normal", normal);
-  contact_normal_ = Eigen::Vector3d(normal[0], normal[1], normal[2]);
+  contact_normal_ = vectorOf(in, "contact_normal");
+  // Checkpoints before the tangential ratio have no impact velocity: head-on, as the ratio is then unset.
+  impact_tangential_ = in.has("impact_tangential") ? vectorOf(in, "impact_tangential") : Eigen::Vector3d::Zero();
 }
 
 void registerCollisionProbe(Registrar& registrar) { registerType<CollisionProbe>(registrar); }

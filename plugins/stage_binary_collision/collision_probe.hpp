@@ -8,6 +8,8 @@
 //   max_overlap              = the largest overlap (m)
 //   rebound_angular_velocity = |w_0| after the contact
 //   rebound_tangential_velocity = tangential velocity of sphere 0 after the contact
+//   rebound_tangential_ratio = that velocity along the impact's tangential velocity, over it
+//                              (signed: < 0 when the contact turned it back; oblique impacts only)
 #pragma once
 
 #include <Eigen/Core>
@@ -46,6 +48,7 @@ class CollisionProbe : public Node {
   double last_force_ = 0.0, before_last_force_ = 0.0, last_force_time_ = 0.0;
   std::optional<double> start_time_, end_time_;
   Eigen::Vector3d contact_normal_ = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d impact_tangential_ = Eigen::Vector3d::Zero();  // tangential relative velocity before the contact
 };
 
 void registerCollisionProbe(Registrar& registrar);

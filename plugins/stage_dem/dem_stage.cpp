@@ -19,6 +19,9 @@ ParamDecl DemStage::validParams() {
       .greaterThan(0.0).atMost(2.0);
   decl.addDouble("time_step_fraction", "`time_step: auto` = this fraction of the smallest binary contact time")
       .unit("1").defaultValue(0.15).greaterThan(0.0).atMost(kStableContactTimeFraction);
+  decl.addDouble("impact_velocity", "fastest normal impact speed the time step is sized for (laws whose contact time "
+                                    "depends on it, e.g. hertz_mindlin: t_c ~ v^-1/5; the linear law ignores it)")
+      .unit("m/s").defaultValue(1.0).greaterThan(0.0);
   decl.addDouble("max_overlap_ratio", "stop the run when an overlap exceeds this fraction of the diameter")
       .unit("1").defaultValue(0.25).greaterThan(0.0).atMost(1.0);
   decl.addDouble("max_step_displacement_ratio", "stop the run when a particle moves more than this fraction of its "
@@ -40,6 +43,7 @@ DemStage::DemStage(const ParamSet& params)
     : law_(params.reference<ContactLaw>("contact_law")),
       skin_ratio_(params.getDouble("skin_ratio")),
       time_step_fraction_(params.getDouble("time_step_fraction")),
+      impact_velocity_(params.getDouble("impact_velocity")),
       sample_interval_(params.getDouble("sample_interval")) {
   settings_.gravity = slopeGravity(params.getDouble("gravity"), params.getDouble("slope"));
   settings_.max_overlap_ratio = params.getDouble("max_overlap_ratio");
@@ -60,8 +64,8 @@ void DemStage::connected() {
     smallest_diameter = std::min(smallest_diameter, particle_class.diameter);
   settings_.skin = skin_ratio_ * smallest_diameter;
   law_->prepare(*particles_);
-  NeighbourList(settings_.skin).checkScene(*particles_);
-  contact_time_ = smallestContactTime(*particles_, *law_);
+  NeighbourList(settings_.skin, law_->historySize()).checkScene(*particles_);
+  contact_time_ = smallestContactTime(*particles_, *law_, impact_velocity_);
 }
 
 TimeStepLimit DemStage::timeStepLimit() const {

@@ -21,11 +21,8 @@
 
 #include "bedload/runtime/simulation.hpp"
 #include "contact_spring_dashpot/restitution.hpp"
-#include "stage_binary_collision/collision_probe.hpp"
-#include "stage_binary_collision/sphere_pair.hpp"
-#include "stage_dem/dem_stage.hpp"
+#include "support/collisions.hpp"
 #include "support/dem_scenes.hpp"
-#include "support/runs.hpp"
 
 namespace bedload {
 namespace {
@@ -74,40 +71,20 @@ TEST(ClippedRestitution, NaiveDampingMeasuresAboutFiftyFivePercent) {
   EXPECT_NEAR(integrateContactOde(naive_zeta).restitution, 0.55, 0.01);
 }
 
-struct Collision {
-  double restitution, duration, contact_time, angular_velocity, max_overlap;
-};
-
-std::string collisionWorkflow(double e, const std::string& partner, double angle_deg, double fraction) {
-  return "format: bedload-workflow/1\ncomponents:\n"
-         "  contacts: {kind: contact_law, type: linear_spring_dashpot, params: {restitution: " + std::to_string(e) +
-         ", friction: 0.4, max_pressure: 460.0}}\n"
-         "  pair: {kind: stage, type: sphere_pair, params: {partner: " + partner +
-         ", impact_velocity: 0.5, impact_angle_deg: " + std::to_string(angle_deg) + "}}\n"
-         "  dem: {kind: stage, type: dem, params: {contact_law: contacts, gravity: 0.0, time_step_fraction: " +
-         std::to_string(fraction) + "}}\n"
-         "  probe: {kind: post_processor, type: collision_probe}\n"
-         "graph:\n  - {from: pair.particles, to: dem.particles}\n  - {from: dem.particles, to: probe.particles}\n"
-         "schedule:\n  - {at: start, run: [pair]}\n  - {every: 1, run: [dem, probe]}\n"
-         "run: {time_step: auto, end_time: 1.0e-3}\n";
-}
-
-Collision collide(double e, const std::string& partner, double angle_deg = 0.0, double fraction = 0.01) {
-  test::TempDir dir;
-  const auto run = test::runWorkflowText(dir, collisionWorkflow(e, partner, angle_deg, fraction),
-                                         {plugins::registerContactSpringDashpot, plugins::registerStageDem,
-                                          plugins::registerSpherePair, plugins::registerCollisionProbe});
-  EXPECT_EQ(run.result.status, RunStatus::Completed) << run.result.message;
-  const auto& s = run.result.summary;
-  return {s.at("measured_restitution").get<double>(), s.at("contact_duration").get<double>(),
-          s.at("contact_time").get<double>(), s.at("rebound_angular_velocity").get<double>(),
-          s.at("max_overlap").get<double>()};
+// The paper's law (e_n, mu 0.4, k_n = 1e4 P_max d at P_max = 460 Pa), 0.5 m/s.
+test::Collision collide(double e, const std::string& partner, double angle_deg = 0.0, double fraction = 0.01) {
+  test::CollisionSetup setup;
+  setup.law_params = "restitution: " + std::to_string(e) + ", friction: 0.4, max_pressure: 460.0";
+  setup.partner = partner;
+  setup.angle_deg = angle_deg;
+  setup.time_step_fraction = fraction;
+  return test::collide(setup);
 }
 
 TEST(BinaryCollision, RestitutionAndDurationForMobileAndFixedPartners) {
   for (const std::string partner : {"sphere", "fixed_sphere"}) {
     for (const double e : {0.3, 0.5, 0.7, 0.9}) {
-      const Collision run = collide(e, partner);
+      const test::Collision run = collide(e, partner);
       EXPECT_NEAR(run.restitution, e, 1e-3 * e) << partner << ", e = " << e;
       // The fixed partner doubles the reduced mass: the contact lasts sqrt(2) t_c.
       const double expected_duration = (partner == "sphere" ? 1.0 : std::sqrt(2.0)) * run.contact_time;
@@ -121,7 +98,7 @@ TEST(BinaryCollision, ContactTimeIsTheOdesForTheRigidGrainStiffness) {
   const double k = 1.0e4 * 460.0 * test::kDiameter;
   const double m = ParticleClass{"sphere", test::kDiameter, test::kDensity, false}.mass();
   const double w0 = std::sqrt(k / (0.5 * m));
-  const Collision run = collide(0.5, "sphere");
+  const test::Collision run = collide(0.5, "sphere");
   const double expected = integrateContactOde(dampingRatioForRestitution(0.5)).duration_times_w0 / w0;
   EXPECT_NEAR(run.contact_time, expected, 1e-7 * expected);
   EXPECT_NEAR(run.duration, expected, 1e-3 * expected);
@@ -147,7 +124,7 @@ TEST(BinaryCollision, ObliqueImpactOnAWallSpinsAtTheSlidingValue) {
   // lever arm is r - delta (-0.3 %).
   const double e = 0.9, angle = 80.0;
   const double v_n = 0.5 * std::cos(angle * std::numbers::pi / 180.0);
-  const Collision run = collide(e, "wall", angle);
+  const test::Collision run = collide(e, "wall", angle);
   const double expected = 5.0 * 0.4 * (1.0 + e) * v_n / test::kDiameter;
   EXPECT_NEAR(run.angular_velocity, expected, 0.01 * expected);
   EXPECT_NEAR(run.restitution, e, 1e-3 * e);
@@ -170,7 +147,7 @@ SlidingRun slide(double v0, double friction) {
   law->prepare(particles);
   DemEngine engine(particles, law, test::settingsWithGravity(Eigen::Vector3d(0.0, 0.0, -g)));
   engine.initialize();
-  const double dt = 0.02 * law->binaryContactTime(0.5 * test::kDiameter, m, INFINITY, INFINITY);
+  const double dt = 0.02 * law->binaryContactTime(0.5 * test::kDiameter, m, INFINITY, INFINITY, v0);
   const double sliding_time = 2.0 * v0 / (7.0 * friction * g);
   SlidingRun run{0.0, 0.0, 0.0};
   const auto steps = static_cast<std::int64_t>(3.0 * sliding_time / dt);

@@ -38,7 +38,7 @@ TEST(Energy, ElasticFrictionlessGasConservesEnergy) {
   DemEngine engine(gas, law, test::settingsWithGravity(Eigen::Vector3d::Zero()));
   engine.initialize();
   const double m = ParticleClass{"sphere", test::kDiameter, test::kDensity, false}.mass();
-  const double dt = 0.02 * law->binaryContactTime(0.5 * test::kDiameter, m, 0.5 * test::kDiameter, m);
+  const double dt = 0.02 * law->binaryContactTime(0.5 * test::kDiameter, m, 0.5 * test::kDiameter, m, 1.0);
   const double initial = totalEnergy(engine);
   double worst = 0.0;
   std::size_t collisions_seen = 0;
@@ -137,7 +137,7 @@ TEST(SettledBed, BottomCarriesTheWeightWithSmallOverlaps) {
   law->prepare(bed);
   DemEngine engine(bed, law, test::settingsWithGravity(Eigen::Vector3d(0.0, 0.0, -g)));
   engine.initialize();
-  const double dt = 0.1 * smallestContactTime(bed, *law);
+  const double dt = 0.1 * smallestContactTime(bed, *law, 1.0);
   double weight = 0.0;
   for (std::size_t i = 0; i < bed.size(); ++i) weight += bed.fixed[i] ? 0.0 : bed.mass[i] * g;
   std::int64_t step = 0;

@@ -18,7 +18,8 @@ from xml.etree import ElementTree
 import h5py
 
 # Smaller boxes for the paper-sized scenes, so that settling their beds stays cheap here.
-SETTINGS = {"bidisperse_bedload.yaml": ["domain_length=10"], "monodisperse_reference.yaml": ["domain_length=10"]}
+SETTINGS = {"bidisperse_bedload.yaml": ["domain_length=10"], "monodisperse_reference.yaml": ["domain_length=10"],
+            "hertz_mindlin_reference.yaml": ["domain_length=10"]}
 # Workflows that read finished runs: checked here, run in their own test (check_additional_transport.py).
 CHECK_ONLY = {"additional_transport.yaml"}
 RUN_KEYS = ["workflow", "version", "seed", "threads", "wall_seconds", "simulated_time", "steps", "n_particles",

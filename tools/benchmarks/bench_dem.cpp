@@ -56,7 +56,7 @@ Scene makeScene(double n_large_layers) {
   scene.law->prepare(scene.particles);
   scene.settings.gravity = slopeGravity(g * (1.0 - rho_f / bed.density), slope);  // buoyant weight, no fluid flow
   scene.settings.skin = 0.3 * bed.d_small;
-  scene.contact_time = smallestContactTime(scene.particles, *scene.law);
+  scene.contact_time = smallestContactTime(scene.particles, *scene.law, 1.0);  // the dem stage's impact_velocity
   return scene;
 }
 

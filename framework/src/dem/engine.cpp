@@ -79,22 +79,24 @@ Eigen::Vector3d slopeGravity(double magnitude, double slope) {
   return magnitude * Eigen::Vector3d(std::sin(angle), 0.0, -std::cos(angle));
 }
 
-double smallestContactTime(const Particles& scene, const ContactLaw& law) {
+double smallestContactTime(const Particles& scene, const ContactLaw& law, double impact_velocity) {
   double smallest = std::numeric_limits<double>::infinity();
   const auto massOf = [](const ParticleClass& c) { return c.fixed ? kInfiniteMass : c.mass(); };
   for (const auto& a : scene.classes) {
     if (a.fixed) continue;
     for (const auto& b : scene.classes)
-      smallest = std::min(smallest, law.binaryContactTime(0.5 * a.diameter, massOf(a), 0.5 * b.diameter, massOf(b)));
+      smallest = std::min(smallest, law.binaryContactTime(0.5 * a.diameter, massOf(a), 0.5 * b.diameter, massOf(b),
+                                                          impact_velocity));
     if (!scene.walls.empty())
       smallest = std::min(smallest, law.binaryContactTime(0.5 * a.diameter, massOf(a),
-                                                          std::numeric_limits<double>::infinity(), kInfiniteMass));
+                                                          std::numeric_limits<double>::infinity(), kInfiniteMass,
+                                                          impact_velocity));
   }
   return smallest;
 }
 
 DemEngine::DemEngine(Particles& particles, std::shared_ptr<const ContactLaw> law, DemSettings settings)
-    : particles_(particles), law_(std::move(law)), settings_(settings), neighbours_(settings.skin) {}
+    : particles_(particles), law_(std::move(law)), settings_(settings), neighbours_(settings.skin, law_->historySize()) {}
 
 void DemEngine::initialize() {
   neighbours_.checkScene(particles_);

@@ -21,7 +21,7 @@ Key pairKey(std::int64_t a, std::int64_t b) {
 
 // Touching entries (non-zero history) of the old list, sorted by key.
 template <class KeyOf>
-std::vector<std::pair<Key, Eigen::Index>> touchingEntries(const Eigen::Matrix3Xd& history, std::size_t count,
+std::vector<std::pair<Key, Eigen::Index>> touchingEntries(const Eigen::MatrixXd& history, std::size_t count,
                                                            KeyOf key_of) {
   std::vector<std::pair<Key, Eigen::Index>> entries;
   for (std::size_t c = 0; c < count; ++c) {
@@ -34,8 +34,8 @@ std::vector<std::pair<Key, Eigen::Index>> touchingEntries(const Eigen::Matrix3Xd
 
 // Copies the history of pairs present in both lists into the new one.
 template <class KeyOf>
-void carryHistory(const std::vector<std::pair<Key, Eigen::Index>>& old_entries, const Eigen::Matrix3Xd& old_history,
-                  Eigen::Matrix3Xd& new_history, std::size_t new_count, KeyOf new_key_of) {
+void carryHistory(const std::vector<std::pair<Key, Eigen::Index>>& old_entries, const Eigen::MatrixXd& old_history,
+                  Eigen::MatrixXd& new_history, std::size_t new_count, KeyOf new_key_of) {
   if (old_entries.empty()) return;
   for (std::size_t c = 0; c < new_count; ++c) {
     const Key key = new_key_of(c);
@@ -118,17 +118,17 @@ void NeighbourList::rebuild(Particles& particles) {
   const auto wall_key = [&id](const WallContacts& list) {
     return [&id, &list](std::size_t c) { return pairKey(id[static_cast<std::size_t>(list.particle[c])], list.wall[c]); };
   };
-  const auto old_pairs = touchingEntries(pairs_.tangential, pairs_.size(), pair_key(pairs_));
-  const auto old_walls = touchingEntries(walls_.tangential, walls_.size(), wall_key(walls_));
+  const auto old_pairs = touchingEntries(pairs_.history, pairs_.size(), pair_key(pairs_));
+  const auto old_walls = touchingEntries(walls_.history, walls_.size(), wall_key(walls_));
 
-  ContactPairs pairs;
+  ContactPairs pairs(history_size_);
   findPairs(particles, pairs);
-  carryHistory(old_pairs, pairs_.tangential, pairs.tangential, pairs.size(), pair_key(pairs));
+  carryHistory(old_pairs, pairs_.history, pairs.history, pairs.size(), pair_key(pairs));
   pairs_ = std::move(pairs);
 
-  WallContacts walls;
+  WallContacts walls(history_size_);
   findWallContacts(particles, walls);
-  carryHistory(old_walls, walls_.tangential, walls.tangential, walls.size(), wall_key(walls));
+  carryHistory(old_walls, walls_.history, walls.history, walls.size(), wall_key(walls));
   walls_ = std::move(walls);
 
   reference_position_ = particles.position;
@@ -215,14 +215,14 @@ void NeighbourList::findPairs(const Particles& p, ContactPairs& out) const {
 
 std::size_t NeighbourList::memoryBytes() const {
   return heldBytes(pairs_.first, pairs_.second, pairs_.shift_x, pairs_.shift_y) +
-         heldBytes(pairs_.tangential, pairs_.force) + heldBytes(walls_.particle, walls_.wall) +
-         heldBytes(walls_.tangential, walls_.force) + heldBytes(grid_.start, grid_.members, grid_.cell_of) +
+         heldBytes(pairs_.history, pairs_.force) + heldBytes(walls_.particle, walls_.wall) +
+         heldBytes(walls_.history, walls_.force) + heldBytes(grid_.start, grid_.members, grid_.cell_of) +
          heldBytes(reference_position_);
 }
 
 void NeighbourList::save(const StateWriter& out) const {
   // The matrices grow by doubling: only the first size() columns are contacts.
-  const auto listed = [](const Eigen::Matrix3Xd& values, std::size_t count) -> Eigen::Matrix3Xd {
+  const auto listed = []<class Matrix>(const Matrix& values, std::size_t count) -> Matrix {
     return values.leftCols(static_cast<Eigen::Index>(count));
   };
   const StateWriter pairs = out.group("pairs");
@@ -230,12 +230,12 @@ void NeighbourList::save(const StateWriter& out) const {
   pairs.put("second", pairs_.second);
   pairs.put("shift_x", pairs_.shift_x);
   pairs.put("shift_y", pairs_.shift_y);
-  pairs.put("tangential", listed(pairs_.tangential, pairs_.size()));
+  pairs.put("history", listed(pairs_.history, pairs_.size()));
   pairs.put("force", listed(pairs_.force, pairs_.size()));
   const StateWriter walls = out.group("walls");
   walls.put("particle", walls_.particle);
   walls.put("wall", walls_.wall);
-  walls.put("tangential", listed(walls_.tangential, walls_.size()));
+  walls.put("history", listed(walls_.history, walls_.size()));
   walls.put("force", listed(walls_.force, walls_.size()));
   out.put("reference_position", reference_position_);
   out.put("skin", skin_);
@@ -248,17 +248,23 @@ void NeighbourList::restore(const StateReader& in) {
   pairs.get("second", pairs_.second);
   pairs.get("shift_x", pairs_.shift_x);
   pairs.get("shift_y", pairs_.shift_y);
-  pairs.get("tangential", pairs_.tangential);
+  restoreHistory(pairs, pairs_.history);
   pairs.get("force", pairs_.force);
   const StateReader walls = in.group("walls");
   walls.get("particle", walls_.particle);
   walls.get("wall", walls_.wall);
-  walls.get("tangential", walls_.tangential);
+  restoreHistory(walls, walls_.history);
   walls.get("force", walls_.force);
   in.get("reference_position", reference_position_);
   // A list built with another skin (a branch that changes it) is rebuilt at the next update.
   if (!in.has("skin") || in.getDouble("skin") != skin_) reference_position_.resize(3, 0);
   rebuilds_ = in.getInt("rebuilds");
+}
+
+// Checkpoints before laws chose their history size kept the tangential spring as "tangential".
+void NeighbourList::restoreHistory(const StateReader& list, Eigen::MatrixXd& history) const {
+  history.resize(history_size_, 0);
+  list.get(list.has("history") ? "history" : "tangential", history);
 }
 
 void NeighbourList::findWallContacts(const Particles& p, WallContacts& out) const {

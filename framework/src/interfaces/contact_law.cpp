@@ -6,9 +6,10 @@ namespace bedload {
 
 namespace {
 
-void appendZeroColumn(Eigen::Matrix3Xd& matrix, std::size_t count) {
+template <class Matrix>
+void appendZeroColumn(Matrix& matrix, std::size_t count) {
   const auto n = static_cast<Eigen::Index>(count);
-  if (matrix.cols() < n) matrix.conservativeResize(3, std::max<Eigen::Index>(n, 2 * matrix.cols()));
+  if (matrix.cols() < n) matrix.conservativeResize(matrix.rows(), std::max<Eigen::Index>(n, 2 * matrix.cols()));
   matrix.col(n - 1).setZero();
 }
 
@@ -26,7 +27,7 @@ void ContactPairs::push(std::int32_t i, std::int32_t j, std::int8_t sx, std::int
   second.push_back(j);
   shift_x.push_back(sx);
   shift_y.push_back(sy);
-  appendZeroColumn(tangential, first.size());
+  appendZeroColumn(history, first.size());
   appendZeroColumn(force, first.size());
 }
 
@@ -38,7 +39,7 @@ void WallContacts::clear() {
 void WallContacts::push(std::int32_t i, std::int32_t w) {
   particle.push_back(i);
   wall.push_back(w);
-  appendZeroColumn(tangential, particle.size());
+  appendZeroColumn(history, particle.size());
   appendZeroColumn(force, particle.size());
 }
 

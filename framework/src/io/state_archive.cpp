@@ -39,7 +39,7 @@ void StateWriter::putArray(const std::string& name, const void* data, std::int64
   const hdf5::Handle space(H5Screate_simple(columns == 1 ? 1 : 2, dims.data(), nullptr), H5Sclose);
   const hdf5::Handle dataset(
       H5Dcreate2(handle(), name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
-  if (dataset.get() < 0 || (rows > 0 && H5Dwrite(dataset.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0))
+  if (dataset.get() < 0 || (rows * columns > 0 && H5Dwrite(dataset.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0))
     throw CheckpointError("cannot write " + child(name) + " to " + file().string());
 }
 
@@ -60,6 +60,11 @@ void StateWriter::put(const std::string& name, const std::vector<T>& values) con
 
 void StateWriter::put(const std::string& name, const Eigen::Matrix3Xd& values) const {
   putArray(name, values.data(), H5T_NATIVE_DOUBLE, static_cast<std::size_t>(values.cols()), 3);
+}
+
+void StateWriter::put(const std::string& name, const Eigen::MatrixXd& values) const {
+  putArray(name, values.data(), H5T_NATIVE_DOUBLE, static_cast<std::size_t>(values.cols()),
+           static_cast<std::size_t>(values.rows()));
 }
 
 // --- reading ---
@@ -132,6 +137,12 @@ void StateReader::get(const std::string& name, std::vector<T>& values) const {
 void StateReader::get(const std::string& name, Eigen::Matrix3Xd& values) const {
   values.resize(3, static_cast<Eigen::Index>(rowsOf(name, 3)));
   if (values.cols() > 0) getArray(name, values.data(), H5T_NATIVE_DOUBLE);
+}
+
+void StateReader::get(const std::string& name, Eigen::MatrixXd& values) const {
+  const Eigen::Index rows = values.rows();
+  values.resize(rows, static_cast<Eigen::Index>(rowsOf(name, static_cast<std::size_t>(rows))));
+  if (values.size() > 0) getArray(name, values.data(), H5T_NATIVE_DOUBLE);
 }
 
 #define BEDLOAD_STATE_ARRAY(T)                                                             \

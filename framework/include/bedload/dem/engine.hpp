@@ -48,8 +48,9 @@ struct BEDLOAD_API DemSettings {
 BEDLOAD_API Eigen::Vector3d slopeGravity(double magnitude, double slope);
 
 // Smallest binary contact time over all pairs of classes present (mobile-mobile,
-// mobile-fixed and, when there are walls, mobile-wall).
-BEDLOAD_API double smallestContactTime(const Particles& scene, const ContactLaw& law);
+// mobile-fixed and, when there are walls, mobile-wall), at the normal impact
+// speed `impact_velocity` (m/s; the fastest the scene is expected to see).
+BEDLOAD_API double smallestContactTime(const Particles& scene, const ContactLaw& law, double impact_velocity);
 
 // Wall time spent in each part of the steps so far (s): the neighbour list
 // (the displacement check and the rebuilds), the contact forces (pair and

@@ -12,8 +12,9 @@
 // ceil((2 r_i + skin) / h) cells around it: exact for any size ratio, and the
 // many small spheres only search their 27 nearest cells.
 //
-// History (the tangential spring of touching pairs) is carried across
-// rebuilds by the pair's stable ids; pairs that are not touching start at 0.
+// History (the contact law's, e.g. the tangential spring, of touching pairs)
+// is carried across rebuilds by the pair's stable ids; pairs that are not
+// touching start at 0.
 #pragma once
 
 #include <cstdint>
@@ -28,7 +29,9 @@ namespace bedload {
 
 class BEDLOAD_API NeighbourList {
  public:
-  explicit NeighbourList(double skin) : skin_(skin) {}
+  // `history_size`: doubles of contact-law history per pair (ContactLaw::historySize()).
+  NeighbourList(double skin, int history_size)
+      : skin_(skin), history_size_(history_size), pairs_(history_size), walls_(history_size) {}
 
   // Throws std::invalid_argument when the box is too small for the minimum image.
   void checkScene(const Particles& particles) const;
@@ -56,6 +59,7 @@ class BEDLOAD_API NeighbourList {
   void buildCells(const Particles& particles);
   void findPairs(const Particles& particles, ContactPairs& out) const;
   void findWallContacts(const Particles& particles, WallContacts& out) const;
+  void restoreHistory(const StateReader& list, Eigen::MatrixXd& history) const;
 
   struct CellGrid {
     int nx = 1, ny = 1, nz = 1;
@@ -66,6 +70,7 @@ class BEDLOAD_API NeighbourList {
   };
 
   double skin_;
+  int history_size_;
   CellGrid grid_;
   ContactPairs pairs_;
   WallContacts walls_;

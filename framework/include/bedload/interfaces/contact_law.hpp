@@ -11,8 +11,10 @@
 //     relative velocity at the contact point  v_c = v_i - v_j + (a_i w_i + a_j w_j) x n.
 // The law adds the force on i (and minus it on j), the torques a_i n x F and
 // a_j n x F, records F per pair (for stress averages), and keeps per-contact
-// history (the tangential spring) in the pair list, which the neighbour list
-// carries across rebuilds.
+// history (historySize() doubles, e.g. the tangential spring) in the pair
+// list, which the neighbour list carries across rebuilds. Laws derive from
+// PairwiseContactLaw (pairwise_contact_law.hpp), which does all of this and
+// leaves the law its force.
 //
 // Velocities: `velocity` is the estimate of v(t + dt) used by velocity-
 // dependent forces (dashpots); `half_step_velocity` is (x(t + dt) - x(t)) / dt,
@@ -34,9 +36,10 @@ namespace bedload {
 // Neighbour pairs (Verlet list) with their per-contact history and the force
 // of the last evaluation. Matrices may hold spare columns beyond size().
 struct BEDLOAD_API ContactPairs {
+  explicit ContactPairs(Eigen::Index history_size = 0) : history(history_size, 0) {}
   std::vector<std::int32_t> first, second;
   std::vector<std::int8_t> shift_x, shift_y;  // periodic image of `second`, in box lengths
-  Eigen::Matrix3Xd tangential;                // tangential spring elongation (m), 0 when open
+  Eigen::MatrixXd history;                    // the law's history, one column per pair, 0 when open
   Eigen::Matrix3Xd force;                     // force on `first` (N), 0 when open
 
   std::size_t size() const { return first.size(); }
@@ -46,8 +49,9 @@ struct BEDLOAD_API ContactPairs {
 
 // Sphere-wall candidates with their history.
 struct BEDLOAD_API WallContacts {
+  explicit WallContacts(Eigen::Index history_size = 0) : history(history_size, 0) {}
   std::vector<std::int32_t> particle, wall;
-  Eigen::Matrix3Xd tangential;
+  Eigen::MatrixXd history;
   Eigen::Matrix3Xd force;  // force on the particle (N)
 
   std::size_t size() const { return particle.size(); }
@@ -101,9 +105,14 @@ class BEDLOAD_API ContactLaw : public Closure {
   // needs the scene's pressure scale) and fixes scene-dependent constants.
   // Throws std::invalid_argument with the reason when it cannot.
   virtual void prepare(const Particles& scene) = 0;
+  // Doubles of history the law keeps per contact (the rows of ContactPairs::history).
+  virtual int historySize() const = 0;
   // Duration of a binary collision between spheres of the given radii and
-  // masses (infinite mass: a fixed sphere; infinite radius: a wall).
-  virtual double binaryContactTime(double radius_i, double mass_i, double radius_j, double mass_j) const = 0;
+  // masses (infinite mass: a fixed sphere; infinite radius: a wall) meeting at
+  // the normal speed `impact_velocity` (a law whose duration depends on it,
+  // such as Hertz's t_c ~ v^-1/5, is shortest at the fastest impact).
+  virtual double binaryContactTime(double radius_i, double mass_i, double radius_j, double mass_j,
+                                   double impact_velocity) const = 0;
   // Adds the contact forces of pairs [begin, end) to `out`.
   virtual void addPairForces(const ContactKinematics& state, ContactPairs& pairs, std::size_t begin, std::size_t end,
                              ContactAccumulator& out) const = 0;
@@ -113,5 +122,10 @@ class BEDLOAD_API ContactLaw : public Closure {
 };
 
 inline constexpr double kInfiniteMass = std::numeric_limits<double>::infinity();
+
+// 1/m_i + 1/m_j of a binaryContactTime query, an infinite mass counting 0.
+inline double inverseMassSum(double mass_i, double mass_j) {
+  return (mass_i == kInfiniteMass ? 0.0 : 1.0 / mass_i) + (mass_j == kInfiniteMass ? 0.0 : 1.0 / mass_j);
+}
 
 }  // namespace bedload

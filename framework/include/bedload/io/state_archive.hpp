@@ -53,6 +53,8 @@ class BEDLOAD_API StateWriter : public StateGroup {
   template <class T>
   void put(const std::string& name, const std::vector<T>& values) const;
   void put(const std::string& name, const Eigen::Matrix3Xd& values) const;
+  // One column of `values` per row of the dataset.
+  void put(const std::string& name, const Eigen::MatrixXd& values) const;
 
  private:
   void putArray(const std::string& name, const void* data, std::int64_t type, std::size_t rows,
@@ -70,6 +72,8 @@ class BEDLOAD_API StateReader : public StateGroup {
   template <class T>
   void get(const std::string& name, std::vector<T>& values) const;
   void get(const std::string& name, Eigen::Matrix3Xd& values) const;
+  // Reads columns of values.rows() values each (the rows are checked, the columns resized).
+  void get(const std::string& name, Eigen::MatrixXd& values) const;
   // Throws CheckpointError naming `what` and the checkpoint when the 1-D array `name`
   // does not hold `expected` values (checked without reading it).
   void expectLength(const std::string& name, const std::string& what, std::size_t expected) const;
