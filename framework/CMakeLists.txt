@@ -33,6 +33,7 @@ add_library(bedload_framework SHARED
   src/workflow/yaml_values.cpp
   src/workflow/loader.cpp
   src/workflow/parameters.cpp
+  src/workflow/physics.cpp
   src/workflow/expression.cpp
   src/workflow/components.cpp
   src/workflow/graph.cpp

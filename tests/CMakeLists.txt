@@ -86,6 +86,9 @@ add_test(NAME workflows.campaign
 add_test(NAME workflows.restart
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_restart.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows)
+add_test(NAME workflows.physics
+         COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_physics.py ${BEDLOAD_EXE}
+                 ${PROJECT_SOURCE_DIR}/workflows)
 add_test(NAME workflows.branch
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_branch.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows)
@@ -105,7 +108,7 @@ add_test(NAME workflows.monodisperse_time_step
 set_tests_properties(workflows.invalid_corpus workflows.swap_closure workflows.shipped_run_check schemas.up_to_date
                      workflows.binary_collision workflows.coupled_balance workflows.transport_rate
                      workflows.additional_transport workflows.campaign workflows.restart workflows.branch workflows.failures
-                     workflows.monodisperse_time_step workflows.replicas PROPERTIES LABELS workflows)
+                     workflows.monodisperse_time_step workflows.replicas workflows.physics PROPERTIES LABELS workflows)
 # These run their cases on 2 threads (or 2 processes): ctest -j 2 gives them the machine.
 set_tests_properties(workflows.coupled_balance workflows.campaign workflows.restart workflows.branch workflows.shipped_run_check
                      workflows.replicas PROPERTIES PROCESSORS 2)

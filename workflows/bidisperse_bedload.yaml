@@ -24,6 +24,9 @@ parameters:
   mixture: {default: bidisperse, doc: "bidisperse, or monodisperse: the reference, all large with the same H"}
   d_small: {default: 3.0e-3, unit: m, doc: small diameter}
   d_large: {default: 6.0e-3, unit: m, doc: large diameter}
+  slope: {default: 0.1, unit: "1", doc: "bed slope tan(a) (the paper: 0.1)"}
+  grain_density: {default: 2500.0, unit: kg/m^3, doc: grain density rho_p}
+  fluid_density: {default: 1000.0, unit: kg/m^3, doc: fluid density rho_f}
   domain_length: {default: 30.0, unit: "1", doc: box length in x and y in units of d_small}
   spinup_time: {default: 20.0, unit: s, doc: simulated time before the averages start}
   average_time: {default: 280.0, unit: s, doc: simulated time of the averages}
@@ -38,6 +41,12 @@ parameters:
   contact_law: {default: contacts, doc: "the grains' contact law, a component: contacts (the paper's linear spring-dashpot) or hertz_contacts (Hertz-Mindlin)"}
   impact_velocity: {default: 1.0, unit: m/s, doc: "fastest normal impact the time step is sized for (Hertz-Mindlin's contact time falls as v^-1/5; the linear law ignores it)"}
   fluid_spinup: {default: 0.0, unit: s, doc: "fluid time solved alone over the held bed at the start of the flow, before the grains feel it (YADE's scripts: 1 s; 0: none)"}
+physics:  # the scene's constants, read by every stage that needs them
+  gravity: 9.81
+  slope: ${slope}
+  grain_density: ${grain_density}
+  fluid_density: ${fluid_density}
+  fluid_viscosity: 1.0e-6
 plugins: [averager_slices, contact_hertz_mindlin, contact_spring_dashpot, drag_dallavalle, post_bed_structure, post_particle_snapshots, post_surface_diameter,
           post_transport_rate, stage_bedload_bed, stage_dem, stage_fluid_1d, stage_fluid_forces, turbulence_mixing_length]
 components:
@@ -68,19 +77,18 @@ components:
       d_small: ${d_small}
       d_large: ${d_large}
       domain_length: ${domain_length}
-      slope: 0.1
   forces:
     kind: stage
     type: fluid_forces
-    params: {drag: drag, slope: 0.1, sampling: "${fluid_sampling}"}
+    params: {drag: drag, sampling: "${fluid_sampling}"}
   dem:
     kind: stage
     type: dem
-    params: {contact_law: "${contact_law}", slope: 0.1, sample_interval: 0.01, impact_velocity: "${impact_velocity}"}
+    params: {contact_law: "${contact_law}", sample_interval: 0.01, impact_velocity: "${impact_velocity}"}
   fluid:
     kind: stage
     type: fluid_1d
-    params: {turbulence: mixing, n_cells: "${n_cells}", slope: 0.1, average_start: "${spinup_time}",
+    params: {turbulence: mixing, n_cells: "${n_cells}", average_start: "${spinup_time}",
              held_bed_spinup: "${fluid_spinup}"}
   slices:
     kind: averager

@@ -18,6 +18,7 @@ parameters:
   impact_velocity: {default: 0.5, unit: m/s, doc: relative speed at impact}
   impact_angle_deg: {default: 0.0, unit: deg, doc: angle between the velocity and the line of centres}
   diameter: {default: 3.0e-3, unit: m, doc: sphere diameter}
+physics: {gravity: 0.0, grain_density: 2500.0}  # no gravity: the collision alone
 plugins: [contact_spring_dashpot, stage_binary_collision, stage_dem]
 components:
   contacts:
@@ -35,14 +36,13 @@ components:
     type: sphere_pair
     params:
       diameter: ${diameter}
-      density: 2500.0
       partner: sphere
       impact_velocity: ${impact_velocity}
       impact_angle_deg: ${impact_angle_deg}
   dem:
     kind: stage
     type: dem
-    params: {contact_law: contacts, gravity: 0.0, time_step_fraction: 0.01, sample_interval: 1.0e-5}
+    params: {contact_law: contacts, time_step_fraction: 0.01, sample_interval: 1.0e-5}
   probe:
     kind: post_processor
     type: collision_probe

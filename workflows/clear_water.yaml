@@ -15,6 +15,7 @@ parameters:
   slope: {default: 0.1, unit: "1", doc: tan of the bed slope}
   roughness_diameter: {default: 6.0e-3, unit: m, doc: Nikuradse roughness k_s of the bed}
   n_cells: {default: 200, unit: "1", doc: fluid cells}
+physics: {gravity: 9.81, slope: "${slope}", fluid_density: 1000.0, fluid_viscosity: 1.0e-6}
 plugins: [stage_fluid_1d, turbulence_mixing_length]
 components:
   mixing:
@@ -30,7 +31,6 @@ components:
       free_surface: ${water_depth}
       n_cells: ${n_cells}
       stretching: 20.0
-      slope: ${slope}
       fluid_time_step: 1.0e-3
       average_start: 40.0
   writer:

@@ -17,6 +17,7 @@ parameters:
   end_time: {default: 5.0, unit: s, doc: simulated time}
   average_start: {default: 3.0, unit: s, doc: start of the time averages}
   seed: {default: 1, unit: "1", doc: random seed of the bed}
+physics: {gravity: 9.81, slope: 0.1, grain_density: 2500.0, fluid_density: 1000.0, fluid_viscosity: 1.0e-6}
 plugins: [averager_slices, contact_spring_dashpot, drag_dallavalle, post_transport_rate, stage_dem, stage_fluid_1d, stage_fluid_forces,
           stage_granular_bed, turbulence_mixing_length]
 components:
@@ -34,15 +35,15 @@ components:
     kind: stage
     type: granular_bed
     params: {d_small: 3.0e-3, d_large: 6.0e-3, n_small_layers: 0.0, n_large_layers: 4.0,
-             domain_length_x: 0.036, domain_length_y: 0.036, slope: 0.1}
+             domain_length_x: 0.036, domain_length_y: 0.036}
   forces:
     kind: stage
     type: fluid_forces
-    params: {drag: drag, slope: 0.1}
+    params: {drag: drag}
   dem:
     kind: stage
     type: dem
-    params: {contact_law: contacts, slope: 0.1, sample_interval: 0.01}
+    params: {contact_law: contacts, sample_interval: 0.01}
   fluid:
     kind: stage
     type: fluid_1d
@@ -52,7 +53,6 @@ components:
       free_surface: 0.0687
       n_cells: 229
       fluid_time_step: 1.0e-5
-      slope: 0.1
       average_start: ${average_start}
   slices:
     kind: averager
@@ -65,7 +65,7 @@ components:
   transport:
     kind: post_processor
     type: transport_rate
-    params: {d_large: 6.0e-3, density_ratio: 2.5, average_start: "${average_start}"}
+    params: {d_large: 6.0e-3, average_start: "${average_start}"}
   writer:
     kind: post_processor
     type: series_writer

@@ -17,6 +17,7 @@ parameters:
   end_time: {default: 6.0, unit: s, doc: simulated time}
   average_start: {default: 3.0, unit: s, doc: start of the time average}
   seed: {default: 1, unit: "1", doc: random seed of the bed}
+physics: {gravity: 9.81, slope: "${slope}", grain_density: 2500.0, fluid_density: 0.0}  # dry
 plugins: [averager_slices, contact_spring_dashpot, stage_dem, stage_granular_bed]
 components:
   contacts:
@@ -33,12 +34,10 @@ components:
       n_large_layers: 0.0
       domain_length_x: 0.03
       domain_length_y: 0.03
-      fluid_density: 0.0
-      slope: ${slope}
   dem:
     kind: stage
     type: dem
-    params: {contact_law: contacts, slope: "${slope}", sample_interval: 0.01}
+    params: {contact_law: contacts, sample_interval: 0.01}
   slices:
     kind: averager
     type: volume_slices

@@ -18,6 +18,7 @@ parameters:
   d_small: {default: 3.0e-3, unit: m, doc: small diameter}
   d_large: {default: 6.0e-3, unit: m, doc: large diameter}
   slope: {default: 0.1, unit: "1", doc: tan of the bed angle}
+physics: {gravity: 9.81, slope: "${slope}", grain_density: 2500.0, fluid_density: 1000.0}
 plugins: [post_predictive_model]
 components:
   model:
@@ -28,7 +29,6 @@ components:
       n_large_layers: ${n_large_layers}
       d_small: ${d_small}
       d_large: ${d_large}
-      slope: ${slope}
 schedule:
   - {at: start, run: [model]}
 run: {time_step: 1.0, end_time: 1.0, seed: 0}

@@ -12,6 +12,7 @@ parameters:
   diameter: {default: 3.0e-3, unit: m, doc: sphere diameter}
   end_time: {default: 0.5, unit: s, doc: simulated time}
   seed: {default: 0, unit: "1", doc: random seed (unused by this deterministic case)}
+physics: {gravity: 9.81, grain_density: 2500.0, fluid_density: 1000.0, fluid_viscosity: 1.0e-6}
 plugins: [drag_dallavalle, drag_stokes, stage_settling_sphere]
 components:
   drag:
@@ -24,9 +25,6 @@ components:
     params:
       drag: drag
       diameter: ${diameter}
-      particle_density: 2500.0
-      fluid_density: 1000.0
-      kinematic_viscosity: 1.0e-6
       sample_interval: 1.0e-3
   writer:
     kind: post_processor

@@ -82,7 +82,11 @@ json componentSchema(const Registry& registry) {
           {"properties",
            {{"kind", {{"enum", kindNames()}, {"description", "what role the component plays"}}},
             {"type", {{"type", "string"}, {"description", "the registered type (see `bedload plugins`)"}}},
-            {"params", {{"type", "object"}, {"description", "the type's parameters"}}}}},
+            {"params", {{"type", "object"}, {"description", "the type's parameters"}}},
+            {"own_physics",
+             {{"type", "array"},
+              {"items", {{"type", "string"}}},
+              {"description", "scene constants this component sets for itself, not from physics:"}}}}},
           {"allOf", cases}};
 }
 
@@ -98,6 +102,15 @@ json scheduleEntrySchema() {
             {"at", {{"enum", {"start", "end"}}, {"description", "run once, before the first or after the last step"}}},
             {"run", run}}},
           {"not", {{"required", {"every", "at"}}}}};
+}
+
+json physicsSchema() {
+  json properties = json::object();
+  for (const auto& spec : sceneConstants()) properties[spec.name] = paramSchema(spec);
+  return {{"type", "object"},
+          {"additionalProperties", false},
+          {"description", "the scene's constants, declared once; components read them"},
+          {"properties", properties}};
 }
 
 json envelopeSchema(const Registry& registry) {
@@ -125,6 +138,7 @@ json envelopeSchema(const Registry& registry) {
         {"name", {{"type", "string"}}},
         {"description", {{"type", "string"}}},
         {"parameters", {{"type", "object"}, {"additionalProperties", parameter}}},
+        {"physics", physicsSchema()},
         {"plugins", {{"type", "array"}, {"items", {{"type", "string"}}}}},
         {"components", {{"type", "object"}, {"additionalProperties", {{"$ref", "#/definitions/component"}}}}},
         {"graph",

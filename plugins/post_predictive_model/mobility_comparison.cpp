@@ -40,9 +40,12 @@ ParamDecl MobilityComparison::validParams() {
   ParamDecl decl("Additional transport of a bidisperse run over its monodisperse reference, measured and predicted");
   decl.addString("mixture_run", "run folder of the bidisperse run");
   decl.addString("reference_run", "run folder of the monodisperse reference at the same theta");
-  decl.addDouble("slope", "tan(a) of both runs (for the predictive model)").unit("1").defaultValue(0.1).greaterThan(0.0);
-  decl.addDouble("density_ratio", "rho_p / rho_f of both runs").unit("1").defaultValue(2.5).greaterThan(1.0);
-  decl.addDouble("gravity", "|g|").unit("m/s^2").defaultValue(9.81).greaterThan(0.0);
+  decl.addDouble("slope", "tan(a) of both runs (for the predictive model)").unit("1").defaultValue(0.1).greaterThan(0.0)
+      .sceneConstant("slope");
+  decl.addDouble("density_ratio", "rho_p / rho_f of both runs").unit("1").defaultValue(2.5).greaterThan(1.0)
+      .sceneConstant("density_ratio");
+  decl.addDouble("gravity", "|g|").unit("m/s^2").defaultValue(9.81).greaterThan(0.0)
+      .sceneConstant("gravity");
   declareModelParams(decl);
   return decl;
 }

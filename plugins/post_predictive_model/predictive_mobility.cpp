@@ -54,10 +54,14 @@ ParamDecl PredictiveMobility::validParams() {
       .greaterThan(0.0);
   decl.addDouble("d_small", "small diameter d_s").unit("m").defaultValue(3.0e-3).greaterThan(0.0);
   decl.addDouble("d_large", "large diameter d_l").unit("m").defaultValue(6.0e-3).greaterThan(0.0);
-  decl.addDouble("slope", "tan(a)").unit("1").defaultValue(0.1).greaterThan(0.0);
-  decl.addDouble("density", "grain density rho_p").unit("kg/m^3").defaultValue(2500.0).greaterThan(0.0);
-  decl.addDouble("fluid_density", "rho_f").unit("kg/m^3").defaultValue(1000.0).greaterThan(0.0);
-  decl.addDouble("gravity", "|g|").unit("m/s^2").defaultValue(9.81).greaterThan(0.0);
+  decl.addDouble("slope", "tan(a)").unit("1").defaultValue(0.1).greaterThan(0.0)
+      .sceneConstant("slope");
+  decl.addDouble("density", "grain density rho_p").unit("kg/m^3").defaultValue(2500.0).greaterThan(0.0)
+      .sceneConstant("grain_density");
+  decl.addDouble("fluid_density", "rho_f").unit("kg/m^3").defaultValue(1000.0).greaterThan(0.0)
+      .sceneConstant("fluid_density");
+  decl.addDouble("gravity", "|g|").unit("m/s^2").defaultValue(9.81).greaterThan(0.0)
+      .sceneConstant("gravity");
   declareModelParams(decl);
   decl.addDouble("bed_height", "depth of the written profile, in d_large").unit("1").defaultValue(8.5).greaterThan(0.0);
   decl.addInt("profile_points", "points of the written profile").unit("1").defaultValue(400).atLeast(2);

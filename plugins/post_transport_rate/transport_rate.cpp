@@ -18,8 +18,10 @@ ParamDecl TransportRate::validParams() {
   ParamDecl decl("Transport rate Q_s and Q_s* from slice profiles, with its block-averaged error");
   decl.addDouble("d_large", "diameter of the Shields and Q_s* scaling d_l").unit("m").defaultValue(6.0e-3)
       .greaterThan(0.0);
-  decl.addDouble("density_ratio", "rho_p / rho_f").unit("1").defaultValue(2.5).greaterThan(1.0);
-  decl.addDouble("gravity", "|g|").unit("m/s^2").defaultValue(9.81).greaterThan(0.0);
+  decl.addDouble("density_ratio", "rho_p / rho_f").unit("1").defaultValue(2.5).greaterThan(1.0)
+      .sceneConstant("density_ratio");
+  decl.addDouble("gravity", "|g|").unit("m/s^2").defaultValue(9.81).greaterThan(0.0)
+      .sceneConstant("gravity");
   decl.addDouble("average_start", "samples from this time on enter the mean").unit("s").defaultValue(0.0).atLeast(0.0);
   decl.addInt("blocks", "blocks of the error estimate").unit("1").defaultValue(10).atLeast(2);
   decl.addInt("transient_batch", "samples per batch mean of the transient's detection (MSER-m)").unit("1")

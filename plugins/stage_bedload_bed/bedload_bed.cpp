@@ -80,13 +80,17 @@ ParamDecl BedloadBed::validParams() {
                  "(d_small, or d_large when the bed holds no small grain)")
       .unit("m").defaultValue(0.0).atLeast(0.0);
   decl.addDouble("domain_length", "box length in x and y, in d_small").unit("1").defaultValue(30.0).greaterThan(0.0);
-  decl.addDouble("density", "grain density rho_p").unit("kg/m^3").defaultValue(2500.0).greaterThan(0.0);
-  decl.addDouble("fluid_density", "fluid density rho_f").unit("kg/m^3").defaultValue(1000.0).greaterThan(0.0);
+  decl.addDouble("density", "grain density rho_p").unit("kg/m^3").defaultValue(2500.0).greaterThan(0.0)
+      .sceneConstant("grain_density");
+  decl.addDouble("fluid_density", "fluid density rho_f").unit("kg/m^3").defaultValue(1000.0).greaterThan(0.0)
+      .sceneConstant("fluid_density");
   decl.addDouble("packing_fraction", "phi_max of the layer rule and of P_max").unit("1").defaultValue(0.61)
       .greaterThan(0.0).lessThan(0.75);
-  decl.addDouble("gravity", "|g|").unit("m/s^2").defaultValue(9.81).greaterThan(0.0);
+  decl.addDouble("gravity", "|g|").unit("m/s^2").defaultValue(9.81).greaterThan(0.0)
+      .sceneConstant("gravity");
   decl.addDouble("slope", "tan(a) (the flow is driven by gravity along the slope)").unit("1").defaultValue(0.1)
-      .greaterThan(0.0);
+      .greaterThan(0.0)
+      .sceneConstant("slope");
   decl.addDouble("settle_energy", "settled when the kinetic energy per grain < this m_s g d_s").unit("1")
       .defaultValue(1.0e-6).greaterThan(0.0);
   decl.addDouble("settle_time_max", "longest settling").unit("s").defaultValue(3.0).greaterThan(0.0);

@@ -8,7 +8,8 @@ namespace bedload::plugins {
 ParamDecl SpherePair::validParams() {
   ParamDecl decl("Binary-collision scene: a sphere meeting an equal sphere, a fixed sphere or a flat wall");
   decl.addDouble("diameter", "sphere diameter d").unit("m").defaultValue(3.0e-3).greaterThan(0.0);
-  decl.addDouble("density", "sphere density rho_p").unit("kg/m^3").defaultValue(2500.0).greaterThan(0.0);
+  decl.addDouble("density", "sphere density rho_p").unit("kg/m^3").defaultValue(2500.0).greaterThan(0.0)
+      .sceneConstant("grain_density");
   decl.addChoice("partner", {"sphere", "fixed_sphere", "wall"}, "what sphere 0 collides with")
       .defaultValue(std::string("sphere"));
   decl.addDouble("impact_velocity", "speed V of sphere 0 relative to the partner").unit("m/s").defaultValue(0.5)

@@ -13,8 +13,10 @@ namespace bedload::plugins {
 ParamDecl DemStage::validParams() {
   ParamDecl decl("Discrete-element integrator: spheres in a periodic box under gravity on a slope");
   decl.addReference("contact_law", Kind::ContactLaw, "contact law of the grains");
-  decl.addDouble("gravity", "magnitude of gravity |g|").unit("m/s^2").defaultValue(9.81).atLeast(0.0);
-  decl.addDouble("slope", "bed slope tan(a); g = |g| (sin a, 0, -cos a)").unit("1").defaultValue(0.0).atLeast(0.0);
+  decl.addDouble("gravity", "magnitude of gravity |g|").unit("m/s^2").defaultValue(9.81).atLeast(0.0)
+      .sceneConstant("gravity");
+  decl.addDouble("slope", "bed slope tan(a); g = |g| (sin a, 0, -cos a)").unit("1").defaultValue(0.0).atLeast(0.0)
+      .sceneConstant("slope");
   decl.addDouble("skin_ratio", "Verlet skin as a fraction of the smallest diameter").unit("1").defaultValue(0.3)
       .greaterThan(0.0).atMost(2.0);
   decl.addDouble("time_step_fraction", "`time_step: auto` = this fraction of the smallest binary contact time")

@@ -64,10 +64,14 @@ ParamDecl Fluid1D::validParams() {
   decl.addInt("n_cells", "number of cells").unit("1").defaultValue(200).atLeast(2);
   decl.addDouble("stretching", "top cell height / bottom cell height (1: uniform)").unit("1").defaultValue(1.0)
       .greaterThan(0.0);
-  decl.addDouble("fluid_density", "rho_f").unit("kg/m^3").defaultValue(1000.0).greaterThan(0.0);
-  decl.addDouble("kinematic_viscosity", "nu_f").unit("m^2/s").defaultValue(1.0e-6).greaterThan(0.0);
-  decl.addDouble("gravity", "|g|").unit("m/s^2").defaultValue(9.81).atLeast(0.0);
-  decl.addDouble("slope", "tan(a) of the bed").unit("1").defaultValue(0.1).atLeast(0.0);
+  decl.addDouble("fluid_density", "rho_f").unit("kg/m^3").defaultValue(1000.0).greaterThan(0.0)
+      .sceneConstant("fluid_density");
+  decl.addDouble("kinematic_viscosity", "nu_f").unit("m^2/s").defaultValue(1.0e-6).greaterThan(0.0)
+      .sceneConstant("fluid_viscosity");
+  decl.addDouble("gravity", "|g|").unit("m/s^2").defaultValue(9.81).atLeast(0.0)
+      .sceneConstant("gravity");
+  decl.addDouble("slope", "tan(a) of the bed").unit("1").defaultValue(0.1).atLeast(0.0)
+      .sceneConstant("slope");
   decl.addDouble("fluid_time_step", "largest fluid step within a call").unit("s").defaultValue(1.0e-5)
       .greaterThan(0.0);
   decl.addDouble("coupling_period", "simulated time between fluid solves (0: at every call)").unit("s")

@@ -25,8 +25,10 @@ ParamDecl FluidForces::validParams() {
                  "fluid velocity and solid fraction seen by a sphere: averaged over its volume, or those of the cell "
                  "holding its centre (YADE's)")
       .defaultValue(std::string("sphere_average"));
-  decl.addDouble("gravity", "|g|").unit("m/s^2").defaultValue(9.81).atLeast(0.0);
-  decl.addDouble("slope", "tan(a) of the bed").unit("1").defaultValue(0.1).atLeast(0.0);
+  decl.addDouble("gravity", "|g|").unit("m/s^2").defaultValue(9.81).atLeast(0.0)
+      .sceneConstant("gravity");
+  decl.addDouble("slope", "tan(a) of the bed").unit("1").defaultValue(0.1).atLeast(0.0)
+      .sceneConstant("slope");
   return decl;
 }
 

@@ -37,13 +37,17 @@ ParamDecl GranularBed::validParams() {
   decl.addDouble("n_large_layers", "N_l, layers of large grains over them").unit("1").defaultValue(2.0).atLeast(0.0);
   decl.addDouble("domain_length_x", "periodic box length streamwise").unit("m").defaultValue(0.09).greaterThan(0.0);
   decl.addDouble("domain_length_y", "periodic box length spanwise").unit("m").defaultValue(0.09).greaterThan(0.0);
-  decl.addDouble("density", "grain density rho_p").unit("kg/m^3").defaultValue(2500.0).greaterThan(0.0);
+  decl.addDouble("density", "grain density rho_p").unit("kg/m^3").defaultValue(2500.0).greaterThan(0.0)
+      .sceneConstant("grain_density");
   decl.addDouble("fluid_density", "fluid density rho_f for P_max (0: dry)").unit("kg/m^3").defaultValue(1000.0)
-      .atLeast(0.0);
+      .atLeast(0.0)
+      .sceneConstant("fluid_density");
   decl.addDouble("packing_fraction", "phi_max of the layer rule and of P_max").unit("1").defaultValue(0.61)
       .greaterThan(0.0).lessThan(0.75);
-  decl.addDouble("gravity", "|g| for P_max").unit("m/s^2").defaultValue(9.81).greaterThan(0.0);
-  decl.addDouble("slope", "tan(a) for P_max").unit("1").defaultValue(0.1).atLeast(0.0);
+  decl.addDouble("gravity", "|g| for P_max").unit("m/s^2").defaultValue(9.81).greaterThan(0.0)
+      .sceneConstant("gravity");
+  decl.addDouble("slope", "tan(a) for P_max").unit("1").defaultValue(0.1).atLeast(0.0)
+      .sceneConstant("slope");
   decl.addDouble("lattice_spacing", "pitch of the loose lattice, in diameters").unit("1").defaultValue(1.2)
       .greaterThan(1.0);
   decl.addCrossCheck(checkBed);

@@ -36,11 +36,15 @@ ParamDecl SettlingSphere::validParams() {
   ParamDecl decl("One sphere settling from rest in quiescent fluid (terminal-velocity check of a drag closure)");
   decl.addReference("drag", Kind::DragClosure, "drag closure");
   decl.addDouble("diameter", "sphere diameter").unit("m").defaultValue(3.0e-3).greaterThan(0.0);
-  decl.addDouble("particle_density", "sphere density rho_p").unit("kg/m^3").defaultValue(2500.0).greaterThan(0.0);
-  decl.addDouble("fluid_density", "fluid density rho_f").unit("kg/m^3").defaultValue(1000.0).greaterThan(0.0);
+  decl.addDouble("particle_density", "sphere density rho_p").unit("kg/m^3").defaultValue(2500.0).greaterThan(0.0)
+      .sceneConstant("grain_density");
+  decl.addDouble("fluid_density", "fluid density rho_f").unit("kg/m^3").defaultValue(1000.0).greaterThan(0.0)
+      .sceneConstant("fluid_density");
   decl.addDouble("kinematic_viscosity", "fluid kinematic viscosity nu_f").unit("m^2/s").defaultValue(1.0e-6)
-      .greaterThan(0.0);
-  decl.addDouble("gravity", "gravitational acceleration").unit("m/s^2").defaultValue(9.81).greaterThan(0.0);
+      .greaterThan(0.0)
+      .sceneConstant("fluid_viscosity");
+  decl.addDouble("gravity", "gravitational acceleration").unit("m/s^2").defaultValue(9.81).greaterThan(0.0)
+      .sceneConstant("gravity");
   decl.addDouble("solid_fraction", "solid fraction around the sphere (hindrance)").unit("1").defaultValue(0.0)
       .atLeast(0.0).lessThan(0.64);
   decl.addDouble("initial_velocity", "downward velocity at t = 0").unit("m/s").defaultValue(0.0);

@@ -122,6 +122,11 @@ ParamSpecBuilder& ParamSpecBuilder::lessThan(double bound) {
   return *this;
 }
 
+ParamSpecBuilder& ParamSpecBuilder::sceneConstant(std::string name) {
+  spec_.scene_constant = std::move(name);
+  return *this;
+}
+
 ParamSpecBuilder ParamDecl::add(std::string name, ParamType type, std::string doc) {
   if (find(name) != nullptr) throw std::logic_error("parameter '" + name + "' declared twice");
   ParamSpec spec;

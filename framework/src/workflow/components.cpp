@@ -1,13 +1,16 @@
 // Components: kind, type and validated parameters; construction and wiring.
 #include <set>
 
+#include <fmt/format.h>
+
 #include "loader_context.hpp"
+#include "physics.hpp"
 
 namespace bedload::detail {
 
 namespace {
 
-const std::vector<std::string> kComponentKeys = {"kind", "type", "params"};
+const std::vector<std::string> kComponentKeys = {"kind", "type", "params", "own_physics"};
 
 std::string unknownTypeMessage(LoaderContext& context, Kind kind, const std::string& type) {
   const auto names = context.registry().typeNames(kind);
@@ -55,8 +58,10 @@ void readComponentHeaders(LoaderContext& context, const YAML::Node& components) 
 
 class ParamValidator {
  public:
-  ParamValidator(LoaderContext& context, ComponentInstance& instance, const YAML::Node& body)
-      : context_(context), instance_(instance), body_(body), path_(joinPath("components", instance.name)) {}
+  ParamValidator(LoaderContext& context, ComponentInstance& instance, const YAML::Node& body,
+                 std::vector<SceneConstantUse>& scene_uses)
+      : context_(context), instance_(instance), body_(body), path_(joinPath("components", instance.name)),
+        scene_uses_(scene_uses) {}
 
   void run() {
     const YAML::Node params = body_["params"];
@@ -69,10 +74,16 @@ class ParamValidator {
     const auto& overrides = context_.component_overrides[instance_.name];
     for (const auto& [key, value] : overrides)
       if (decl.find(key) == nullptr) reportUnknownOverride(key, decl);
+    readOwnPhysics(decl);
     bool all_valid = true;
     for (const auto& spec : decl.specs()) {
       const auto override_it = overrides.find(spec.name);
       const bool is_written = params && params[spec.name];
+      const bool is_scene_constant = !spec.scene_constant.empty() && !own_physics_.count(spec.scene_constant);
+      if (is_scene_constant && physicsValue(context_.workflow(), spec.scene_constant)) {
+        all_valid &= takeFromPhysics(spec, override_it != overrides.end(), is_written ? params[spec.name] : body_);
+        continue;
+      }
       if (override_it != overrides.end())
         all_valid &= validate(spec, override_it->second, is_written ? params[spec.name] : body_,
                               " (set on the command line)");
@@ -82,12 +93,60 @@ class ParamValidator {
         instance_.params.set(spec.name, *spec.default_value);
       else if (spec.required())
         all_valid &= reportMissing(spec);
+      if (is_scene_constant && instance_.params.has(spec.name))
+        recordSceneUse(spec, override_it != overrides.end(), is_written ? params[spec.name] : body_, is_written);
     }
     if (all_valid) runCrossChecks(decl, params);
   }
 
  private:
   std::string paramPath(const std::string& name) const { return path_ + ".params." + name; }
+
+  // `own_physics: [NAME, ...]`: scene constants this component sets for itself.
+  void readOwnPhysics(const ParamDecl& decl) {
+    const YAML::Node own = body_["own_physics"];
+    if (!own) return;
+    std::vector<std::string> mirrored;
+    for (const auto& spec : decl.specs())
+      if (!spec.scene_constant.empty()) mirrored.push_back(spec.scene_constant);
+    if (!own.IsSequence()) {
+      context_.error(own, path_ + ".own_physics", "expected a list of scene constants, e.g. [slope]");
+      return;
+    }
+    for (const auto& item : own) {
+      const std::string name = item.IsScalar() ? item.Scalar() : describeNode(item);
+      if (std::find(mirrored.begin(), mirrored.end(), name) != mirrored.end()) own_physics_.insert(name);
+      else
+        context_.error(item, path_ + ".own_physics",
+                       "'" + name + "' is not a scene constant of " + instance_.type->name + didYouMean(name, mirrored) +
+                           "; its scene constants: " + joinNames(mirrored));
+    }
+  }
+
+  // The value of the `physics:` block; a copy in the component is refused.
+  bool takeFromPhysics(const ParamSpec& spec, bool overridden, const YAML::Node& where) {
+    const std::string& constant = spec.scene_constant;
+    const std::string origin = physicsOrigin(context_.workflow(), constant);
+    if (overridden || where != body_) {
+      context_.error(where, paramPath(spec.name),
+                     "'" + spec.name + "' is the scene constant " + constant + ", declared once in " + origin +
+                         (overridden ? "; set it with --set physics." + constant : "; remove it here") +
+                         ", or list it under this component's `own_physics: [" + constant + "]` if it must differ");
+      return false;
+    }
+    const double value = *physicsValue(context_.workflow(), constant);
+    return validate(spec, YAML::Node(fmt::format("{:.17g}", value)), body_, " (from " + origin + ")");
+  }
+
+  void recordSceneUse(const ParamSpec& spec, bool overridden, const YAML::Node& where, bool written) {
+    const auto* value = std::get_if<double>(&instance_.params.values().at(spec.name));
+    if (value == nullptr) return;
+    const SourceLocation location = context_.at(where);
+    const std::string origin = overridden ? "set on the command line"
+                               : written  ? fmt::format("written at line {}", location.line)
+                                          : "the default";
+    scene_uses_.push_back({spec.scene_constant, paramPath(spec.name), origin, *value, location});
+  }
 
   void reportUnknownKeys(const YAML::Node& params, const ParamDecl& decl) {
     for (const auto& item : params) {
@@ -150,6 +209,8 @@ class ParamValidator {
   ComponentInstance& instance_;
   const YAML::Node body_;
   const std::string path_;
+  std::vector<SceneConstantUse>& scene_uses_;
+  std::set<std::string> own_physics_;
 };
 
 void checkReferences(LoaderContext& context, const YAML::Node& components) {
@@ -189,8 +250,10 @@ void readComponents(LoaderContext& context, const YAML::Node& root) {
     if (context.workflow().find(name) == nullptr && !components[name])
       context.diagnostics().add({"<command line>", 1, 1}, "--set " + name + "." + overrides.begin()->first,
                                 "no component named '" + name + "'");
+  std::vector<SceneConstantUse> scene_uses;
   for (auto& instance : context.workflow().components)
-    ParamValidator(context, instance, components[instance.name]).run();
+    ParamValidator(context, instance, components[instance.name], scene_uses).run();
+  checkSceneAgreement(context, scene_uses);
   checkReferences(context, components);
 }
 

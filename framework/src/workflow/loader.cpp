@@ -6,6 +6,7 @@
 
 #include "expression.hpp"
 #include "loader_context.hpp"
+#include "physics.hpp"
 
 namespace bedload {
 
@@ -86,8 +87,8 @@ ResolvedNode LoaderContext::evaluate(const YAML::Node& node, const std::string& 
 
 namespace {
 
-const std::vector<std::string> kTopLevelKeys = {"format", "name",     "description", "parameters", "plugins",
-                                                "components", "graph", "schedule",   "run",       "extends"};
+const std::vector<std::string> kTopLevelKeys = {"format",     "name",  "description", "parameters", "physics",
+                                                "plugins",    "components", "graph", "schedule",   "run", "extends"};
 
 constexpr std::uintmax_t kLargestWorkflowBytes = 1u << 20;
 
@@ -257,6 +258,7 @@ Workflow loadWorkflow(const std::filesystem::path& file, const std::vector<Overr
     detail::readEnvelope(context, *root);
     detail::readParameters(context, *root, overrides);
     detail::loadPlugins(context, *root);
+    detail::readPhysics(context, *root);
     detail::readComponents(context, *root);
     detail::readGraph(context, *root);
     detail::readSchedule(context, *root);

@@ -29,6 +29,8 @@ nlohmann::json Workflow::resolved() const {
   for (const auto& parameter : parameters)
     parameter_values[parameter.name] = {{"value", toJson(parameter.value)}, {"unit", parameter.unit},
                                         {"overridden", parameter.overridden}};
+  auto& physics_values = root["physics"] = nlohmann::json::object();
+  for (const auto& [constant, declared] : physics) physics_values[constant] = declared.value;
   auto& plugin_list = root["plugins"] = nlohmann::json::array();
   for (const auto& plugin : plugins)
     plugin_list.push_back({{"name", plugin.name}, {"version", plugin.version}, {"file", plugin.file.string()}});

@@ -1,5 +1,5 @@
 # what: 'schedul' for 'schedule'
-# expect: 31:1: schedul: unknown key 'schedul' (did you mean 'schedule'?); valid keys: format, name, description, parameters, plugins, components, gra
+# expect: 31:1: schedul: unknown key 'schedul' (did you mean 'schedule'?); valid keys: format, name, description, parameters, physics, plugins, components, gra
 format: bedload-workflow/1
 name: settling_sphere
 description: one sphere settling to its terminal velocity

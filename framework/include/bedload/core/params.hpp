@@ -42,6 +42,7 @@ struct BEDLOAD_API ParamSpec {
   bool max_exclusive = false;
   std::vector<std::string> choices;  // for ParamType::Choice
   std::optional<Kind> reference_kind;  // for ParamType::Reference
+  std::string scene_constant;          // the `physics:` constant it mirrors (gravity, slope, ...), or empty
 
   bool required() const { return !default_value.has_value() && !optional; }
   // Empty when the value is in range, else the reason.
@@ -61,6 +62,9 @@ class BEDLOAD_API ParamSpecBuilder {
   ParamSpecBuilder& greaterThan(double bound);
   ParamSpecBuilder& atMost(double bound);
   ParamSpecBuilder& lessThan(double bound);
+  // The parameter is the scene constant `name` of the workflow's `physics:` block
+  // (gravity, slope, grain_density, fluid_density, fluid_viscosity, density_ratio).
+  ParamSpecBuilder& sceneConstant(std::string name);
 
  private:
   ParamSpec& spec_;

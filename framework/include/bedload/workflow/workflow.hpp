@@ -1,5 +1,5 @@
 // A workflow: the YAML file that declares an experiment -- named parameters,
-// plugin libraries, components (kind, type, params), a graph of edges between
+// the scene's physical constants (`physics:`), plugin libraries, components (kind, type, params), a graph of edges between
 // typed ports, a schedule with sub-cycling, and the run settings. Loading
 // validates everything and reports all problems together as
 // `FILE:LINE:COL: key.path: message`; nothing runs unless the file is valid.
@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -64,6 +65,12 @@ struct BEDLOAD_API RunSettings {
   std::uint64_t seed = 0;
 };
 
+// A constant of the `physics:` block and where it was declared.
+struct BEDLOAD_API SceneConstant {
+  double value = 0.0;
+  SourceLocation where;
+};
+
 // A --set NAME=VALUE (workflow parameter) or COMPONENT.PARAM=VALUE.
 struct BEDLOAD_API Override {
   std::string key;
@@ -78,6 +85,7 @@ class BEDLOAD_API Workflow {
   std::string name;
   std::string description;
   std::vector<WorkflowParameter> parameters;
+  std::map<std::string, SceneConstant> physics;  // the scene's constants, declared once
   std::vector<LoadedPlugin> plugins;
   std::vector<ComponentInstance> components;  // in construction order
   std::vector<Edge> edges;
@@ -93,6 +101,10 @@ class BEDLOAD_API Workflow {
   // The workflow after defaults and overrides, typed, for the outputs.
   nlohmann::json resolved() const;
 };
+
+// The constants a `physics:` block may state (a parameter's scene_constant may
+// also be density_ratio, derived as grain_density / fluid_density).
+BEDLOAD_API const std::vector<ParamSpec>& sceneConstants();
 
 // Loads, validates and constructs a workflow; throws InputError with every
 // problem found. The registry receives the types of the plugins it loads.
