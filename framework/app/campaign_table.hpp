@@ -1,5 +1,5 @@
 // The campaign's table (one row per bidisperse case) and the paper's regime
-// map (Chassagne et al. 2020, fig. 11; PHYSICS.md section 8):
+// map (Chassagne et al. 2020, fig. 11 and sec. V):
 //   mixed_surface            dbar_surf < mixed_surface_below (small grains reach the surface);
 //   no_additional_transport  the interface at or below the creeping depth, z_i <= z_1;
 //   model_valid              |error of the model| < model_error_percent;

@@ -1,4 +1,4 @@
-// The `bedload` program's commands (see ../shared/INTERFACE.md).
+// The `bedload` program's commands (README "The program").
 #pragma once
 
 #include <filesystem>

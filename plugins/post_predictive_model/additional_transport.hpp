@@ -1,6 +1,6 @@
 // The additional transport of a bidisperse bed measured against its
 // monodisperse reference, and its prediction from the reference's profiles
-// (Chassagne et al. 2020, sec. IV A; PHYSICS.md section 7):
+// (Chassagne et al. 2020, sec. IV A):
 //
 //   measured:   Delta Q = Q_b - Q_m;
 //               Delta v = integral_{z_i}^{inf} phi_m (v_b - v_m) dz / integral_{z_i}^{inf} phi_m dz

@@ -1,6 +1,6 @@
 // The paper's predictive model of the additional mobility of a bidisperse bed
-// (Chassagne et al. 2020, sec. IV and appendix; PHYSICS.md section 7, with the
-// appendix's signs and the integral from z_1, see "Known typos").
+// (Chassagne et al. 2020, sec. IV and appendix), with the appendix's signs and
+// the integral from z_1 (the plugin README: "Where the paper's text differs").
 //
 // Idealised bed: phi = phi_max for z <= 0, water depth h_w above z = 0 from
 // theta = rho_f h_w sin(a) / ((rho_p - rho_f) d_l). With B = (rho_p - rho_f)

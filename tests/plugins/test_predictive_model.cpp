@@ -46,7 +46,7 @@ TEST(Quadrature, AdaptiveGaussKronrodMeetsItsTolerance) {
 }
 
 TEST(PredictiveModel, PapersSlipAtTheta045TwoLayers) {
-  // PHYSICS.md: with the integral from z_1 the model gives Delta v = 0.371 sqrt(g d_l).
+  // With the integral from z_1 (the paper prints "from 0", see the plugin README) Delta v = 0.371 sqrt(g d_l).
   const MobilityPrediction p = MobilityModel(scene(0.45, 2.0), {}).predict(1e-10);
   ASSERT_TRUE(p.applicable) << p.reason;
   EXPECT_NEAR(p.delta_v_over_sqrt_g_dl, 0.371, 5e-4);
