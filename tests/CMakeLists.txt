@@ -89,6 +89,10 @@ add_test(NAME workflows.restart
 add_test(NAME workflows.physics
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_physics.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows)
+add_test(NAME plugins.docs_up_to_date
+         COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_plugin_docs.py ${BEDLOAD_EXE}
+                 ${PROJECT_SOURCE_DIR}/plugins)
+set_tests_properties(plugins.docs_up_to_date PROPERTIES LABELS plugins)
 add_test(NAME workflows.branch
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_branch.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows)

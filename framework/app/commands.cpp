@@ -13,6 +13,7 @@
 #include "bedload/io/checkpoint.hpp"
 #include "bedload/runtime/simulation.hpp"
 #include "bedload/workflow/yaml_values.hpp"
+#include "plugin_docs.hpp"
 
 namespace bedload::app {
 
@@ -230,9 +231,14 @@ int checkCommand(const RunArguments& arguments) {
   });
 }
 
-int pluginsCommand(bool as_json) {
+int pluginsCommand(bool as_json, const std::filesystem::path& markdown_dir) {
   return guardedCommand([&] {
     const Registry registry = fullRegistry();
+    if (!markdown_dir.empty()) {
+      const int changed = writePluginDocs(registry, markdown_dir);
+      fmt::print("parameter tables: {} README(s) updated under {}\n", changed, markdown_dir.string());
+      return static_cast<int>(kSuccess);
+    }
     if (as_json) {
       nlohmann::json plugins = nlohmann::json::array();
       for (const auto& plugin : registry.plugins())

@@ -33,7 +33,8 @@ int runCommand(const RunArguments& arguments);
 // `bedload run --replicas K` (replicas.cpp).
 int replicasCommand(const RunArguments& arguments);
 int checkCommand(const RunArguments& arguments);
-int pluginsCommand(bool as_json);
+// `markdown_dir` not empty: rewrite the parameter tables of the plugin READMEs there.
+int pluginsCommand(bool as_json, const std::filesystem::path& markdown_dir);
 int schemaCommand(const std::filesystem::path& out_dir);
 
 // The workflow in `file` with `sets` (NAME=VALUE or COMPONENT.PARAM=VALUE) applied;

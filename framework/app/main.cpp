@@ -54,6 +54,9 @@ int main(int argc, char** argv) {
   bool as_json = false;
   auto* plugins = cli.add_subcommand("plugins", "list the component types of every plugin found");
   plugins->add_flag("--json", as_json, "print JSON");
+  std::filesystem::path markdown_dir;
+  plugins->add_option("--markdown", markdown_dir,
+                      "rewrite the generated parameter tables of DIR/<plugin>/README.md (e.g. --markdown plugins)");
 
   std::filesystem::path schema_dir;
   auto* schema = cli.add_subcommand("schema", "write the JSON Schemas of the workflow format and every type");
@@ -80,7 +83,7 @@ int main(int argc, char** argv) {
   }
   if (*run) return bedload::app::runCommand(run_arguments);
   if (*check) return bedload::app::checkCommand(check_arguments);
-  if (*plugins) return bedload::app::pluginsCommand(as_json);
+  if (*plugins) return bedload::app::pluginsCommand(as_json, markdown_dir);
   if (*campaign) return bedload::app::campaignCommand(campaign_arguments);
   return bedload::app::schemaCommand(schema_dir);
 }
