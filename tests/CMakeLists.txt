@@ -18,6 +18,7 @@ add_executable(bedload_tests
   verification/test_settling_sphere.cpp
   verification/test_dem_contacts.cpp
   verification/test_hertz_mindlin.cpp
+  verification/test_port_access.cpp
   verification/test_dem_engine.cpp
   verification/test_fluid_1d.cpp
   verification/test_coupling.cpp

@@ -1,6 +1,7 @@
 #include "commands.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
 #include <fstream>
@@ -219,10 +220,40 @@ int runCommand(const RunArguments& arguments) {
   });
 }
 
+// One line per scheduled node: its inputs (with what it does to them and where
+// they come from) and its outputs, in the order the schedule runs them.
+void printDataFlow(const Workflow& workflow) {
+  const auto source = [&](const std::string& node, const std::string& port) {
+    for (const auto& edge : workflow.edges)
+      if (edge.to_component == node && edge.to_port == port)
+        return edge.from_component + "." + edge.from_port + (edge.lag > 0 ? fmt::format(", lag {}", edge.lag) : "");
+    return std::string("not connected");
+  };
+  for (const auto& entry : workflow.schedule) {
+    const std::string when = entry.when == ScheduleEntry::When::Every ? fmt::format("every {} step(s)", entry.every)
+                             : entry.when == ScheduleEntry::When::Start ? std::string("at start")
+                                                                        : std::string("at end");
+    fmt::print("{}:\n", when);
+    for (const auto& name : entry.run) {
+      const ComponentInstance* instance = workflow.find(name);
+      std::vector<std::string> parts;
+      for (const auto& port : instance->type->ports.inputs)
+        parts.push_back(fmt::format("{} {} [{}]", toString(port.access), port.name, source(name, port.name)));
+      for (const auto& port : instance->type->ports.outputs) {
+        const PortSpec* same = instance->type->ports.findInput(port.name);
+        const bool forwarded = same != nullptr && same->access == PortAccess::Modify;
+        parts.push_back((forwarded ? "passes on " : "writes ") + port.name);
+      }
+      fmt::print("  {} ({}): {}\n", name, instance->type->name, fmt::join(parts, "; "));
+    }
+  }
+}
+
 int checkCommand(const RunArguments& arguments) {
   return guardedCommand([&] {
     Registry registry = builtinRegistry();
     const Workflow workflow = load(arguments, registry);
+    if (arguments.data_flow) printDataFlow(workflow);
     fmt::print("{}: valid: {} components, time step {:.4g} s{}, {} steps to t = {:.4g} s\n",
                arguments.workflow.string(), workflow.components.size(), workflow.run.time_step,
                workflow.run.auto_time_step ? " (auto, " + workflow.run.time_step_reason + ")" : "",

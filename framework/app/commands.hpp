@@ -27,6 +27,7 @@ struct RunArguments {
   std::filesystem::path branch_from;  // a run folder or a checkpoint file whose state a new run starts from
   bool resume = false;  // continue the run in out_dir from its checkpoint when it can, else start afresh
   int replicas = 1;  // K > 1: K runs with seeds seed ... seed + K - 1 and their ensemble (ensemble.hpp)
+  bool data_flow = false;  // check: print who reads, modifies, adds to and writes what, in schedule order
 };
 
 int runCommand(const RunArguments& arguments);

@@ -50,6 +50,8 @@ int main(int argc, char** argv) {
   bedload::app::RunArguments check_arguments;
   auto* check = cli.add_subcommand("check", "validate a workflow without running it (exit 0 valid, 2 invalid)");
   addRunOptions(*check, check_arguments);
+  check->add_flag("--data-flow", check_arguments.data_flow,
+                  "print the data flow: per schedule entry, what each node reads, modifies, adds to and writes");
 
   bool as_json = false;
   auto* plugins = cli.add_subcommand("plugins", "list the component types of every plugin found");

@@ -35,7 +35,8 @@ ParamDecl DemStage::validParams() {
 
 Ports DemStage::ports() {
   return Ports()
-      .input<Particles>("particles", "the spheres to move, with their scene")
+      .input<Particles>("particles", "the spheres to move, with their scene; their external force is used and cleared",
+                        PortAccess::Modify)
       .output<Particles>("particles", "the same spheres, moved")
       .output<ContactNetwork>("contacts", "the contact pairs with their forces, for stress averages")
       .output<TimeSeries>("series", "t, kinetic_energy, max_overlap, max_overlap_ratio, contacts");
@@ -59,7 +60,7 @@ DemStage::DemStage(const ParamSet& params)
 }
 
 void DemStage::connected() {
-  particles_ = &input<Particles>("particles");
+  particles_ = &writableInput<Particles>("particles");
   if (particles_->classes.empty()) throw std::invalid_argument("the particle source states no particle classes");
   double smallest_diameter = std::numeric_limits<double>::infinity();
   for (const auto& particle_class : particles_->classes)

@@ -93,7 +93,10 @@ ParamDecl Fluid1D::validParams() {
 
 Ports Fluid1D::ports() {
   return Ports()
-      .optionalInput<DragExchange>("exchange", "grains' momentum and drag per cell (from fluid_forces); absent: clear water")
+      .optionalInput<DragExchange>("exchange",
+                                   "grains' momentum and drag per cell (from fluid_forces), to which the fluid adds its "
+                                   "correction for the grains; absent: clear water",
+                                   PortAccess::Accumulate)
       .optionalInput<BedScene>("scene", "the domain [fixed bottom, h_w] of a bedload scene, instead of bottom/free_surface")
       .output<FluidProfile>("fluid", "velocity, solid fraction, eddy viscosity and Reynolds stress")
       .output<TimeSeries>("series", "t, surface_velocity, bed_shear_stress, iterations");
@@ -229,7 +232,7 @@ double Fluid1D::bedShearStress() const {
 }
 
 void Fluid1D::initialize(RunContext&) {
-  if (hasInput("exchange")) exchange_ = &input<DragExchange>("exchange");
+  if (hasInput("exchange")) exchange_ = &writableInput<DragExchange>("exchange");
   if (!hasInput("scene")) return;
   scene_ = &input<BedScene>("scene");
   if (!scene_->settled) throw std::logic_error("fluid_1d '" + name() + "': schedule the bed stage before the fluid");

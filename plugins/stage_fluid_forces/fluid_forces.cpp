@@ -34,7 +34,8 @@ ParamDecl FluidForces::validParams() {
 
 Ports FluidForces::ports() {
   return Ports()
-      .input<Particles>("particles", "the spheres (their external force is set)")
+      .input<Particles>("particles", "the spheres: the fluid forces are added to their external force",
+                        PortAccess::Accumulate)
       .input<FluidProfile>("fluid", "the fluid velocity and grid (a lagged edge from the fluid)")
       .output<DragExchange>("exchange", "momentum given to the grains per fluid cell, for the fluid");
 }
@@ -51,7 +52,7 @@ FluidForces::FluidForces(const ParamSet& params)
 }
 
 void FluidForces::initialize(RunContext&) {
-  particles_ = &input<Particles>("particles");
+  particles_ = &writableInput<Particles>("particles");
   fluid_ = &input<FluidProfile>("fluid");
   exchange_->area = particles_->box.area();
   const Eigen::Vector3d gravity = slopeGravity(gravity_, slope_);
@@ -152,7 +153,7 @@ void FluidForces::execute(RunContext& context) {
   for (std::size_t i = 0; i < n; ++i) {
     const auto c = static_cast<Eigen::Index>(i);
     const double wet_volume = isWet(i) ? p.classes[static_cast<std::size_t>(p.class_index[i])].volume() : 0.0;
-    p.external_force.col(c) = p.fluid_drag.col(c) + wet_volume * buoyancy_per_volume_;
+    p.external_force.col(c) += p.fluid_drag.col(c) + wet_volume * buoyancy_per_volume_;
   }
   for (std::size_t i = 0; i < n; ++i) exchange_->given_total += p.fluid_drag(0, static_cast<Eigen::Index>(i)) * dt;
   exchange_->elapsed += dt;

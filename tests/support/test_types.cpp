@@ -85,12 +85,14 @@ class FaultInjector : public Node {
     decl.addChoice("fault", {"nan_velocity", "escape", "too_fast"}, "what to do").defaultValue(std::string("nan_velocity"));
     return decl;
   }
-  static Ports ports() { return Ports().input<Particles>("particles", "the spheres"); }
+  static Ports ports() {
+    return Ports().input<Particles>("particles", "the spheres, one of them broken", PortAccess::Modify);
+  }
   explicit FaultInjector(const ParamSet& params)
       : step_(params.getInt("step")), particle_(params.getInt("particle")), fault_(params.getString("fault")) {}
   void execute(RunContext& context) override {
     if (context.step() != step_) return;
-    auto& p = input<Particles>("particles");
+    auto& p = writableInput<Particles>("particles");
     const auto i = static_cast<Eigen::Index>(particle_);
     if (fault_ == "nan_velocity") p.velocity(0, i) = std::numeric_limits<double>::quiet_NaN();
     if (fault_ == "escape") p.position(2, i) += 10.0;
@@ -102,6 +104,29 @@ class FaultInjector : public Node {
   std::string fault_;
 };
 
+// Adds a constant force to every mobile sphere's external force (an accumulating port).
+class ConstantForce : public Node {
+ public:
+  static constexpr Kind kind = Kind::Stage;
+  static constexpr const char* type_name = "constant_force";
+  static ParamDecl validParams() {
+    ParamDecl decl("adds a constant force to each sphere");
+    decl.addVector3("force", "the force added").unit("N");
+    return decl;
+  }
+  static Ports ports() {
+    return Ports().input<Particles>("particles", "the spheres, whose external force it adds to", PortAccess::Accumulate);
+  }
+  explicit ConstantForce(const ParamSet& params) : force_(params.getVector3("force")) {}
+  void execute(RunContext&) override {
+    auto& p = writableInput<Particles>("particles");
+    p.external_force.colwise() += force_;
+  }
+
+ private:
+  Eigen::Vector3d force_;
+};
+
 }  // namespace
 
 void registerTestNodes(Registrar& registrar) {
@@ -109,6 +134,7 @@ void registerTestNodes(Registrar& registrar) {
   registerType<Relay>(registrar);
   registerType<OtherSource>(registrar);
   registerType<FaultInjector>(registrar);
+  registerType<ConstantForce>(registrar);
 }
 
 Registry testRegistry() {

@@ -85,7 +85,7 @@ ParamSet forcesParams() {
 std::unique_ptr<plugins::FluidForces> connectedForces(const ParamSet& params, std::shared_ptr<Particles> particles,
                                                       std::shared_ptr<FluidProfile> fluid, RunContext& context) {
   auto forces = std::make_unique<plugins::FluidForces>(params);
-  forces->connectInput("particles", std::move(particles));
+  forces->connectInput("particles", std::move(particles), PortAccess::Accumulate);
   forces->connectInput("fluid", std::move(fluid));
   forces->initialize(context);
   return forces;

@@ -72,7 +72,27 @@ std::shared_ptr<PortData> Node::output(const std::string& port) const {
   return input == inputs_.end() ? nullptr : input->second;
 }
 
-void Node::connectInput(const std::string& port, std::shared_ptr<PortData> data) { inputs_[port] = std::move(data); }
+const char* toString(PortAccess access) {
+  switch (access) {
+    case PortAccess::Read: return "reads";
+    case PortAccess::Modify: return "modifies";
+    case PortAccess::Accumulate: return "adds to";
+  }
+  return "?";
+}
+
+void Node::connectInput(const std::string& port, std::shared_ptr<PortData> data, PortAccess access) {
+  inputs_[port] = std::move(data);
+  input_access_[port] = access;
+}
+
+void Node::requireWritable(const std::string& port) const {
+  const auto it = input_access_.find(port);
+  if (it == input_access_.end() || it->second == PortAccess::Read)
+    throw std::logic_error("component '" + name() + "': input port '" + port +
+                           "' is declared read-only; a node that writes its input declares the port "
+                           "PortAccess::Modify or PortAccess::Accumulate");
+}
 
 PortData& Node::connectedInput(const std::string& port) const {
   const auto it = inputs_.find(port);

@@ -117,6 +117,7 @@ void DemEngine::step(double dt, std::int64_t step_index) {
   evaluateContacts(dt);
   const auto forces_end = Clock::now();
   const bool any_wrong = finishStep(dt);
+  clearExternalLoads();
   checkState(step_index, dt, any_wrong);
   phase_times_.neighbour_search += seconds(search_end - search_start);
   phase_times_.contact_forces += seconds(forces_end - search_end);
@@ -271,7 +272,15 @@ void DemEngine::save(const StateWriter& out) const {
   statistics.put("elastic_energy", statistics_.elastic_energy);
 }
 
+// The external loads are an accumulating port: force stages add to them before
+// each step, and the engine, their owner, clears them once the step has used them.
+void DemEngine::clearExternalLoads() {
+  particles_.external_force.setZero();
+  particles_.external_torque.setZero();
+}
+
 void DemEngine::restore(const StateReader& in) {
+  clearExternalLoads();  // checkpoints before the loads accumulated held the last ones set
   neighbours_.restore(in.group("neighbours"));
   const StateReader statistics = in.group("statistics");
   statistics_.touching = static_cast<std::size_t>(statistics.getInt("touching"));

@@ -89,7 +89,8 @@ void wire(LoaderContext& context) {
     if (!data)
       throw PluginError("component '" + edge.from_component + "' (" + workflow.find(edge.from_component)->type->name +
                         ") declares output '" + edge.from_port + "' but does not provide it");
-    to->connectInput(edge.to_port, std::move(data));
+    const PortSpec* spec = workflow.find(edge.to_component)->type->ports.findInput(edge.to_port);
+    to->connectInput(edge.to_port, std::move(data), spec ? spec->access : PortAccess::Read);
   }
 }
 

@@ -61,11 +61,21 @@ class BEDLOAD_API PortData {
   virtual void restoreState(const StateReader&) {}
 };
 
+// What a node does with the data of an input port:
+//  Read        only reads it (Node::input gives a const reference);
+//  Modify      changes it in place and passes it on (the DEM moving the particles);
+//  Accumulate  adds to it; the data's owner consumes and clears what was added
+//              (fluid forces add to the particles' external force, which the DEM
+//              clears after each step, so a second force stage adds to the first).
+enum class PortAccess { Read, Modify, Accumulate };
+BEDLOAD_API const char* toString(PortAccess access);
+
 struct BEDLOAD_API PortSpec {
   std::string name;
   std::string data_type;
   std::string doc;
   bool optional = false;  // an input the node can run without
+  PortAccess access = PortAccess::Read;
 };
 
 struct BEDLOAD_API Ports {
@@ -73,14 +83,14 @@ struct BEDLOAD_API Ports {
   std::vector<PortSpec> outputs;
 
   template <class T>
-  Ports& input(std::string name, std::string doc) {
-    inputs.push_back({std::move(name), std::string(T::type_name), std::move(doc)});
+  Ports& input(std::string name, std::string doc, PortAccess access = PortAccess::Read) {
+    inputs.push_back({std::move(name), std::string(T::type_name), std::move(doc), false, access});
     return *this;
   }
   // An input the node can run without (it checks Node::hasInput).
   template <class T>
-  Ports& optionalInput(std::string name, std::string doc) {
-    inputs.push_back({std::move(name), std::string(T::type_name), std::move(doc), true});
+  Ports& optionalInput(std::string name, std::string doc, PortAccess access = PortAccess::Read) {
+    inputs.push_back({std::move(name), std::string(T::type_name), std::move(doc), true, access});
     return *this;
   }
   template <class T>
@@ -129,7 +139,8 @@ class BEDLOAD_API Node : public Component {
   const std::map<std::string, std::shared_ptr<PortData>>& providedOutputs() const { return outputs_; }
 
   std::shared_ptr<PortData> output(const std::string& port) const;
-  void connectInput(const std::string& port, std::shared_ptr<PortData> data);
+  // `access`: what the node declared for the port (the runtime passes the declaration).
+  void connectInput(const std::string& port, std::shared_ptr<PortData> data, PortAccess access = PortAccess::Read);
 
  protected:
   template <class T, class... Args>
@@ -142,20 +153,33 @@ class BEDLOAD_API Node : public Component {
   // Passes the data connected to `input` on as `output` (a stage that updates
   // its input in place, such as the DEM moving the particles it is given).
   void forward(const std::string& input, const std::string& output) { forwards_[output] = input; }
+  // The data of an input port, read-only.
   template <class T>
-  T& input(const std::string& port) const {
+  const T& input(const std::string& port) const {
+    return typedInput<T>(port);
+  }
+  // The data of a port declared Modify or Accumulate, to write; a read-only port throws.
+  template <class T>
+  T& writableInput(const std::string& port) const {
+    requireWritable(port);
+    return typedInput<T>(port);
+  }
+
+ private:
+  template <class T>
+  T& typedInput(const std::string& port) const {
     PortData& data = connectedInput(port);
     if (data.typeName() != T::type_name) throwPortTypeError(port, T::type_name, data.typeName());
     return static_cast<T&>(data);
   }
-
- private:
+  void requireWritable(const std::string& port) const;
   PortData& connectedInput(const std::string& port) const;
   [[noreturn]] void throwPortTypeError(const std::string& port, std::string_view expected,
                                        std::string_view actual) const;
 
   std::map<std::string, std::shared_ptr<PortData>> outputs_;
   std::map<std::string, std::shared_ptr<PortData>> inputs_;
+  std::map<std::string, PortAccess> input_access_;
   std::map<std::string, std::string> forwards_;  // output port -> input port
 };
 
