@@ -69,7 +69,7 @@ class BEDLOAD_API Particles : public PortData {
   // --- per-particle state, filled when the producing stage initialises ---
   Eigen::Matrix3Xd position, velocity, angular_velocity;
   Eigen::Matrix3Xd force, torque;                    // total of the last force evaluation
-  Eigen::Matrix3Xd external_force, external_torque;  // filled by other stages (fluid) each step
+  Eigen::Matrix3Xd external_force, external_torque;  // added to by force stages each step, cleared by the DEM
   Eigen::Matrix3Xd fluid_drag;                       // the drag part of external_force (for averages)
   std::vector<double> radius, mass, inverse_mass, inverse_inertia;
   std::vector<int> class_index;

@@ -9,8 +9,9 @@
 //     v = v_half + dt/2 F / m,        w = w_half + dt/2 T / I
 // Second order for position-dependent and velocity-dependent (dashpot) forces
 // alike; symplectic when the forces depend on positions only. Gravity is
-// g = |g| (sin a, 0, -cos a) on a slope of angle a. F_ext and T_ext are the
-// arrays that other stages (fluid forces) fill before each step.
+// g = |g| (sin a, 0, -cos a) on a slope of angle a. F_ext and T_ext are an
+// accumulating port: other stages (fluid forces) add to them before each step,
+// and the engine clears them once the step has used them.
 //
 // Contacts are evaluated in parallel: each thread takes a contiguous block of
 // the pair list and adds into its own force buffer; the buffers are summed in
