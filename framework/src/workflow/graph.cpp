@@ -3,6 +3,8 @@
 #include <map>
 #include <set>
 
+#include <fmt/format.h>
+
 #include "loader_context.hpp"
 
 namespace bedload::detail {
@@ -193,14 +195,27 @@ void checkScheduledNames(LoaderContext& context, const YAML::Node& schedule) {
 }
 
 // An unlagged edge needs its producer to run before its consumer within a step.
+// A lagged one is not buffered: the schedule provides the previous step's value
+// by running the consumer first, so that order is required (and lag 1 only).
 void checkScheduleOrder(LoaderContext& context, const YAML::Node& schedule) {
   const auto order = context.workflow().nodesInGraphOrder();
   auto position = [&order](const std::string& name) {
     return static_cast<std::size_t>(std::find(order.begin(), order.end(), name) - order.begin());
   };
   for (const auto& edge : context.workflow().edges) {
+    if (position(edge.to_component) == order.size() || position(edge.from_component) == order.size())
+      continue;  // unscheduled: reported already
+    const std::string name = edge.from_component + "." + edge.from_port + " -> " + edge.to_component + "." + edge.to_port;
+    if (edge.lag > 1)
+      context.error(schedule, "schedule",
+                    fmt::format("the edge {} has lag {}: only lag 1 (the previous step's value) is supported", name,
+                                edge.lag));
+    if (edge.lag == 1 && position(edge.from_component) < position(edge.to_component))
+      context.error(schedule, "schedule",
+                    "the edge " + name + " is marked `lag: 1`, but '" + edge.from_component + "' runs before '" +
+                        edge.to_component + "', which would read this step's value; run '" + edge.to_component +
+                        "' first or drop the lag");
     if (edge.lag > 0 || position(edge.from_component) < position(edge.to_component)) continue;
-    if (position(edge.to_component) == order.size()) continue;  // unscheduled: reported already
     context.error(schedule, "schedule",
                   "'" + edge.to_component + "' runs before '" + edge.from_component + "', which produces its input " +
                       edge.to_port + "; run '" + edge.from_component + "' first or mark the edge `lag: 1`");
