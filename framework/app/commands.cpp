@@ -13,6 +13,7 @@
 #include "bedload/core/plugin_loader.hpp"
 #include "bedload/io/checkpoint.hpp"
 #include "bedload/runtime/simulation.hpp"
+#include "bedload/version.hpp"
 #include "bedload/workflow/yaml_values.hpp"
 #include "plugin_docs.hpp"
 
@@ -111,28 +112,38 @@ enum class ResumePoint { Start, Checkpoint, AlreadyCompleted };
 
 // `--resume`: a run folder whose checkpoint this build and workflow can
 // continue goes on from it (options.restart); a completed run that reached the
-// end is left as it is; anything else starts afresh in the folder, saying why.
+// end is left as it is; a damaged checkpoint, or one at the end of an
+// unfinished run, starts afresh in the folder, saying why. An intact
+// checkpoint of another build or workflow is refused (CheckpointError): starting
+// afresh would overwrite a run that its own build can still continue.
 ResumePoint resumePoint(const Workflow& workflow, RunOptions& options) {
   const bool completed = runStatus(options.out_dir) == "completed";
   const auto file = options.out_dir / "checkpoint.h5";
   if (!std::filesystem::exists(file)) return completed ? ResumePoint::AlreadyCompleted : ResumePoint::Start;
-  std::string problem;
+  std::optional<CheckpointFile> checkpoint;
   try {
-    const CheckpointFile checkpoint(file);
-    RunOptions without_end = options;  // the end time is checked last, so a problem found here is the problem
-    without_end.until = std::numeric_limits<double>::infinity();
-    problem = restartProblem(workflow, checkpoint, without_end);
-    const bool at_end = reachesEnd(checkpoint.header().time, workflow, options);
-    if (problem.empty() && !at_end) {
-      options.restart = file;
-      return ResumePoint::Checkpoint;
-    }
-    if (problem.empty() && completed) return ResumePoint::AlreadyCompleted;
-    if (problem.empty()) problem = restartProblem(workflow, checkpoint, options);
+    checkpoint.emplace(file, BuildMatch::Any);
   } catch (const CheckpointError& e) {
-    problem = e.what();
+    componentLogger("bedload")->warn("resume: cannot continue from {}: {}; starting afresh", file.string(), e.what());
+    return ResumePoint::Start;
   }
-  componentLogger("bedload")->warn("resume: cannot continue from {}: {}; starting afresh", file.string(), problem);
+  RunOptions without_end = options;  // the end time is checked last, so a problem found here is the problem
+  without_end.until = std::numeric_limits<double>::infinity();
+  std::string problem = checkpoint->sameBuild() ? restartProblem(workflow, *checkpoint, without_end)
+                                                : fmt::format("it was written by bedload {} ({}), this is {} ({})",
+                                                              checkpoint->header().version,
+                                                              checkpoint->header().git_revision, kVersion, kGitRevision);
+  if (!problem.empty())
+    throw CheckpointError("--resume: " + file.string() + " holds a run that this build and workflow cannot continue: " +
+                          problem + ". Continue it with the build and workflow that wrote it, start a new run from its "
+                          "state with --branch-from, or remove the folder to start afresh");
+  if (!reachesEnd(checkpoint->header().time, workflow, options)) {
+    options.restart = file;
+    return ResumePoint::Checkpoint;
+  }
+  if (completed) return ResumePoint::AlreadyCompleted;
+  componentLogger("bedload")->warn("resume: cannot continue from {}: {}; starting afresh", file.string(),
+                                   restartProblem(workflow, *checkpoint, options));
   return ResumePoint::Start;
 }
 

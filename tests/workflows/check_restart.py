@@ -10,7 +10,8 @@ outputs, final state and snapshots bit for bit (compare_runs.py).
   steps: each time the last checkpoint loads and the run goes on;
 - a truncated checkpoint, one of another program version, one of another
   workflow and a restart into another folder are refused (exit 2, a message);
-- --resume leaves a completed run alone and, given a truncated checkpoint,
+- --resume leaves a completed run alone, refuses (exit 2, checkpoint untouched)
+  an intact checkpoint of another build, and, given a truncated checkpoint,
   starts afresh and gives the uninterrupted run's outputs.
 
 usage: check_restart.py BEDLOAD WORKFLOW_DIR"""
@@ -24,6 +25,7 @@ import time
 from pathlib import Path
 
 import h5py
+import numpy
 
 HERE = Path(__file__).resolve().parent
 SHORT = ["--set", "spinup_time=0.05", "--set", "average_time=0.1", "--set", "snapshot_interval=0.02",
@@ -83,6 +85,23 @@ def resumed_afresh(bedload, workflow, root, good):
         sys.exit(f"FAIL: --resume with a truncated checkpoint did not say it starts afresh:\n{message[-1500:]}")
     print("--resume: a completed run left alone; a truncated checkpoint: started afresh")
     return afresh
+
+
+def resume_of_another_build_refused(bedload, workflow, root, good):
+    """--resume of an intact checkpoint written by another build is refused (exit 2), the folder untouched."""
+    other = root / "resume_other_build"
+    shutil.copytree(good, other)
+    with h5py.File(other / "checkpoint.h5", "r+") as checkpoint:
+        header = checkpoint["checkpoint"]
+        del header["git_revision"]
+        header["git_revision"] = numpy.frombuffer(b"0000000", dtype=numpy.int8)
+    before = (other / "checkpoint.h5").read_bytes()
+    message = run(bedload, workflow, "--resume", "--out", other, expect=2)
+    if "cannot continue" not in message or "0000000" not in message:
+        sys.exit(f"FAIL: --resume of another build's checkpoint did not say why it refused:\n{message[-1500:]}")
+    if (other / "checkpoint.h5").read_bytes() != before:
+        sys.exit("FAIL: --resume of another build's checkpoint changed it")
+    print("--resume: another build's intact checkpoint refused, left as it was")
 
 
 def stopped_by_sigterm(bedload, workflow, root):
@@ -157,6 +176,7 @@ def main():
         identical(whole, stopped_by_sigterm(bedload, workflow, root), "SIGTERM + restart")
         identical(whole, killed_while_writing(bedload, workflow, root), "SIGKILLs + restarts")
         refusals(bedload, workflow, root, whole)
+        resume_of_another_build_refused(bedload, workflow, root, whole)
         identical(whole, resumed_afresh(bedload, workflow, root, whole), "--resume after a truncated checkpoint")
     finally:
         shutil.rmtree(root, ignore_errors=True)
