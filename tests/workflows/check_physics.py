@@ -5,6 +5,8 @@
   run (exit 2) naming the block's declaration: `--set forces.slope=0.2` and
   `--set bed.density=2650` on the bidisperse workflow; `--set physics.slop`
   is refused with "did you mean".
+- A component listing a constant under `own_physics` may set its own value;
+  a name there that is not one of the type's scene constants is refused.
 - Components that mirror a constant without a block must agree: the coupled
   bed with the block removed and the drag stage at another slope is refused,
   naming both components.
@@ -56,6 +58,15 @@ with tempfile.TemporaryDirectory() as folder:
     code, text = check(folder / "disagree.yaml")
     expect(code == 2 and "components.forces.params.slope: = 0.2" in text and "disagree on the scene constant slope"
            in text, "components that disagree on the slope without a physics block are refused, naming both")
+
+    own = coupled.replace("params: {drag: drag}", "own_physics: [slope]\n    params: {drag: drag, slope: 0.2}")
+    (folder / "own.yaml").write_text(own)
+    code, text = check(folder / "own.yaml")
+    expect(code == 0, "a component that lists slope under own_physics may set its own")
+    (folder / "own_typo.yaml").write_text(own.replace("own_physics: [slope]", "own_physics: [slop]"))
+    code, text = check(folder / "own_typo.yaml")
+    expect(code == 2 and "'slop' is not a scene constant of fluid_forces" in text and "did you mean 'slope'" in text,
+           "own_physics naming no scene constant of the type is refused with a suggestion")
 
     out = folder / "run"
     subprocess.run([bedload, "run", str(workflows / "quickstart.yaml"), "--out", str(out), "--until", "0.02",
