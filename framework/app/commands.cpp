@@ -120,12 +120,15 @@ ResumePoint resumePoint(const Workflow& workflow, RunOptions& options) {
   const bool completed = runStatus(options.out_dir) == "completed";
   const auto file = options.out_dir / "checkpoint.h5";
   if (!std::filesystem::exists(file)) return completed ? ResumePoint::AlreadyCompleted : ResumePoint::Start;
+  const auto start_afresh = [&file](const std::string& reason) {
+    componentLogger("bedload")->warn("resume: cannot continue from {}: {}; starting afresh", file.string(), reason);
+    return ResumePoint::Start;
+  };
   std::optional<CheckpointFile> checkpoint;
   try {
     checkpoint.emplace(file, BuildMatch::Any);
   } catch (const CheckpointError& e) {
-    componentLogger("bedload")->warn("resume: cannot continue from {}: {}; starting afresh", file.string(), e.what());
-    return ResumePoint::Start;
+    return start_afresh(e.what());
   }
   RunOptions without_end = options;  // the end time is checked last, so a problem found here is the problem
   without_end.until = std::numeric_limits<double>::infinity();
@@ -142,9 +145,7 @@ ResumePoint resumePoint(const Workflow& workflow, RunOptions& options) {
     return ResumePoint::Checkpoint;
   }
   if (completed) return ResumePoint::AlreadyCompleted;
-  componentLogger("bedload")->warn("resume: cannot continue from {}: {}; starting afresh", file.string(),
-                                   restartProblem(workflow, *checkpoint, options));
-  return ResumePoint::Start;
+  return start_afresh(restartProblem(workflow, *checkpoint, options));
 }
 
 }  // namespace

@@ -73,6 +73,12 @@ std::string ParamSpec::rangeText() const {
   return text;
 }
 
+std::string ParamSpec::rangeViolationWithUnit(const ParamValue& value) const {
+  const std::string violation = rangeViolation(value);
+  const bool has_unit = !unit.empty() && unit != "1";
+  return violation.empty() || !has_unit ? violation : violation + " " + unit;
+}
+
 std::string ParamSpec::rangeViolation(const ParamValue& value) const {
   if (type == ParamType::Choice) {
     const auto& text = std::get<std::string>(value);

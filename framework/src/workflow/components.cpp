@@ -134,8 +134,7 @@ class ParamValidator {
                          ", or list it under this component's `own_physics: [" + constant + "]` if it must differ");
       return false;
     }
-    const double value = *physicsValue(context_.workflow(), constant);
-    return validate(spec, YAML::Node(fmt::format("{:.17g}", value)), body_, " (from " + origin + ")");
+    return store(spec, *physicsValue(context_.workflow(), constant), body_, " (from " + origin + ")");
   }
 
   void recordSceneUse(const ParamSpec& spec, bool overridden, const YAML::Node& where, bool written) {
@@ -180,12 +179,16 @@ class ParamValidator {
       context_.error(where, paramPath(spec.name), error + origin);
       return false;
     }
-    if (const std::string violation = spec.rangeViolation(*converted); !violation.empty()) {
-      const bool has_unit = !spec.unit.empty() && spec.unit != "1";
-      context_.error(where, paramPath(spec.name), violation + (has_unit ? " " + spec.unit : "") + origin);
+    return store(spec, *converted, where, origin);
+  }
+
+  // Range-checks a typed `value` and keeps it; a violation is reported at `where`.
+  bool store(const ParamSpec& spec, const ParamValue& value, const YAML::Node& where, const std::string& origin) {
+    if (const std::string violation = spec.rangeViolationWithUnit(value); !violation.empty()) {
+      context_.error(where, paramPath(spec.name), violation + origin);
       return false;
     }
-    instance_.params.set(spec.name, *converted);
+    instance_.params.set(spec.name, value);
     return true;
   }
 

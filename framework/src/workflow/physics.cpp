@@ -24,8 +24,8 @@ void readQuantity(LoaderContext& context, const ParamSpec& spec, const YAML::Nod
   std::string error;
   const auto converted = convertValue(spec, value, error);
   if (!converted) return context.error(written, path, error + origin);
-  if (const std::string violation = spec.rangeViolation(*converted); !violation.empty())
-    return context.error(written, path, violation + (spec.unit == "1" ? "" : " " + spec.unit) + origin);
+  if (const std::string violation = spec.rangeViolationWithUnit(*converted); !violation.empty())
+    return context.error(written, path, violation + origin);
   context.workflow().physics[spec.name] = {std::get<double>(*converted), context.at(written)};
 }
 

@@ -47,6 +47,8 @@ struct BEDLOAD_API ParamSpec {
   bool required() const { return !default_value.has_value() && !optional; }
   // Empty when the value is in range, else the reason.
   std::string rangeViolation(const ParamValue& value) const;
+  // rangeViolation followed by the unit (when it has one), for messages.
+  std::string rangeViolationWithUnit(const ParamValue& value) const;
   std::string rangeText() const;  // e.g. "(0, 1]" or "one of a, b"
 };
 
