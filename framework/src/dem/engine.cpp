@@ -117,7 +117,6 @@ void DemEngine::step(double dt, std::int64_t step_index) {
   evaluateContacts(dt);
   const auto forces_end = Clock::now();
   const bool any_wrong = finishStep(dt);
-  clearExternalLoads();
   checkState(step_index, dt, any_wrong);
   phase_times_.neighbour_search += seconds(search_end - search_start);
   phase_times_.contact_forces += seconds(forces_end - search_end);
@@ -170,6 +169,8 @@ void DemEngine::evaluateContacts(double dt) {
 }
 
 // F = m g + F_ext + sum of the thread buffers, in thread order (deterministic), on columns [b, b + m).
+// The external loads are an accumulating port: force stages add to them before
+// each step, and the engine, their owner, clears them here, once used.
 void DemEngine::sumForces(Eigen::Index b, Eigen::Index m) {
   Particles& p = particles_;
   const Eigen::Index n = p.position.cols();
@@ -177,6 +178,8 @@ void DemEngine::sumForces(Eigen::Index b, Eigen::Index m) {
   p.force.middleCols(b, m) = p.external_force.middleCols(b, m);
   p.force.middleCols(b, m).noalias() += settings_.gravity * mass;  // the outer product, without a temporary
   p.torque.middleCols(b, m) = p.external_torque.middleCols(b, m);
+  p.external_force.middleCols(b, m).setZero();
+  p.external_torque.middleCols(b, m).setZero();
   for (const auto& block : thread_forces_) {
     if (block.force.cols() != n) continue;  // a thread that did not run
     p.force.middleCols(b, m) += block.force.middleCols(b, m);
@@ -272,15 +275,10 @@ void DemEngine::save(const StateWriter& out) const {
   statistics.put("elastic_energy", statistics_.elastic_energy);
 }
 
-// The external loads are an accumulating port: force stages add to them before
-// each step, and the engine, their owner, clears them once the step has used them.
-void DemEngine::clearExternalLoads() {
+void DemEngine::restore(const StateReader& in) {
+  // Checkpoints before the external loads accumulated held the last ones set.
   particles_.external_force.setZero();
   particles_.external_torque.setZero();
-}
-
-void DemEngine::restore(const StateReader& in) {
-  clearExternalLoads();  // checkpoints before the loads accumulated held the last ones set
   neighbours_.restore(in.group("neighbours"));
   const StateReader statistics = in.group("statistics");
   statistics_.touching = static_cast<std::size_t>(statistics.getInt("touching"));

@@ -90,7 +90,6 @@ class BEDLOAD_API DemEngine {
   void sumForces(Eigen::Index first, Eigen::Index count);
   void evaluateForces();
   bool finishStep(double dt);
-  void clearExternalLoads();
   // Position, velocity and spin; with `with_external` also the external force and torque.
   void checkFinite(std::int64_t step_index, const char* when, bool with_external) const;
   bool anyBeyondLimits(Eigen::Index first, Eigen::Index count, double dt) const;
