@@ -40,6 +40,7 @@ parameters:
   mixing_origin: {default: top_of_packing, doc: "start of the mixing-length integral: top_of_packing (the highest point where phi reaches phi_max, as YADE's HydroForceEngine, the paper's code), or fluid_bottom"}
   contact_law: {default: contacts, doc: "the grains' contact law, a component: contacts (the paper's linear spring-dashpot) or hertz_contacts (Hertz-Mindlin)"}
   impact_velocity: {default: 1.0, unit: m/s, doc: "fastest normal impact the time step is sized for (Hertz-Mindlin's contact time falls as v^-1/5; the linear law ignores it)"}
+  coupling_period: {default: 1.0e-2, unit: s, doc: "simulated time between fluid solves (the paper's 1e-2 s)"}
   fluid_spinup: {default: 0.0, unit: s, doc: "fluid time solved alone over the held bed at the start of the flow, before the grains feel it (YADE's scripts: 1 s; 0: none)"}
 physics:  # the scene's constants, read by every stage that needs them
   gravity: 9.81
@@ -142,7 +143,8 @@ graph:
   - {from: transport.series, to: series_writer.series}
 schedule:
   - {at: start, run: [bed]}
-  - {every: 1, run: [forces, dem, fluid]}
+  - {every: 1, run: [forces, dem]}
+  - {every: "${coupling_period} s", run: [fluid]}
   - {every: "${sample_steps}", run: [slices, stress, transport, surface, structure]}
   - {every: 100, run: [snapshots]}
   - {every: 5000, run: [series_writer, structure_writer]}

@@ -39,7 +39,7 @@ components:
 graph:
   - {from: fluid.series, to: writer.series}
 schedule:
-  - {every: 1, run: [fluid]}
+  - {every: 1.0e-2 s, run: [fluid]}
   - {every: 100, run: [writer]}
 run:
   time_step: auto

@@ -87,7 +87,7 @@ graph:
 schedule:
   - {at: start, run: [bed]}
   - {every: 1, run: [forces, dem]}
-  - {every: 1, run: [fluid]}
+  - {every: 1.0e-2 s, run: [fluid]}
   - {every: 100, run: [slices, stress, transport]}
   - {every: 1000, run: [writer, transport_writer]}
 run:

@@ -242,10 +242,7 @@ void printDataFlow(const Workflow& workflow) {
     return std::string("not connected");
   };
   for (const auto& entry : workflow.schedule) {
-    const std::string when = entry.when == ScheduleEntry::When::Every ? fmt::format("every {} step(s)", entry.every)
-                             : entry.when == ScheduleEntry::When::Start ? std::string("at start")
-                                                                        : std::string("at end");
-    fmt::print("{}:\n", when);
+    fmt::print("{}:\n", entry.describe());
     for (const auto& name : entry.run) {
       const ComponentInstance* instance = workflow.find(name);
       std::vector<std::string> parts;

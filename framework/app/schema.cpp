@@ -92,8 +92,9 @@ json componentSchema(const Registry& registry) {
 
 json scheduleEntrySchema() {
   const json run = {{"type", "array"}, {"items", {{"type", "string"}, {"pattern", kIdentifier}}}, {"minItems", 1}};
-  const json every = {{"anyOf", {{{"type", "integer"}, {"minimum", 1}}, kSubstitution}},
-                      {"description", "run every N base steps"}};
+  const json seconds = {{"type", "string"}, {"pattern", R"(^\S.*\s+s$)"}};
+  const json every = {{"anyOf", {{{"type", "integer"}, {"minimum", 1}}, seconds, kSubstitution}},
+                      {"description", "run every N base steps, or every T of simulated time (`1.0e-2 s`)"}};
   return {{"type", "object"},
           {"additionalProperties", false},
           {"required", {"run"}},

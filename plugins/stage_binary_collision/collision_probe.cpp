@@ -41,7 +41,7 @@ void CollisionProbe::initialize(RunContext& context) {
 }
 
 void CollisionProbe::execute(RunContext& context) {
-  const double time = context.time() + context.nodeTimeStep();
+  const double time = context.callEnd();
   const Geometry geometry = measure();
   max_overlap_ = std::max(max_overlap_, geometry.overlap);
   if (!start_time_ && geometry.overlap > 0.0)

@@ -93,7 +93,7 @@ void DemStage::execute(RunContext& context) {
   engine_->step(context.nodeTimeStep(), context.step());
   largest_overlap_ratio_ = std::max(largest_overlap_ratio_, engine_->contacts().max_overlap_ratio);
   largest_overlap_ = std::max(largest_overlap_, engine_->contacts().max_overlap);
-  const double time = context.time() + context.nodeTimeStep();
+  const double time = context.callEnd();
   if (time + 1e-9 * context.nodeTimeStep() >= next_sample_) sample(time);
 }
 

@@ -74,8 +74,7 @@ ParamDecl Fluid1D::validParams() {
       .sceneConstant("slope");
   decl.addDouble("fluid_time_step", "largest fluid step within a call").unit("s").defaultValue(1.0e-5)
       .greaterThan(0.0);
-  decl.addDouble("coupling_period", "simulated time between fluid solves (0: at every call)").unit("s")
-      .defaultValue(1.0e-2).atLeast(0.0);
+  decl.retire("coupling_period", "the coupling period is a schedule entry now: {every: 1.0e-2 s, run: [fluid]}");
   decl.addDouble("initial_velocity", "uniform velocity at t = 0").unit("m/s").defaultValue(0.0);
   decl.addDouble("held_bed_spinup",
                  "fluid time solved at the first solve over the grains held as they are, before they feel the "
@@ -106,7 +105,6 @@ Fluid1D::Fluid1D(const ParamSet& params)
     : turbulence_(params.reference<TurbulenceModel>("turbulence")),
       driving_acceleration_(params.getDouble("gravity") * std::sin(std::atan(params.getDouble("slope")))),
       fluid_time_step_(params.getDouble("fluid_time_step")),
-      coupling_period_(params.getDouble("coupling_period")),
       tolerance_(params.getDouble("tolerance")),
       average_start_(params.getDouble("average_start")),
       max_iterations_(static_cast<int>(params.getInt("max_iterations"))),
@@ -160,8 +158,7 @@ void Fluid1D::buildGrid(double bottom, double free_surface) {
 
 TimeStepLimit Fluid1D::timeStepLimit() const {
   // Implicit: no stability limit; alone in a workflow it steps at its own fluid step.
-  return {std::numeric_limits<double>::infinity(), std::max(fluid_time_step_, coupling_period_),
-          "fluid_1d: fluid_time_step or coupling_period"};
+  return {std::numeric_limits<double>::infinity(), fluid_time_step_, "fluid_1d: fluid_time_step"};
 }
 
 void Fluid1D::updateTurbulence(const std::vector<double>& u) {
@@ -303,15 +300,12 @@ void Fluid1D::spinUpOverHeldBed() {
 }
 
 void Fluid1D::execute(RunContext& context) {
-  pending_time_ += context.nodeTimeStep();
-  if (pending_time_ < coupling_period_ * (1.0 - 1e-9)) return;
-  const double period = pending_time_;
-  pending_time_ = 0.0;
+  const double period = context.nodeTimeStep();
   beginCouplingPeriod();
   if (!spun_up_) spinUpOverHeldBed();
   advanceOver(period, true);
   endCouplingPeriod();
-  const double time = context.time() + context.nodeTimeStep();
+  const double time = context.callEnd();
   series_->appendRow({time, profile_->velocity.back(), bedShearStress(), static_cast<double>(last_iterations_)});
   if (time + 1e-12 >= average_start_)
     average_.add({&profile_->velocity, &profile_->solid_fraction, &profile_->eddy_viscosity, &profile_->reynolds_stress,
@@ -369,7 +363,6 @@ void Fluid1D::saveState(const StateWriter& out) const {
   visitStateVectors(*this, [&out](const char* name, const auto& values) { out.put(name, values); });
   out.put("ledger_to_grains", ledger_to_grains_);
   out.put("largest_imbalance", largest_imbalance_);
-  out.put("pending_time", pending_time_);
   out.put("last_iterations", static_cast<std::int64_t>(last_iterations_));
   out.put("spun_up", static_cast<std::int64_t>(spun_up_));
   average_.save(out.group("average"));
@@ -379,7 +372,6 @@ void Fluid1D::restoreState(const StateReader& in, RunContext&) {
   visitStateVectors(*this, [&in](const char* name, auto& values) { in.get(name, values); });
   ledger_to_grains_ = in.getDouble("ledger_to_grains");
   largest_imbalance_ = in.getDouble("largest_imbalance");
-  pending_time_ = in.getDouble("pending_time");
   last_iterations_ = static_cast<int>(in.getInt("last_iterations"));
   spun_up_ = !in.has("spun_up") || in.getInt("spun_up") != 0;  // an older checkpoint: its run had started
   average_.restore(in.group("average"));

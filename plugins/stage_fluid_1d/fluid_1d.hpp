@@ -19,10 +19,10 @@
 // bottom flux uses the half cell to the wall), backward Euler in time with
 // the nonlinear turbulent flux solved to convergence each step (Newton, one
 // tridiagonal solve per iteration), so steps far above the explicit limit
-// dz^2 / nu_t are stable. The fluid is solved once `coupling_period` of
-// simulated time has passed since the last solve (1e-2 s by default, the
-// paper's; schedule it every step or every few), over that time, in steps of
-// at most `fluid_time_step` (1e-5 s by default).
+// dz^2 / nu_t are stable. Each call solves the fluid over the simulated time
+// it covers, in steps of at most `fluid_time_step` (1e-5 s by default): the
+// coupling period is the schedule's, `{every: 1.0e-2 s, run: [fluid]}` for
+// the paper's 1e-2 s.
 //
 // Start: with `held_bed_spinup` T > 0, the first solve first advances the
 // fluid alone for T over the grains held as they are (the drag coefficients
@@ -100,8 +100,7 @@ class Fluid1D : public Node {
   double ledger_to_grains_ = 0.0;   // momentum given and owed to the grains at the last coupling step
   double largest_imbalance_ = 0.0;  // largest |removed - given - owed| / removed over the coupling steps
   double driving_acceleration_;  // g sin(a)
-  double fluid_time_step_, coupling_period_, tolerance_, average_start_;
-  double pending_time_ = 0.0;  // simulated time since the last solve
+  double fluid_time_step_, tolerance_, average_start_;
   int max_iterations_;
   std::string group_;
   std::size_t cells_;

@@ -16,7 +16,9 @@ class OtherData : public PortData {
   std::string_view typeName() const override { return type_name; }
 };
 
-// Appends (t, calls) at each call; `limit` tests a stable-step check.
+// Appends (t, calls, span, end) at each call: the call's start, the calls so
+// far, the simulated time it covers and where that ends; `stable_step` tests a
+// stable-step check.
 class Counter : public Node {
  public:
   static constexpr Kind kind = Kind::Stage;
@@ -38,10 +40,12 @@ class Counter : public Node {
     series_ = provide<TimeSeries>("count");
     series_->addColumn("t", "s");
     series_->addColumn("count", "1");
+    series_->addColumn("span", "s");
+    series_->addColumn("end", "s");
   }
   void execute(RunContext& context) override {
     value_ += sign_;
-    series_->appendRow({context.time(), value_});
+    series_->appendRow({context.time(), value_, context.nodeTimeStep(), context.callEnd()});
   }
   TimeStepLimit timeStepLimit() const override { return {stable_, stable_ / 10.0, "test limit"}; }
 

@@ -1,6 +1,6 @@
 // Workflow loading: envelope, parameters and --set overrides, graph checks
 // (missing input, port type mismatch, unlagged cycle), schedule checks,
-// time-step limits, and sub-cycled execution.
+// time-step limits, and sub-cycled execution, in steps and in simulated time.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -62,6 +62,11 @@ class WorkflowTest : public ::testing::Test {
     const auto at = text.find(from);
     EXPECT_NE(at, std::string::npos) << from;
     return text.replace(at, from.size(), to);
+  }
+  // The counter run every 2.5e-4 s of simulated time, in steps of 1e-4 s.
+  static std::string timed() {
+    return replace(replace(kValid, "every: 3, run: [count]", "every: 2.5e-4 s, run: [count]"), "time_step: auto",
+                   "time_step: 1.0e-4");
   }
 
   test::TempDir dir_;
@@ -223,6 +228,60 @@ TEST_F(WorkflowTest, SubCyclingRunsEachNodeAtItsRate) {
   ASSERT_NE(series, nullptr);
   EXPECT_EQ(series->rows(), 4u);
   EXPECT_EQ(series->columns()[1].values.back(), 9.0) << "start 5 plus four calls";
+}
+
+// A run of `text`; the counter's series (columns t, count, span, end).
+std::shared_ptr<TimeSeries> counterSeries(Workflow& workflow, const RunOptions& options) {
+  const RunResult result = runWorkflow(workflow, options);
+  EXPECT_EQ(result.status, RunStatus::Completed) << result.message;
+  return std::dynamic_pointer_cast<TimeSeries>(dynamic_cast<Node&>(*workflow.find("count")->object).output("count"));
+}
+
+// 10 steps of 1e-4 s: the entry is due once 2.5e-4 s have gathered, at the
+// ends of steps 3, 6 and 9, each call covering the 3e-4 s since the last one.
+// A counter run every 2 or 3 steps, or covering its own step, fails.
+TEST_F(WorkflowTest, TimedEntryCoversTheTimeSinceItsLastCall) {
+  Workflow workflow = load(timed());
+  RunOptions options;
+  options.out_dir = dir_.path() / "timed";
+  const auto series = counterSeries(workflow, options);
+  ASSERT_EQ(series->rows(), 3u);
+  const auto& columns = series->columns();
+  for (std::size_t call = 0; call < 3; ++call) {
+    EXPECT_NEAR(columns[0].values[call], 1.0e-4 * static_cast<double>(3 * call + 2), 1e-15) << "starts of steps 2, 5, 8";
+    EXPECT_NEAR(columns[2].values[call], 3.0e-4, 1e-15) << "span of call " << call;
+    EXPECT_NEAR(columns[3].values[call], 3.0e-4 * static_cast<double>(call + 1), 1e-15) << "end of call " << call;
+  }
+  std::ifstream in(options.out_dir / "resolved_workflow.json");
+  EXPECT_EQ(nlohmann::json::parse(in)["schedule"][0]["every"], "0.00025 s");
+}
+
+// The time a timed entry has gathered is in the checkpoint: a run stopped at
+// 5e-4 s and restarted calls the counter where the run straight through does.
+TEST_F(WorkflowTest, TimedEntryContinuesAcrossARestart) {
+  Workflow first = load(timed());
+  RunOptions options;
+  options.out_dir = dir_.path() / "restarted";
+  options.until = 5.0e-4;
+  ASSERT_EQ(counterSeries(first, options)->rows(), 1u);
+  Workflow second = load(timed());
+  options.until.reset();
+  options.restart = options.out_dir / "checkpoint.h5";
+  const auto series = counterSeries(second, options);
+  ASSERT_EQ(series->rows(), 3u) << "the restored series holds the first call";
+  EXPECT_NEAR(series->columns()[3].values[1], 6.0e-4, 1e-15) << "without the gathered 2e-4 s it would be 8e-4";
+  EXPECT_NEAR(series->columns()[2].values[1], 3.0e-4, 1e-15);
+}
+
+TEST_F(WorkflowTest, TimedEntryBoundsTheStep) {
+  const Workflow automatic = load(replace(timed(), "time_step: 1.0e-4", "time_step: auto"));
+  EXPECT_DOUBLE_EQ(automatic.run.time_step, 2.5e-4) << automatic.run.time_step_reason;
+  EXPECT_NE(automatic.run.time_step_reason.find("every 0.00025 s in the schedule"), std::string::npos);
+  EXPECT_TRUE(mentions(problems(replace(timed(), "time_step: 1.0e-4", "time_step: 3.0e-4")),
+                       "is longer than the schedule entry `every 0.00025 s`"));
+  EXPECT_TRUE(mentions(problems(replace(timed(), "2.5e-4 s", "2.0e-3 s")), "above its stable limit of 0.001 s"));
+  EXPECT_TRUE(mentions(problems(replace(timed(), "2.5e-4 s", "-1 s")), "expected a simulated time > 0 in seconds"));
+  EXPECT_TRUE(mentions(problems(replace(timed(), "2.5e-4 s", "\"${nope} s\"")), "unknown workflow parameter 'nope'"));
 }
 
 }  // namespace

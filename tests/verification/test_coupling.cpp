@@ -110,7 +110,7 @@ double settle(double d, const std::string& hindrance, double phi) {
   law->prepare(*particles);
   DemEngine engine(*particles, law, test::settingsWithGravity(Eigen::Vector3d(0.0, 0.0, -kG), 0.3 * d));
   engine.initialize();
-  context.setNodeTimeStep(dt);
+  context.setCall(dt, dt);
   for (std::int64_t step = 1; step <= 15000; ++step) {
     forces->execute(context);
     engine.step(dt, step);
@@ -171,7 +171,7 @@ SampledDrag sampledDrag(const std::string& sampling) {
   params.set("hindrance", std::string("imposed"));  // phi_p = 0: the drag depends on the fluid velocity only
   params.set("sampling", sampling);
   const auto forces = connectedForces(params, particles, fluid, context);
-  context.setNodeTimeStep(dt);
+  context.setCall(dt, dt);
   forces->execute(context);
   const auto& exchange = dynamic_cast<const DragExchange&>(*forces->output("exchange"));
   SampledDrag drag{particles->fluid_drag(0, 0), particles->fluid_drag(0, 1), {}, {}};

@@ -37,7 +37,7 @@ plugins::Fluid1D makeFluid(std::shared_ptr<TurbulenceModel> model, double depth,
   for (const auto& [name, value] : {std::pair{"bottom", 0.0}, std::pair{"free_surface", depth},
                                     std::pair{"stretching", stretching}, std::pair{"fluid_density", 1000.0},
                                     std::pair{"kinematic_viscosity", kNu}, std::pair{"gravity", kG},
-                                    std::pair{"slope", slope}, std::pair{"fluid_time_step", 1.0}, std::pair{"coupling_period", 0.0},
+                                    std::pair{"slope", slope}, std::pair{"fluid_time_step", 1.0},
                                     std::pair{"initial_velocity", 0.0}, std::pair{"held_bed_spinup", 0.0}, std::pair{"tolerance", 1e-12},
                                     std::pair{"average_start", 0.0}})
     params.set(name, value);

@@ -60,6 +60,16 @@ def params_of(workflow, type_name):
     raise SystemExit(f"the workflow has no component of type {type_name}")
 
 
+def coupling_period(workflow, type_name="fluid_1d"):
+    """The simulated time between the calls of the component of `type_name`: its `every: T s` schedule entry."""
+    names = {name for name, item in workflow["components"].items() if item["type"] == type_name}
+    for entry in workflow["schedule"]:
+        every = str(entry.get("every", ""))
+        if names & set(entry["run"]) and every.endswith(" s"):
+            return float(every[:-2])
+    raise SystemExit(f"the schedule runs no {type_name} at a period in simulated time (`every: T s`)")
+
+
 def add_spheres(scene, material, shift):
     """The checkpoint's spheres, lifted by `shift` into the periodic cell; the ids of the mobile ones."""
     mobile_ids = []
@@ -108,7 +118,7 @@ class Scene:
         contacts, fluid, bed = (params_of(workflow, name) for name in ("linear_spring_dashpot", "fluid_1d",
                                                                         "bedload_bed"))
         self.checkpoint, self.fluid = checkpoint, fluid
-        self.coupling_period, self.fluid_time_step = fluid["coupling_period"], fluid["fluid_time_step"]
+        self.coupling_period, self.fluid_time_step = coupling_period(workflow), fluid["fluid_time_step"]
         self.slope = math.atan(fluid["slope"])
         gravity = Vector3(fluid["gravity"] * math.sin(self.slope), 0.0, -fluid["gravity"] * math.cos(self.slope))
         self.large_radius = float(checkpoint["radius"][checkpoint["fixed"] == 0].max())

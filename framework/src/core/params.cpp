@@ -184,6 +184,13 @@ std::vector<std::string> ParamDecl::names() const {
   return result;
 }
 
+std::string ParamDecl::unknownKeyMessage(const std::string& name, const std::string& type_name) const {
+  if (const auto it = retired_.find(name); it != retired_.end())
+    return "'" + name + "' is no longer a parameter of " + type_name + ": " + it->second;
+  return "unknown parameter '" + name + "' of " + type_name + didYouMean(name, names()) +
+         "; valid parameters: " + joinNames(names());
+}
+
 void ParamSet::set(const std::string& name, ParamValue value) { values_[name] = std::move(value); }
 
 void ParamSet::setReference(const std::string& name, std::string target, std::shared_ptr<Component> component) {

@@ -95,7 +95,7 @@ class Progress {
 struct ScheduledNode {
   std::string name;
   Node* node;
-  std::int64_t every;
+  std::size_t entry;  // its entry in the workflow's schedule
 };
 
 Node* asNode(const Workflow& workflow, const std::string& name) {
@@ -104,11 +104,56 @@ Node* asNode(const Workflow& workflow, const std::string& name) {
 
 std::vector<ScheduledNode> nodesAt(const Workflow& workflow, ScheduleEntry::When when) {
   std::vector<ScheduledNode> nodes;
-  for (const auto& entry : workflow.schedule)
-    if (entry.when == when)
-      for (const auto& name : entry.run) nodes.push_back({name, asNode(workflow, name), entry.every});
+  for (std::size_t e = 0; e < workflow.schedule.size(); ++e)
+    if (workflow.schedule[e].when == when)
+      for (const auto& name : workflow.schedule[e].run) nodes.push_back({name, asNode(workflow, name), e});
   return nodes;
 }
+
+// Which `every` entries are due at a step, and the simulated time their call
+// covers. `every: N` is due at each multiple of N steps and covers the N
+// steps from there; `every: T s` is due at the step that completes T since its
+// last call and covers that time, up to the end of the step. The time a timed
+// entry has gathered is part of the checkpoint.
+class ScheduleClocks {
+ public:
+  explicit ScheduleClocks(const std::vector<ScheduleEntry>& schedule)
+      : schedule_(schedule), pending_(schedule.size(), 0.0), span_(schedule.size(), 0.0),
+        due_(schedule.size(), false) {}
+
+  void advance(std::int64_t step, double time_step) {
+    for (std::size_t e = 0; e < schedule_.size(); ++e) {
+      const ScheduleEntry& entry = schedule_[e];
+      if (entry.when != ScheduleEntry::When::Every) continue;
+      if (!entry.period) {
+        due_[e] = step % entry.every == 0;
+        span_[e] = static_cast<double>(entry.every) * time_step;
+        continue;
+      }
+      pending_[e] += time_step;
+      due_[e] = pending_[e] >= *entry.period * (1.0 - 1e-9);
+      span_[e] = pending_[e];
+      if (due_[e]) pending_[e] = 0.0;
+    }
+  }
+  bool due(std::size_t entry) const { return due_[entry]; }
+  double span(std::size_t entry) const { return span_[entry]; }
+  // Where the call's span ends, for a call at `time` (the start of the step).
+  double end(std::size_t entry, double time, double time_step) const {
+    return schedule_[entry].period ? time + time_step : time + span_[entry];
+  }
+
+  void save(const StateWriter& group) const { group.put("pending_time", pending_); }
+  void restore(const StateReader& group) {
+    if (group.has("pending_time")) group.get("pending_time", pending_);
+  }
+
+ private:
+  const std::vector<ScheduleEntry>& schedule_;
+  std::vector<double> pending_;  // simulated time since the last call of each timed entry
+  std::vector<double> span_;
+  std::vector<bool> due_;
+};
 
 void writeMeta(OutputStore& output, const Workflow& workflow, const RunContext& context) {
   output.writeString("/meta/workflow", workflow.resolved().dump(2));
@@ -228,7 +273,7 @@ class Runner {
       : workflow_(workflow), options_(options), source_(source), branch_(!options.branch_from.empty()),
         output_(options.out_dir / "profiles.h5"),
         context_(workflow.run.time_step, workflow.run.seed, options.threads, options.out_dir, output_),
-        log_(componentLogger("bedload.run")) {}
+        clocks_(workflow.schedule), log_(componentLogger("bedload.run")) {}
 
   RunResult run() {
     const double end_time = options_.until.value_or(workflow_.run.end_time);
@@ -276,11 +321,13 @@ class Runner {
     Progress progress(total_steps, end_time, first_step_);
     const auto loop_start = Clock::now();
     CheckpointClock checkpoints(options_.checkpoint_every, context_.time());
+    const double dt = workflow_.run.time_step;
     for (; step < total_steps && g_stop_signal == 0; ++step) {
       context_.advanceTo(step);
+      clocks_.advance(step, dt);
       for (const auto& scheduled : every) {
-        if (step % scheduled.every != 0) continue;
-        context_.setNodeTimeStep(static_cast<double>(scheduled.every) * workflow_.run.time_step);
+        if (!clocks_.due(scheduled.entry)) continue;
+        context_.setCall(clocks_.span(scheduled.entry), clocks_.end(scheduled.entry, context_.time(), dt));
         const auto node_start = Clock::now();
         scheduled.node->execute(context_);
         stage_seconds_[scheduled.name] += secondsSince(node_start);
@@ -298,7 +345,7 @@ class Runner {
 
   // `at: start` and `at: end` entries: one call, covering no simulated time.
   void runOnce(const std::vector<ScheduledNode>& nodes) {
-    context_.setNodeTimeStep(0.0);
+    context_.setCall(0.0, context_.time());
     for (const auto& scheduled : nodes) scheduled.node->execute(context_);
   }
 
@@ -317,6 +364,7 @@ class Runner {
 
   // The data of every port, then every node's own state, under /nodes/<name>/.
   void saveState(const StateWriter& root) const {
+    clocks_.save(root.group("schedule"));
     const StateWriter nodes = root.group("nodes");
     for (const auto& name : workflow_.nodesInGraphOrder()) {
       const Node* node = asNode(workflow_, name);
@@ -371,6 +419,7 @@ class Runner {
     const std::int64_t step = continuingStep(header);
     context_.advanceTo(step);
     context_.summary() = header.summary;
+    if (checkpoint.root().has("schedule")) clocks_.restore(checkpoint.root().group("schedule"));
     for (const auto& name : order) asNode(workflow_, name)->restoreState(nodes.group(name).group("state"), context_);
     if (branch_) {
       output_.writeString("/meta/branched_from", checkpoint.file().string());
@@ -438,6 +487,7 @@ class Runner {
   bool branch_;
   OutputStore output_;
   RunContext context_;
+  ScheduleClocks clocks_;
   std::shared_ptr<spdlog::logger> log_;
   std::int64_t first_step_ = 0;
   std::int64_t steps_done_ = 0;

@@ -152,17 +152,13 @@ class ParamValidator {
       const std::string key = item.first.Scalar();
       if (decl.find(key) != nullptr) continue;
       context_.error(item.first, paramPath(key),
-                     "unknown parameter '" + key + "' of " + toString(instance_.kind) + " type '" +
-                         instance_.type->name + "'" + didYouMean(key, decl.names()) +
-                         "; valid parameters: " + joinNames(decl.names()));
+                     decl.unknownKeyMessage(key, toString(instance_.kind) + " type '" + instance_.type->name + "'"));
     }
   }
 
   void reportUnknownOverride(const std::string& key, const ParamDecl& decl) {
     context_.diagnostics().add({"<command line>", 1, 1}, "--set " + instance_.name + "." + key,
-                               "unknown parameter '" + key + "' of " + instance_.type->name +
-                                   didYouMean(key, decl.names()) +
-                                   "; valid parameters: " + joinNames(decl.names()));
+                               decl.unknownKeyMessage(key, instance_.type->name));
   }
 
   bool validateWritten(const ParamSpec& spec, const YAML::Node& written) {

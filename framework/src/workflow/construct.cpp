@@ -113,26 +113,60 @@ std::string formatSeconds(double seconds) {
   return out.str();
 }
 
-void resolveTimeStep(LoaderContext& context, const YAML::Node& root) {
-  auto& workflow = context.workflow();
-  RunSettings& run = workflow.run;
-  double recommended = std::numeric_limits<double>::infinity();
-  for (const auto& entry : workflow.schedule) {
-    if (entry.when != ScheduleEntry::When::Every) continue;
-    const double every = static_cast<double>(entry.every);
-    for (const auto& name : entry.run) {
-      const auto* node = dynamic_cast<const Node*>(workflow.find(name)->object.get());
-      const TimeStepLimit limit = node->timeStepLimit();
-      if (limit.recommended / every < recommended) {
-        recommended = limit.recommended / every;
-        run.time_step_reason = name + ": " + limit.reason;
-      }
-      if (!run.auto_time_step && run.time_step * every > limit.stable * (1.0 + 1e-12))
-        context.error(root["run"]["time_step"], "run.time_step",
-                      "time step " + formatSeconds(run.time_step) + " is above the stable limit of '" + name + "' (" +
-                          formatSeconds(limit.stable / every) + " per base step: " + limit.reason +
-                          "); use at most that, or `auto` (" + formatSeconds(recommended) + ")");
+const Node& nodeOf(const Workflow& workflow, const std::string& name) {
+  return dynamic_cast<const Node&>(*workflow.find(name)->object);
+}
+
+// A timed entry (`every: T s`) bounds the base step by T, and each of its
+// nodes must be stable over one call of about T.
+void checkTimedEntry(LoaderContext& context, const YAML::Node& entry_node, const YAML::Node& time_step_node,
+                     const ScheduleEntry& entry, double& recommended) {
+  RunSettings& run = context.workflow().run;
+  const double period = *entry.period;
+  if (period < recommended) {
+    recommended = period;
+    run.time_step_reason = entry.describe() + " in the schedule";
+  }
+  if (!run.auto_time_step && run.time_step > period * (1.0 + 1e-12))
+    context.error(time_step_node, "run.time_step",
+                  "time step " + formatSeconds(run.time_step) + " is longer than the schedule entry `" +
+                      entry.describe() + "`; use at most " + formatSeconds(period));
+  for (const auto& name : entry.run) {
+    const TimeStepLimit limit = nodeOf(context.workflow(), name).timeStepLimit();
+    if (period > limit.stable * (1.0 + 1e-12))
+      context.error(entry_node, "schedule",
+                    "'" + name + "' is run " + entry.describe() + ", above its stable limit of " +
+                        formatSeconds(limit.stable) + " per call (" + limit.reason + ")");
+  }
+}
+
+void checkSteppedEntry(LoaderContext& context, const YAML::Node& where, const ScheduleEntry& entry,
+                       double& recommended) {
+  RunSettings& run = context.workflow().run;
+  const double every = static_cast<double>(entry.every);
+  for (const auto& name : entry.run) {
+    const TimeStepLimit limit = nodeOf(context.workflow(), name).timeStepLimit();
+    if (limit.recommended / every < recommended) {
+      recommended = limit.recommended / every;
+      run.time_step_reason = name + ": " + limit.reason;
     }
+    if (!run.auto_time_step && run.time_step * every > limit.stable * (1.0 + 1e-12))
+      context.error(where, "run.time_step",
+                    "time step " + formatSeconds(run.time_step) + " is above the stable limit of '" + name + "' (" +
+                        formatSeconds(limit.stable / every) + " per base step: " + limit.reason +
+                        "); use at most that, or `auto` (" + formatSeconds(recommended) + ")");
+  }
+}
+
+void resolveTimeStep(LoaderContext& context, const YAML::Node& root) {
+  RunSettings& run = context.workflow().run;
+  double recommended = std::numeric_limits<double>::infinity();
+  const auto& schedule = context.workflow().schedule;
+  const YAML::Node time_step_node = root["run"]["time_step"];
+  for (std::size_t i = 0; i < schedule.size(); ++i) {
+    if (schedule[i].when != ScheduleEntry::When::Every) continue;
+    if (schedule[i].period) checkTimedEntry(context, root["schedule"][i], time_step_node, schedule[i], recommended);
+    else checkSteppedEntry(context, time_step_node, schedule[i], recommended);
   }
   if (!run.auto_time_step) return;
   if (!std::isfinite(recommended)) {

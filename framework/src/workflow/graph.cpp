@@ -1,6 +1,9 @@
 // The graph of port edges, the schedule and the run settings.
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <map>
+#include <regex>
 #include <set>
 
 #include <fmt/format.h>
@@ -134,9 +137,37 @@ void checkCycles(LoaderContext& context, const YAML::Node& graph) {
     if (state[instance.name] == 0 && visit(instance.name)) return;
 }
 
+// `every: N` (base steps) or `every: T s` (simulated seconds; T may be a ${...}).
+bool readEvery(LoaderContext& context, const YAML::Node& every, const std::string& path, ScheduleEntry& entry) {
+  static const std::regex in_seconds(R"(^(.*\S)\s+s$)");
+  std::smatch match;
+  const std::string text = every.IsScalar() ? every.Scalar() : std::string();
+  if (std::regex_match(text, match, in_seconds)) {
+    const ResolvedNode resolved = context.substituteText(every, match[1], path);
+    if (!resolved.node.IsDefined()) return false;
+    const auto seconds = scalarAsDouble(resolved.node);
+    if (!seconds || !std::isfinite(*seconds) || *seconds <= 0.0) {
+      context.error(every, path, "expected a simulated time > 0 in seconds, as `1.0e-2 s`, got " + describeNode(every) +
+                                     resolved.origin);
+      return false;
+    }
+    entry.period = *seconds;
+    return true;
+  }
+  const auto steps = scalarAsInt(context.substitute(every, path).node);
+  if (!steps || *steps < 1) {
+    context.error(every, path,
+                  "expected a whole number of base steps >= 1, or a simulated time in seconds as `1.0e-2 s`, got " +
+                      describeNode(every));
+    return false;
+  }
+  entry.every = *steps;
+  return true;
+}
+
 std::optional<ScheduleEntry> readScheduleEntry(LoaderContext& context, const YAML::Node& item, const std::string& path) {
   if (!item.IsMap()) {
-    context.error(item, path, "expected {every: N, run: [COMPONENTS]} or {at: start|end, run: [...]}");
+    context.error(item, path, "expected {every: N, run: [COMPONENTS]}, {every: T s, run: [...]} or {at: start|end, run: [...]}");
     return std::nullopt;
   }
   context.checkKeys(item, path, kScheduleKeys, {"run"});
@@ -146,12 +177,7 @@ std::optional<ScheduleEntry> readScheduleEntry(LoaderContext& context, const YAM
     return std::nullopt;
   }
   if (const auto every = item["every"]) {
-    const auto value = scalarAsInt(context.substitute(every, path + ".every").node);
-    if (!value || *value < 1) {
-      context.error(every, path + ".every", "expected a whole number of base steps >= 1, got " + describeNode(every));
-      return std::nullopt;
-    }
-    entry.every = *value;
+    if (!readEvery(context, every, path + ".every", entry)) return std::nullopt;
   } else if (const auto at = item["at"]) {
     if (!at.IsScalar() || (at.Scalar() != "start" && at.Scalar() != "end")) {
       context.error(at, path + ".at", "expected start or end, got " + describeNode(at));

@@ -46,22 +46,26 @@ std::string LoaderContext::unknownParameterMessage(const std::string& name) cons
 }
 
 ResolvedNode LoaderContext::substitute(const YAML::Node& node, const std::string& path) {
+  if (!node.IsScalar()) return {node, ""};
+  return substituteText(node, node.Scalar(), path);
+}
+
+ResolvedNode LoaderContext::substituteText(const YAML::Node& where, const std::string& text, const std::string& path) {
   static const std::regex whole(R"(^\$\{([A-Za-z_][A-Za-z0-9_]*)\}$)");
   static const std::regex expression(R"(^\$\{(.*)\}$)");
   std::smatch match;
-  if (!node.IsScalar()) return {node, ""};
-  if (std::regex_match(node.Scalar(), match, whole)) {
+  if (std::regex_match(text, match, whole)) {
     const std::string name = match[1];
     if (const auto* parameter = findParameter(name)) {
       const std::string value_text = parameter->value.IsScalar() ? parameter->value.Scalar() : describeNode(parameter->value);
       return {parameter->value, " (from parameter '" + name + "' = " + value_text +
                                     (parameter->overridden ? ", set on the command line)" : ")")};
     }
-    error(node, path, unknownParameterMessage(name));
+    error(where, path, unknownParameterMessage(name));
     return {YAML::Node(YAML::NodeType::Undefined), ""};
   }
-  if (!std::regex_match(node.Scalar(), match, expression)) return {node, ""};
-  return evaluate(node, match[1], path);
+  if (!std::regex_match(text, match, expression)) return {text == where.Scalar() ? where : YAML::Node(text), ""};
+  return evaluate(where, match[1], path);
 }
 
 // `${expression}`: arithmetic on numeric workflow parameters.

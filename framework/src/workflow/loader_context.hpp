@@ -38,6 +38,8 @@ class LoaderContext {
   // `${name}` references to workflow parameters, replaced by their values, and
   // `${expression}` arithmetic on numeric ones (see expression.hpp).
   ResolvedNode substitute(const YAML::Node& node, const std::string& path);
+  // The same for `text`, a part of the scalar `where` (problems are reported at `where`).
+  ResolvedNode substituteText(const YAML::Node& where, const std::string& text, const std::string& path);
 
   // Component parameter overrides from --set COMPONENT.PARAM=VALUE, by component.
   std::map<std::string, std::map<std::string, YAML::Node>> component_overrides;

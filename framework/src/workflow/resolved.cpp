@@ -1,4 +1,6 @@
 // The resolved workflow: every value after defaults and overrides, typed.
+#include <fmt/format.h>
+
 #include "bedload/workflow/workflow.hpp"
 #include "bedload/workflow/yaml_values.hpp"
 
@@ -10,7 +12,8 @@ nlohmann::json scheduleJson(const std::vector<ScheduleEntry>& schedule) {
   auto entries = nlohmann::json::array();
   for (const auto& entry : schedule) {
     nlohmann::json item;
-    if (entry.when == ScheduleEntry::When::Every) item["every"] = entry.every;
+    if (entry.period) item["every"] = fmt::format("{} s", *entry.period);  // shortest text that reads back exactly
+    else if (entry.when == ScheduleEntry::When::Every) item["every"] = entry.every;
     else item["at"] = entry.when == ScheduleEntry::When::Start ? "start" : "end";
     item["run"] = entry.run;
     entries.push_back(item);
@@ -19,6 +22,16 @@ nlohmann::json scheduleJson(const std::vector<ScheduleEntry>& schedule) {
 }
 
 }  // namespace
+
+std::string ScheduleEntry::describe() const {
+  switch (when) {
+    case When::Start: return "at start";
+    case When::End: return "at end";
+    case When::Every: break;
+  }
+  if (period) return fmt::format("every {:.4g} s", *period);
+  return every == 1 ? std::string("every step") : fmt::format("every {} steps", every);
+}
 
 nlohmann::json Workflow::resolved() const {
   nlohmann::json root;

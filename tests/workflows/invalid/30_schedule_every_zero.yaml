@@ -1,5 +1,5 @@
 # what: every must be >= 1
-# expect: 33:13: schedule[1].every: expected a whole number of base steps >= 1, got '0'
+# expect: 33:13: schedule[1].every: expected a whole number of base steps >= 1, or a simulated time in seconds as `1.0e-2 s`, got '0'
 format: bedload-workflow/1
 name: settling_sphere
 description: one sphere settling to its terminal velocity

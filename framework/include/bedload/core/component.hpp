@@ -120,7 +120,7 @@ class BEDLOAD_API Node : public Component {
   // std::invalid_argument with the reason to refuse the workflow (reported
   // as invalid input at the component).
   virtual void connected() {}
-  // One scheduled call. `RunContext::nodeTimeStep()` is the time since the last call.
+  // One scheduled call, covering `RunContext::nodeTimeStep()` of simulated time up to `callEnd()`.
   virtual void execute(RunContext& context) = 0;
   // Called once after the last step (also when the run stops early).
   virtual void finalize(RunContext&) {}

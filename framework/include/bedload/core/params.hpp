@@ -95,12 +95,16 @@ class BEDLOAD_API ParamDecl {
   ParamSpecBuilder addDoubleList(std::string name, std::string doc);
   ParamSpecBuilder addReference(std::string name, Kind kind, std::string doc);
   void addCrossCheck(CrossCheck check) { cross_checks_.push_back(check); }
+  // A parameter the type no longer has: a workflow that sets it is told `advice`.
+  void retire(std::string name, std::string advice) { retired_[std::move(name)] = std::move(advice); }
 
   const std::string& doc() const { return doc_; }
   const std::vector<ParamSpec>& specs() const { return specs_; }
   const ParamSpec* find(const std::string& name) const;
   std::vector<std::string> names() const;
   const std::vector<CrossCheck>& crossChecks() const { return cross_checks_; }
+  // The message for a key `name` the type does not declare: retired, or unknown with suggestions.
+  std::string unknownKeyMessage(const std::string& name, const std::string& type_name) const;
 
  private:
   ParamSpecBuilder add(std::string name, ParamType type, std::string doc);
@@ -108,6 +112,7 @@ class BEDLOAD_API ParamDecl {
   std::string doc_;
   std::vector<ParamSpec> specs_;
   std::vector<CrossCheck> cross_checks_;
+  std::map<std::string, std::string> retired_;
 };
 
 // The validated parameters of one component instance, defaults filled in and

@@ -21,8 +21,11 @@ class BEDLOAD_API RunContext {
   double time() const { return time_; }
   std::int64_t step() const { return step_; }
   double timeStep() const { return time_step_; }
-  // Simulated time the current call covers (every * time step; 0 at start and end).
+  // Simulated time the current call covers, and where that span ends: N
+  // steps from now for an `every: N` entry, the time since the last call up
+  // to the end of this step for an `every: T s` one; 0 and now at start and end.
   double nodeTimeStep() const { return node_time_step_; }
+  double callEnd() const { return call_end_; }
   std::uint64_t seed() const { return seed_; }
   int threads() const { return threads_; }
   const std::filesystem::path& runDirectory() const { return run_directory_; }
@@ -35,13 +38,17 @@ class BEDLOAD_API RunContext {
     step_ = step;
     time_ = static_cast<double>(step) * time_step_;
   }
-  void setNodeTimeStep(double seconds) { node_time_step_ = seconds; }
+  void setCall(double span, double end) {
+    node_time_step_ = span;
+    call_end_ = end;
+  }
 
  private:
   double time_ = 0.0;
   std::int64_t step_ = 0;
   double time_step_;
   double node_time_step_ = 0.0;
+  double call_end_ = 0.0;
   std::uint64_t seed_;
   int threads_;
   std::filesystem::path run_directory_;

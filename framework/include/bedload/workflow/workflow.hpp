@@ -53,8 +53,11 @@ struct BEDLOAD_API Edge {
 struct BEDLOAD_API ScheduleEntry {
   enum class When { Start, Every, End };
   When when = When::Every;
-  std::int64_t every = 1;  // base steps between calls, for When::Every
+  std::int64_t every = 1;        // base steps between calls, for `every: N`
+  std::optional<double> period;  // simulated seconds between calls, for `every: T s` (`every` then unused)
   std::vector<std::string> run;
+  // "every 200 steps", "every 0.01 s", "at start" or "at end".
+  std::string describe() const;
 };
 
 struct BEDLOAD_API RunSettings {
