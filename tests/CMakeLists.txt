@@ -23,6 +23,7 @@ add_executable(bedload_tests
   verification/test_fluid_1d.cpp
   verification/test_coupling.cpp
   verification/test_column_integrals.cpp
+  framework/data/test_grid_1d.cpp
   verification/test_bed_preparation.cpp
   verification/test_rough_bottom.cpp
   support/temp_files.cpp

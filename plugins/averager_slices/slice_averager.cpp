@@ -26,21 +26,10 @@ void checkRange(const ParamSet& params, std::vector<ParamIssue>& issues) {
 
 constexpr std::size_t kNoColumn = std::numeric_limits<std::size_t>::max();
 
-// The cells of a uniform fluid grid as slices (the profiles then share the fluid's axis).
-SliceGrid gridOf(const Grid1D& fluid) {
-  SliceGrid grid{fluid.bottom(), fluid.height(0), fluid.cells()};
-  for (std::size_t k = 0; k < fluid.cells(); ++k)
-    if (std::abs(fluid.height(k) - grid.thickness) > 1e-9 * grid.thickness)
-      throw std::runtime_error("slices on the fluid grid need a uniform grid (fluid_1d stretching: 1)");
-  return grid;
-}
-
-SliceGrid gridFrom(const ParamSet& params) {
-  SliceGrid grid;
-  grid.bottom = params.getDouble("z_bottom");
-  grid.thickness = params.getDouble("slice_thickness");
-  grid.count = static_cast<std::size_t>(std::ceil((params.getDouble("z_top") - grid.bottom) / grid.thickness));
-  return grid;
+Grid1D slicesFrom(const ParamSet& params) {
+  const double bottom = params.getDouble("z_bottom"), thickness = params.getDouble("slice_thickness");
+  return Grid1D::slices(bottom, thickness,
+                        static_cast<std::size_t>(std::ceil((params.getDouble("z_top") - bottom) / thickness)));
 }
 
 // Per slice: the volume of spheres inside it and their volume-weighted velocity sum.
@@ -49,11 +38,11 @@ struct SliceSums {
   std::vector<Eigen::Vector3d> momentum;  // sum V_p^k v_p
 };
 
-SliceSums sliceSums(const Particles& p, const SliceGrid& grid) {
-  SliceSums sums{std::vector<double>(grid.count, 0.0), std::vector<Eigen::Vector3d>(grid.count, Eigen::Vector3d::Zero())};
+SliceSums sliceSums(const Particles& p, const Grid1D& grid) {
+  SliceSums sums{std::vector<double>(grid.cells(), 0.0), std::vector<Eigen::Vector3d>(grid.cells(), Eigen::Vector3d::Zero())};
   for (std::size_t i = 0; i < p.size(); ++i) {
     const auto c = static_cast<Eigen::Index>(i);
-    forEachSliceOfSphere(grid, p.position(2, c), p.radius[i], [&](std::size_t k, double volume) {
+    forEachCellOfSphere(grid, p.position(2, c), p.radius[i], [&](std::size_t k, double volume) {
       sums.volume[k] += volume;
       sums.momentum[k] += volume * p.velocity.col(c);
     });
@@ -76,14 +65,13 @@ double shareAboveIntegral(double z0, double r, double a, double b) {
 // Calls visit(k, w_k), w_k the slice average of share_j(z) - share_i(z) for a contact between
 // spheres i and j: the consistent partition of its force across planes for volume-weighted loads.
 template <class Visit>
-void forEachSliceOfVolumeShare(const SliceGrid& grid, double z_i, double r_i, double z_j, double r_j, Visit&& visit) {
-  const double lo = std::min(z_i - r_i, z_j - r_j), hi = std::max(z_i + r_i, z_j + r_j);
-  const double first = std::max(std::floor((lo - grid.bottom) / grid.thickness), 0.0);
-  const double last = std::min(std::floor((hi - grid.bottom) / grid.thickness), static_cast<double>(grid.count) - 1.0);
-  for (double k = first; k <= last; k += 1.0) {
-    const double a = grid.bottom + k * grid.thickness, b = a + grid.thickness;
-    const double weight = (shareAboveIntegral(z_j, r_j, a, b) - shareAboveIntegral(z_i, r_i, a, b)) / grid.thickness;
-    if (weight != 0.0) visit(static_cast<std::size_t>(k), weight);
+void forEachSliceOfVolumeShare(const Grid1D& grid, double z_i, double r_i, double z_j, double r_j, Visit&& visit) {
+  const auto& faces = grid.faces();
+  const auto [first, end] = grid.cellsOverlapping(std::min(z_i - r_i, z_j - r_j), std::max(z_i + r_i, z_j + r_j));
+  for (std::size_t k = first; k < end; ++k) {
+    const double a = faces[k], b = faces[k + 1];
+    const double weight = (shareAboveIntegral(z_j, r_j, a, b) - shareAboveIntegral(z_i, r_i, a, b)) / (b - a);
+    if (weight != 0.0) visit(k, weight);
   }
 }
 
@@ -112,7 +100,7 @@ SliceAverager::SliceAverager(const ParamSet& params)
       group_(params.getString("group")),
       slices_given_(params.has("slice_thickness")) {
   profiles_ = provide<Profiles>("profiles");
-  if (slices_given_) profiles_->grid = gridFrom(params);
+  if (slices_given_) profiles_->grid = slicesFrom(params);
 }
 
 void SliceAverager::connected() {
@@ -121,14 +109,16 @@ void SliceAverager::connected() {
                                               : "no slices: set slice_thickness and z_top, or connect the fluid input");
 }
 
-double SliceAverager::sliceVolume() const { return profiles_->grid.volume(particles_->box.area()); }
-
 void SliceAverager::initialize(RunContext&) {
   particles_ = &input<Particles>("particles");
-  if (slices_given_) return;
-  const Grid1D& fluid = input<FluidProfile>("fluid").grid;
-  if (fluid.cells() == 0) throw std::logic_error("averager '" + name() + "': schedule the fluid before the averager");
-  profiles_->grid = gridOf(fluid);
+  if (!slices_given_) {
+    const Grid1D& fluid = input<FluidProfile>("fluid").grid;
+    if (fluid.cells() == 0) throw std::logic_error("averager '" + name() + "': schedule the fluid before the averager");
+    profiles_->grid = fluid;
+  }
+  const Grid1D& grid = profiles_->grid;
+  inverse_volume_.resize(grid.cells());
+  for (std::size_t k = 0; k < grid.cells(); ++k) inverse_volume_[k] = 1.0 / (particles_->box.area() * grid.height(k));
 }
 
 void SliceAverager::execute(RunContext& context) {
@@ -144,11 +134,8 @@ void SliceAverager::restoreState(const StateReader& in, RunContext&) { average_.
 void SliceAverager::finalize(RunContext& context) {
   context.summary()[name() + "_samples"] = average_.samples();
   if (average_.samples() == 0) return;
-  const SliceGrid& grid = profiles_->grid;
-  std::vector<double> z(grid.count);
-  for (std::size_t k = 0; k < grid.count; ++k) z[k] = grid.centre(k);
   OutputStore& output = context.output();
-  output.writeDoubles(group_ + "/z", z, "m");
+  output.writeDoubles(group_ + "/z", profiles_->grid.centres(), "m");
   const auto& columns = profiles_->columns();
   for (std::size_t c = 0; c < columns.size(); ++c)
     if (columns[c].name.rfind('_', 0) != 0) output.writeDoubles(group_ + "/" + columns[c].name, averaged(c), columns[c].unit);
@@ -166,7 +153,7 @@ ParamDecl VolumeSlices::validParams() {
 Ports VolumeSlices::ports() {
   return Ports()
       .input<Particles>("particles", "the spheres")
-      .optionalInput<FluidProfile>("fluid", "slices on the fluid's (uniform) cells, instead of slice_thickness/z_top")
+      .optionalInput<FluidProfile>("fluid", "slices on the fluid's cells, instead of slice_thickness/z_top")
       .output<Profiles>("profiles", "phi, phi_<class>, qs_<class>, vx, vz, drag_x per slice");
 }
 
@@ -188,21 +175,19 @@ void VolumeSlices::initialize(RunContext& context) {
 void VolumeSlices::sample() {
   const Particles& p = particles();
   Profiles& out = profiles();
-  const SliceGrid& grid = out.grid;
-  const double inverse_volume = 1.0 / sliceVolume();
   for (std::size_t i = 0; i < p.size(); ++i) {
     const auto c = static_cast<Eigen::Index>(i);
     const std::size_t class_column = class_phi_[static_cast<std::size_t>(p.class_index[i])];
     const std::size_t transport_column = class_transport_[static_cast<std::size_t>(p.class_index[i])];
     const double particle_volume = p.classes[static_cast<std::size_t>(p.class_index[i])].volume();
-    forEachSliceOfSphere(grid, p.position(2, c), p.radius[i], [&](std::size_t k, double volume) {
-      const double fraction = volume * inverse_volume;
+    forEachCellOfSphere(out.grid, p.position(2, c), p.radius[i], [&](std::size_t k, double volume) {
+      const double fraction = volume * inverseVolume(k);
       out.values(phi_)[k] += fraction;
       if (class_column != kNoColumn) out.values(class_column)[k] += fraction;
       if (transport_column != kNoColumn) out.values(transport_column)[k] += fraction * p.velocity(0, c);
       out.values(flux_x_)[k] += fraction * p.velocity(0, c);
       out.values(flux_z_)[k] += fraction * p.velocity(2, c);
-      out.values(drag_x_)[k] += volume / particle_volume * p.fluid_drag(0, c) * inverse_volume;
+      out.values(drag_x_)[k] += volume / particle_volume * p.fluid_drag(0, c) * inverseVolume(k);
     });
   }
   out.values(vx_) = ratio(out.values(flux_x_), out.values(phi_));
@@ -238,7 +223,7 @@ Ports GranularStress::ports() {
   return Ports()
       .input<Particles>("particles", "the spheres")
       .input<ContactNetwork>("contacts", "the contact forces of the DEM")
-      .optionalInput<FluidProfile>("fluid", "slices on the fluid's (uniform) cells, instead of slice_thickness/z_top")
+      .optionalInput<FluidProfile>("fluid", "slices on the fluid's cells, instead of slice_thickness/z_top")
       .output<Profiles>("profiles", "pressure_p, tau_p (with _kinetic and _contact parts), mu_p per slice");
 }
 
@@ -266,7 +251,7 @@ void GranularStress::sample() {
   addKinetic();
   addContacts();
   Profiles& out = profiles();
-  for (std::size_t k = 0; k < out.grid.count; ++k) {
+  for (std::size_t k = 0; k < out.grid.cells(); ++k) {
     out.values(pressure_)[k] = out.values(pressure_kinetic_)[k] + out.values(pressure_contact_)[k];
     out.values(tau_)[k] = out.values(tau_kinetic_)[k] + out.values(tau_contact_)[k];
   }
@@ -278,13 +263,12 @@ void GranularStress::addKinetic() {
   const Particles& p = particles();
   Profiles& out = profiles();
   const SliceSums sums = sliceSums(p, out.grid);
-  const double inverse_volume = 1.0 / sliceVolume();
   for (std::size_t i = 0; i < p.size(); ++i) {
     const auto c = static_cast<Eigen::Index>(i);
     const ParticleClass& particle_class = p.classes[static_cast<std::size_t>(p.class_index[i])];
     const bool mobile = p.fixed[i] == 0;
-    forEachSliceOfSphere(out.grid, p.position(2, c), p.radius[i], [&](std::size_t k, double volume) {
-      const double fraction = volume * inverse_volume;
+    forEachCellOfSphere(out.grid, p.position(2, c), p.radius[i], [&](std::size_t k, double volume) {
+      const double fraction = volume * inverseVolume(k);
       out.values(phi_)[k] += fraction;
       out.values(phi_vx_)[k] += fraction * p.velocity(0, c);
       out.values(phi_d_)[k] += fraction * particle_class.diameter;
@@ -318,8 +302,8 @@ void GranularStress::addContacts() {
     if (volume_spreading_)
       forEachSliceOfVolumeShare(out.grid, z_i, p.radius[i], z_j, p.radius[j], add);
     else
-      forEachSliceOfSegment(out.grid, z_i, z_j, [&](std::size_t k, double fraction) {
-        add(k, fraction * (z_j - z_i) / out.grid.thickness);
+      forEachCellOfSegment(out.grid, z_i, z_j, [&](std::size_t k, double fraction) {
+        add(k, fraction * (z_j - z_i) / out.grid.height(k));
       });
   }
 }
@@ -328,11 +312,11 @@ void GranularStress::addContacts() {
 std::vector<double> GranularStress::shearRate() const {
   const std::vector<double> velocity = ratio(average().mean(phi_vx_), average().mean(phi_));
   const std::size_t n = velocity.size();
-  const double h = profiles().grid.thickness;
+  const auto& z = profiles().grid.centres();
   std::vector<double> rate(n, 0.0);
   for (std::size_t k = 0; k < n && n > 1; ++k) {
     const std::size_t below = k == 0 ? 0 : k - 1, above = k + 1 == n ? k : k + 1;
-    rate[k] = (velocity[above] - velocity[below]) / (static_cast<double>(above - below) * h);
+    rate[k] = (velocity[above] - velocity[below]) / (z[above] - z[below]);
   }
   return rate;
 }
@@ -362,11 +346,11 @@ std::vector<double> GranularStress::averaged(std::size_t column) const {
 std::optional<double> GranularStress::creepingDepth() const {
   const std::vector<double> mu = averaged(mu_), phi = average().mean(phi_);
   const double dense = 0.1 * *std::max_element(phi.begin(), phi.end());
-  const SliceGrid& grid = profiles().grid;
+  const auto& z = profiles().grid.centres();
   for (std::size_t k = mu.size(); k-- > 1;) {
     if (phi[k] < dense || phi[k - 1] < dense) continue;
     if (mu[k] > mu_1_ && mu[k - 1] <= mu_1_)
-      return grid.centre(k - 1) + (mu_1_ - mu[k - 1]) / (mu[k] - mu[k - 1]) * grid.thickness;
+      return z[k - 1] + (mu_1_ - mu[k - 1]) / (mu[k] - mu[k - 1]) * (z[k] - z[k - 1]);
     if (mu[k] <= mu_1_) return std::nullopt;  // mu_p under mu_1 already at the top of the grains
   }
   return std::nullopt;

@@ -1,6 +1,6 @@
 // Horizontal-slice averagers (kind `averager`) over the whole periodic box.
 //
-// volume_slices: per slice of thickness h and volume V = L_x L_y h, with V_p^k
+// volume_slices: per slice k of height h_k and volume V = L_x L_y h_k, with V_p^k
 // the exact part of sphere p inside slice k (spherical caps),
 //     phi_k   = sum_p V_p^k / V,   phi_c,k for each mobile class c,
 //     <v>_k   = sum_p V_p^k v_p / sum_p V_p^k          (vx, vz),
@@ -26,9 +26,9 @@
 // Fixed spheres count in the contact part and the volume, not in velocities.
 // Sphere-wall contacts are not included.
 //
-// Slices: `slice_thickness` from `z_bottom` to `z_top`, or the cells of a
-// uniform fluid grid (optional input `fluid`), so that the profiles share the
-// fluid's axis /profiles/z.
+// Slices: `slice_thickness` from `z_bottom` to `z_top`, or the cells of the
+// fluid grid (optional input `fluid`, uniform or stretched), so that the
+// profiles share the fluid's axis /profiles/z.
 // Each execute() takes one sample (schedule it `every: N` steps); samples at
 // t >= average_start enter the time average, written at the end under
 // `group` (default /profiles): z (slice centres) and the type's columns;
@@ -68,12 +68,14 @@ class SliceAverager : public Node {
   const Profiles& profiles() const { return *profiles_; }
   const ProfileAverage& average() const { return average_; }
   const Particles& particles() const { return *particles_; }
-  double sliceVolume() const;
+  // 1 / (L_x L_y h_k), the inverse volume of slice k.
+  double inverseVolume(std::size_t k) const { return inverse_volume_[k]; }
 
  private:
   std::shared_ptr<Profiles> profiles_;
   const Particles* particles_ = nullptr;
   ProfileAverage average_;
+  std::vector<double> inverse_volume_;
   double average_start_;
   std::string group_;
   bool slices_given_;  // slice_thickness and z_top set (else the fluid's cells)

@@ -17,12 +17,10 @@ void checkDiameters(const ParamSet& params, std::vector<ParamIssue>& issues) {
 // Integral over z >= 0 of a slice column (the slice that straddles 0 counts by its part above).
 double integralAboveZero(const Profiles& profiles, const Profiles::Column* column) {
   if (!column) return 0.0;
-  const SliceGrid& grid = profiles.grid;
+  const auto& faces = profiles.grid.faces();
   double integral = 0.0;
-  for (std::size_t k = 0; k < grid.count; ++k) {
-    const double bottom = grid.bottom + static_cast<double>(k) * grid.thickness;
-    integral += column->values[k] * std::max(0.0, bottom + grid.thickness - std::max(bottom, 0.0));
-  }
+  for (std::size_t k = 0; k + 1 < faces.size(); ++k)
+    integral += column->values[k] * std::max(0.0, faces[k + 1] - std::max(faces[k], 0.0));
   return integral;
 }
 

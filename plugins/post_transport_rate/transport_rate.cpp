@@ -60,7 +60,7 @@ void TransportRate::execute(RunContext& context) {
   double rate = 0.0;
   for (const auto& column : profiles.columns())
     if (column.name.rfind("qs_", 0) == 0)
-      rate += std::accumulate(column.values.begin(), column.values.end(), 0.0) * profiles.grid.thickness;
+      for (std::size_t k = 0; k < column.values.size(); ++k) rate += column.values[k] * profiles.grid.height(k);
   std::vector<double> row{context.time(), rate, rate * scale_};
   if (dem_series_)
     for (const auto& column : dem_series_->columns())

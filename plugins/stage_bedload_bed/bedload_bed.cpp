@@ -229,19 +229,19 @@ void BedloadBed::settle() {
 // Height where phi falls to half its bulk value, from slices of d_s / 4.
 double BedloadBed::bedTop() const {
   const Particles& p = *particles_;
-  SliceGrid grid;
-  grid.bottom = p.position.row(2).minCoeff() - bed_.d_large;
-  grid.thickness = 0.25 * bed_.d_small;
-  grid.count = static_cast<std::size_t>(std::ceil((p.position.row(2).maxCoeff() + bed_.d_large - grid.bottom) / grid.thickness));
-  std::vector<double> phi(grid.count, 0.0);
+  const double bottom = p.position.row(2).minCoeff() - bed_.d_large, thickness = 0.25 * bed_.d_small;
+  const Grid1D grid = Grid1D::slices(
+      bottom, thickness,
+      static_cast<std::size_t>(std::ceil((p.position.row(2).maxCoeff() + bed_.d_large - bottom) / thickness)));
+  std::vector<double> phi(grid.cells(), 0.0);
   for (std::size_t i = 0; i < p.size(); ++i)
-    forEachSliceOfSphere(grid, p.position(2, static_cast<Eigen::Index>(i)), p.radius[i],
-                         [&](std::size_t k, double volume) { phi[k] += volume / (p.box.area() * grid.thickness); });
+    forEachCellOfSphere(grid, p.position(2, static_cast<Eigen::Index>(i)), p.radius[i],
+                        [&](std::size_t k, double volume) { phi[k] += volume / (p.box.area() * thickness); });
   const double bulk = *std::max_element(phi.begin(), phi.end());
   std::size_t top = 0;
   for (std::size_t k = 0; k < phi.size(); ++k)
     if (phi[k] > 0.5 * bulk) top = k;
-  return grid.centre(top);
+  return grid.centres()[top];
 }
 
 bool BedloadBed::load(const std::filesystem::path& file) {

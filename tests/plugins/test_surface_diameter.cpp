@@ -14,7 +14,7 @@ namespace {
 
 TEST(SurfaceDiameter, MeanDiameterAboveTheBedTop) {
   auto profiles = std::make_shared<Profiles>();
-  profiles->grid = {-0.0105, 1.0e-3, 20};  // slice 10 spans -0.5 mm .. 0.5 mm
+  profiles->grid = Grid1D::slices(-0.0105, 1.0e-3, 20);  // slice 10 spans -0.5 mm .. 0.5 mm
   const std::size_t small = profiles->addColumn("phi_small", "1"), large = profiles->addColumn("phi_large", "1");
   for (std::size_t k = 0; k < 20; ++k) {
     profiles->values(small)[k] = k <= 12 ? 0.3 : 0.0;

@@ -38,7 +38,7 @@ TEST(Transient, RampIsCutAtItsHalf) {
 nlohmann::json transportSummary(double average_start) {
   const double d = 6.0e-3, scale = std::sqrt(1.5 * 9.81 * d * d * d);
   auto profiles = std::make_shared<Profiles>();
-  profiles->grid = {0.0, 1.0e-3, 1};
+  profiles->grid = Grid1D::slices(0.0, 1.0e-3, 1);
   const std::size_t column = profiles->addColumn("qs_large", "m/s");
   ParamSet params;
   params.set("d_large", d);

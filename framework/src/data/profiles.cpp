@@ -5,7 +5,7 @@
 namespace bedload {
 
 std::size_t Profiles::addColumn(std::string name, std::string unit) {
-  columns_.push_back({std::move(name), std::move(unit), std::vector<double>(grid.count, 0.0)});
+  columns_.push_back({std::move(name), std::move(unit), std::vector<double>(grid.cells(), 0.0)});
   return columns_.size() - 1;
 }
 

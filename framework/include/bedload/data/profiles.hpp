@@ -1,29 +1,18 @@
-// Vertical profiles on horizontal slices: a common axis of slice centres and
-// named columns with units (phi, vx, pressure_p, ...). Averagers provide them
-// through a port (instantaneous values, for the fluid) and write their time
-// averages under /profiles/ in profiles.h5.
+// Vertical profiles on horizontal slices, the cells of a Grid1D: a common axis
+// of slice centres and named columns with units (phi, vx, pressure_p, ...).
+// Averagers provide them through a port (instantaneous values) and write their
+// time averages under /profiles/ in profiles.h5.
 #pragma once
 
 #include <string>
-#include <vector>
 #include <string_view>
 #include <vector>
 
 #include "bedload/core/component.hpp"
 #include "bedload/core/export.hpp"
+#include "bedload/data/grid_1d.hpp"
 
 namespace bedload {
-
-// Slices [bottom + k h, bottom + (k + 1) h), k = 0 .. count - 1.
-struct BEDLOAD_API SliceGrid {
-  double bottom = 0.0;
-  double thickness = 1.0;
-  std::size_t count = 0;
-
-  double centre(std::size_t k) const { return bottom + (static_cast<double>(k) + 0.5) * thickness; }
-  double top() const { return bottom + static_cast<double>(count) * thickness; }
-  double volume(double area) const { return area * thickness; }
-};
 
 class BEDLOAD_API Profiles : public PortData {
  public:
@@ -36,8 +25,8 @@ class BEDLOAD_API Profiles : public PortData {
     std::vector<double> values;
   };
 
-  SliceGrid grid;
-  // Declares a column of `grid.count` zeros; returns its index.
+  Grid1D grid;  // the slices: the fluid's cells, or slices of a given thickness
+  // Declares a column of `grid.cells()` zeros; returns its index.
   std::size_t addColumn(std::string name, std::string unit);
   std::vector<double>& values(std::size_t column) { return columns_[column].values; }
   const std::vector<Column>& columns() const { return columns_; }
