@@ -26,7 +26,6 @@ add_library(bedload_framework SHARED
   src/dem/neighbour_list.cpp
   src/dem/column_integrals.cpp
   src/dem/engine.cpp
-  src/dem/packing.cpp
   src/io/output_store.cpp
   src/io/state_archive.cpp
   src/io/checkpoint.cpp

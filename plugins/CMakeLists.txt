@@ -1,4 +1,6 @@
-# One folder per plugin: <kind>_<model>/, each built by bedload_add_plugin().
+# One folder per plugin: <kind>_<model>/, each built by bedload_add_plugin();
+# bed_common/ is the bed scene the bed plugins share (a library, not a plugin).
+add_subdirectory(bed_common)
 set(BEDLOAD_PLUGINS
     averager_slices
     contact_hertz_mindlin

@@ -7,7 +7,7 @@
 #include <complex>
 #include <numbers>
 
-#include "bedload/dem/packing.hpp"
+#include "bedload/beds/packing.hpp"
 #include "bedload/io/state_archive.hpp"
 #include "bedload/runtime/run_context.hpp"
 

@@ -26,7 +26,7 @@
 #include <memory>
 
 #include "bedload/core/registry.hpp"
-#include "bedload/data/bed_scene.hpp"
+#include "bedload/beds/bed_scene.hpp"
 #include "bedload/data/particles.hpp"
 #include "bedload/data/time_series.hpp"
 

@@ -1,1 +1,2 @@
 bedload_add_plugin(post_predictive_model SOURCES quadrature.cpp mobility_model.cpp predictive_mobility.cpp additional_transport.cpp mobility_comparison.cpp ENTRY entry.cpp)
+target_link_libraries(post_predictive_model_objects PUBLIC bedload::beds)

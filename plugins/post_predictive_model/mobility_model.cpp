@@ -3,7 +3,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
-#include "bedload/data/bed_scene.hpp"
+#include "bedload/beds/bed_scene.hpp"
 #include "quadrature.hpp"
 
 namespace bedload::plugins {

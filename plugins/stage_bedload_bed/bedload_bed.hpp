@@ -28,9 +28,9 @@
 #include <memory>
 
 #include "bedload/core/registry.hpp"
-#include "bedload/data/bed_scene.hpp"
+#include "bedload/beds/bed_scene.hpp"
 #include "bedload/data/particles.hpp"
-#include "bedload/dem/packing.hpp"
+#include "bedload/beds/packing.hpp"
 #include "bedload/interfaces/contact_law.hpp"
 
 namespace bedload::plugins {

@@ -47,7 +47,7 @@
 #include <memory>
 
 #include "bedload/core/registry.hpp"
-#include "bedload/data/bed_scene.hpp"
+#include "bedload/beds/bed_scene.hpp"
 #include "bedload/data/drag_exchange.hpp"
 #include "bedload/data/fluid_profile.hpp"
 #include "bedload/data/profiles.hpp"

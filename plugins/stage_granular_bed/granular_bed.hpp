@@ -19,7 +19,7 @@
 
 #include "bedload/core/registry.hpp"
 #include "bedload/data/particles.hpp"
-#include "bedload/dem/packing.hpp"
+#include "bedload/beds/packing.hpp"
 
 namespace bedload::plugins {
 

@@ -1,7 +1,7 @@
 #include "support/dem_scenes.hpp"
 
 #include "bedload/core/params.hpp"
-#include "bedload/dem/packing.hpp"
+#include "bedload/beds/packing.hpp"
 
 #include <stdexcept>
 

@@ -33,7 +33,7 @@
 #include <random>
 
 #include "averager_slices/slice_averager.hpp"
-#include "bedload/dem/packing.hpp"
+#include "bedload/beds/packing.hpp"
 #include "bedload/runtime/run_context.hpp"
 #include "bedload/runtime/simulation.hpp"
 #include "contact_spring_dashpot/linear_spring_dashpot.hpp"

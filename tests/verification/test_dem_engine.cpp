@@ -20,7 +20,7 @@
 #include <string>
 #include <utility>
 
-#include "bedload/dem/packing.hpp"
+#include "bedload/beds/packing.hpp"
 #include "support/dem_scenes.hpp"
 
 namespace bedload {

@@ -3,7 +3,8 @@
 --markdown` generates from the types' declarations (a changed default, range,
 doc or scene constant fails until the tables are regenerated with
 `build/bin/bedload plugins --markdown plugins`), and every shipped plugin's
-README has them.
+README has them (a plugin folder is one with the plugin's entry.cpp; bed_common
+is a library the bed plugins share).
 Usage: check_plugin_docs.py BEDLOAD PLUGINS_DIR
 """
 import pathlib
@@ -16,7 +17,7 @@ bedload, plugins = sys.argv[1], pathlib.Path(sys.argv[2])
 problems = []
 with tempfile.TemporaryDirectory() as fresh:
     fresh = pathlib.Path(fresh)
-    readmes = sorted(plugins.glob("*/README.md"))
+    readmes = sorted(readme for readme in plugins.glob("*/README.md") if (readme.parent / "entry.cpp").exists())
     for readme in readmes:
         (fresh / readme.parent.name).mkdir()
         shutil.copy(readme, fresh / readme.parent.name / "README.md")

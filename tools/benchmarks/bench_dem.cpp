@@ -19,7 +19,7 @@
 
 #include "bedload/core/params.hpp"
 #include "bedload/dem/engine.hpp"
-#include "bedload/dem/packing.hpp"
+#include "bedload/beds/packing.hpp"
 #include "contact_spring_dashpot/linear_spring_dashpot.hpp"
 
 namespace {

@@ -16,11 +16,10 @@
 #include <string_view>
 
 #include "bedload/core/component.hpp"
-#include "bedload/core/export.hpp"
 
 namespace bedload {
 
-class BEDLOAD_API BedScene : public PortData {
+class BedScene : public PortData {
  public:
   static constexpr std::string_view type_name = "bed_scene";
   std::string_view typeName() const override { return type_name; }

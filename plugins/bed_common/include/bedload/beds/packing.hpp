@@ -14,20 +14,19 @@
 #include <random>
 #include <utility>
 
-#include "bedload/core/export.hpp"
 #include "bedload/data/particles.hpp"
 
 namespace bedload {
 
 // Uniform in [0, 1) from the top 53 bits.
-BEDLOAD_API double uniform01(std::mt19937_64& generator);
+double uniform01(std::mt19937_64& generator);
 
-BEDLOAD_API std::size_t layerCount(double packing_fraction, const PeriodicBox& box, double layers, double diameter);
+std::size_t layerCount(double packing_fraction, const PeriodicBox& box, double layers, double diameter);
 
 // One fixed sphere of class `class_index` per cell of a square grid of pitch d
 // (fitted to the box), centres at random heights in [z_base, z_base + d).
 // Returns the height of the highest centre plus its radius.
-BEDLOAD_API double addRoughBottom(Particles& particles, int class_index, double z_base,
+double addRoughBottom(Particles& particles, int class_index, double z_base,
                                   std::mt19937_64& generator);
 
 // `count` spheres of class `class_index` on a cubic lattice of pitch
@@ -35,7 +34,7 @@ BEDLOAD_API double addRoughBottom(Particles& particles, int class_index, double 
 // moved randomly by up to (spacing - 1) d / 2 so that none touch; when the
 // last layer is not full, the empty sites are spread at random over all
 // layers. Returns the height of the top of the lattice.
-BEDLOAD_API double addLooseLattice(Particles& particles, int class_index, std::size_t count, double z_start,
+double addLooseLattice(Particles& particles, int class_index, std::size_t count, double z_start,
                                    double spacing, std::mt19937_64& generator);
 
 // A bed of N_s layers of small over N_l layers of large spheres on a rough
@@ -48,7 +47,7 @@ BEDLOAD_API double addLooseLattice(Particles& particles, int class_index, std::s
 // layers and slide at the base after ~10 s of bedload, Q_s* climbing to 11,
 // where the same bed on a bottom of 6 mm spheres stays at rest below a few
 // diameters with Q_s* steady at about 1.6 (README, "The rough bottom").
-struct BEDLOAD_API BedLayers {
+struct BedLayers {
   double d_small = 3.0e-3, d_large = 6.0e-3;
   double n_small_layers = 0.0, n_large_layers = 0.0;
   double density = 2500.0;
@@ -69,16 +68,16 @@ struct BEDLOAD_API BedLayers {
 };
 
 // Class indices of a bed's classes in a Particles (-1: class absent).
-struct BEDLOAD_API BedClasses {
+struct BedClasses {
   int bottom = -1, small = -1, large = -1;
 };
 
 // Declares the classes "bottom" (fixed), "small" and "large" (those with at least one
 // grain in the box, so no class exists for a rounding residue of layers).
-BEDLOAD_API BedClasses addBedClasses(Particles& particles, const BedLayers& bed);
+BedClasses addBedClasses(Particles& particles, const BedLayers& bed);
 // Places the rough bottom from z = 0 and the loose lattices of small, then large,
 // spheres above it; returns the number of mobile spheres of each class.
-BEDLOAD_API std::pair<std::size_t, std::size_t> placeLooseBed(Particles& particles, const BedLayers& bed,
+std::pair<std::size_t, std::size_t> placeLooseBed(Particles& particles, const BedLayers& bed,
                                                               const BedClasses& classes, std::mt19937_64& generator);
 
 }  // namespace bedload

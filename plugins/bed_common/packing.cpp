@@ -1,4 +1,4 @@
-#include "bedload/dem/packing.hpp"
+#include "bedload/beds/packing.hpp"
 
 #include <algorithm>
 #include <cmath>
