@@ -60,9 +60,9 @@ target_link_libraries(bedload_framework
 bedload_set_warnings(bedload_framework)
 
 add_executable(bedload app/main.cpp app/commands.cpp app/schema.cpp app/plugin_docs.cpp app/campaign.cpp app/campaign_spec.cpp
-                       app/campaign_table.cpp app/campaign_slurm.cpp app/campaign_mpi.cpp app/case_pool.cpp
+                       app/campaign_slurm.cpp app/campaign_mpi.cpp app/case_pool.cpp
                        app/ensemble.cpp app/replicas.cpp)
-target_link_libraries(bedload PRIVATE bedload_framework CLI11::CLI11)
+target_link_libraries(bedload PRIVATE bedload_framework bedload::beds CLI11::CLI11)
 if(BEDLOAD_HAVE_MPI)
   target_link_libraries(bedload PRIVATE MPI::MPI_C)
   # The C API only: no C++ bindings to link (OpenMPI, MPICH).

@@ -9,7 +9,6 @@ add_executable(bedload_tests
   unit/test_workflow.cpp
   unit/test_registry.cpp
   unit/test_regime_map.cpp
-  ${PROJECT_SOURCE_DIR}/framework/app/campaign_table.cpp
   plugins/test_drag_closures.cpp
   plugins/test_plugin_loader.cpp
   plugins/test_surface_diameter.cpp

@@ -19,7 +19,7 @@
 // <out>/campaign.h5 gather one row per mixture case: theta, N_l, r, Q_s* and
 // its error, the reference's Q_s*, the increase in percent, dbar_surf, the
 // measured, profile-predicted and model-predicted Delta Q* with their errors
-// (percent of Q_b), Delta v, z_1, z_i and the regime (campaign_table.hpp).
+// (percent of Q_b), Delta v, z_1, z_i and the regime (bedload/beds/campaign_table.hpp).
 #pragma once
 
 #include <filesystem>

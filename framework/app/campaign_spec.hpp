@@ -18,9 +18,16 @@
 #include <string>
 #include <vector>
 
-#include "campaign_table.hpp"
+#include "bedload/beds/campaign_table.hpp"
 
 namespace bedload::app {
+
+// The paper's campaign table and regime map (bed_common).
+using beds::buildTable;
+using beds::CampaignTable;
+using beds::CaseOutcome;
+using beds::RegimeThresholds;
+using beds::writeCsv;
 
 struct CaseSpec {
   std::string name;

@@ -2,7 +2,7 @@
 # bed: the layer rule and the loose packings (packing.hpp), and the port type
 # bed_scene (bed_scene.hpp). A static library linked into each such plugin
 # (not a plugin itself, and not part of the framework).
-add_library(bedload_beds STATIC packing.cpp)
+add_library(bedload_beds STATIC packing.cpp campaign_table.cpp)
 add_library(bedload::beds ALIAS bedload_beds)
 set_target_properties(bedload_beds PROPERTIES EXPORT_NAME beds POSITION_INDEPENDENT_CODE ON
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

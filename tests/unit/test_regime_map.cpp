@@ -1,13 +1,13 @@
-// The regime map of a campaign table (framework/app/campaign_table.hpp): a
+// The regime map of a campaign table (plugins/bed_common, campaign_table.hpp): a
 // synthetic table with one case of each of the paper's regimes, and the table's
 // derived columns.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "campaign_table.hpp"
+#include "bedload/beds/campaign_table.hpp"
 
-namespace bedload::app {
+namespace bedload::beds {
 namespace {
 
 CaseOutcome syntheticCase(const std::string& name, double dsurf_bar, double error_percent, double z_i, double z_1) {
@@ -48,4 +48,4 @@ TEST(RegimeMap, ThresholdsAreParameters) {
 }
 
 }  // namespace
-}  // namespace bedload::app
+}  // namespace bedload::beds

@@ -13,7 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace bedload::app {
+namespace bedload::beds {
 
 struct RegimeThresholds {
   double mixed_surface_below = 0.95;  // dbar_surf
@@ -46,4 +46,4 @@ struct CampaignTable {
 CampaignTable buildTable(const std::vector<CaseOutcome>& cases, const RegimeThresholds& thresholds);
 void writeCsv(const CampaignTable& table, const std::string& file);
 
-}  // namespace bedload::app
+}  // namespace bedload::beds

@@ -1,4 +1,4 @@
-#include "campaign_table.hpp"
+#include "bedload/beds/campaign_table.hpp"
 
 #include <fmt/format.h>
 
@@ -6,7 +6,7 @@
 #include <fstream>
 #include <limits>
 
-namespace bedload::app {
+namespace bedload::beds {
 
 namespace {
 
@@ -94,4 +94,4 @@ void writeCsv(const CampaignTable& table, const std::string& file) {
   std::rename((file + ".tmp").c_str(), file.c_str());
 }
 
-}  // namespace bedload::app
+}  // namespace bedload::beds
