@@ -1,59 +1,75 @@
-# Test suite. Labels: unit, plugins, verification, workflows, install (default CI);
+# Test suite. Labels: unit, verification, plugins, workflows, install (default CI);
 # long checks get the label `slow` and run with `ctest -L slow`.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 set(BEDLOAD_PYTHON /usr/bin/python3)
 
-add_executable(bedload_tests
-  unit/test_params.cpp
-  unit/test_workflow.cpp
-  unit/test_registry.cpp
-  unit/test_regime_map.cpp
-  plugins/test_drag_closures.cpp
-  plugins/test_plugin_loader.cpp
-  plugins/test_surface_diameter.cpp
-  plugins/test_transient.cpp
-  plugins/test_predictive_model.cpp
-  verification/test_settling_sphere.cpp
-  verification/test_dem_contacts.cpp
-  verification/test_hertz_mindlin.cpp
-  verification/test_port_access.cpp
-  verification/test_dem_engine.cpp
-  verification/test_fluid_1d.cpp
-  verification/test_coupling.cpp
-  verification/test_column_integrals.cpp
+# The test folders mirror the source: framework/<area>/ for the runtime,
+# plugins/<plugin>/ for each plugin. Two executables carry the labels:
+# bedload_tests (`unit`: behaviour, input handling, bookkeeping) and
+# bedload_verification (`verification`: models against closed forms and
+# conservation laws, with tolerances a perturbed model fails).
+set(BEDLOAD_UNIT_TESTS
+  framework/core/test_params.cpp
+  framework/core/test_registry.cpp
+  framework/core/test_plugin_loader.cpp
+  framework/core/test_port_access.cpp
+  framework/workflow/test_workflow.cpp
+  plugins/bed_common/test_regime_map.cpp
+  plugins/post_transport_rate/test_transient.cpp)
+set(BEDLOAD_VERIFICATION_TESTS
   framework/data/test_grid_1d.cpp
-  verification/test_bed_preparation.cpp
-  verification/test_rough_bottom.cpp
-  support/temp_files.cpp
-  support/dem_scenes.cpp
-  support/collisions.cpp
-  support/runs.cpp)
-target_include_directories(bedload_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/plugins
+  framework/dem/test_column_integrals.cpp
+  framework/dem/test_dem_engine.cpp
+  plugins/contact_hertz_mindlin/test_hertz_mindlin.cpp
+  plugins/contact_spring_dashpot/test_dem_contacts.cpp
+  plugins/drag_dallavalle/test_dallavalle_drag.cpp
+  plugins/drag_stokes/test_stokes_drag.cpp
+  plugins/post_bed_structure/test_rough_bottom.cpp
+  plugins/post_predictive_model/test_predictive_model.cpp
+  plugins/post_surface_diameter/test_surface_diameter.cpp
+  plugins/stage_bedload_bed/test_bed_preparation.cpp
+  plugins/stage_fluid_1d/test_fluid_1d.cpp
+  plugins/stage_fluid_forces/test_coupling.cpp
+  plugins/stage_settling_sphere/test_settling_sphere.cpp)
+
+add_library(bedload_test_support STATIC support/temp_files.cpp support/dem_scenes.cpp support/collisions.cpp
+                                        support/runs.cpp)
+target_include_directories(bedload_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/plugins
                            ${PROJECT_SOURCE_DIR}/framework/app)
-target_link_libraries(bedload_tests PRIVATE bedload::framework GTest::gtest_main
+target_link_libraries(bedload_test_support PUBLIC bedload::framework GTest::gtest_main
   drag_dallavalle_objects drag_stokes_objects stage_settling_sphere_objects test_nodes_objects
   contact_spring_dashpot_objects contact_hertz_mindlin_objects stage_dem_objects stage_binary_collision_objects stage_granular_bed_objects
   stage_fluid_1d_objects stage_fluid_forces_objects turbulence_mixing_length_objects averager_slices_objects
   stage_bedload_bed_objects post_surface_diameter_objects post_predictive_model_objects
   post_bed_structure_objects post_transport_rate_objects)
-target_compile_definitions(bedload_tests PRIVATE
+target_compile_definitions(bedload_test_support PUBLIC
   BEDLOAD_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_plugins"
   BEDLOAD_BUILD_PLUGIN_DIR="${BEDLOAD_PLUGIN_OUTPUT_DIRECTORY}")
-bedload_set_warnings(bedload_tests)
-add_dependencies(bedload_tests bedload_test_nodes bedload_abi_mismatch bedload_duplicate_stokes bedload_drag_stokes)
+bedload_set_warnings(bedload_test_support)
+
 # One thread each unless a test asks for more (the DEM takes omp_get_max_threads()):
 # two 2-thread tests side by side under ctest -j 2 oversubscribe the cores and
 # OpenMP's spinning barriers then run them ten times slower.
-gtest_discover_tests(bedload_tests PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
+function(bedload_add_test_executable name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE bedload_test_support)
+  bedload_set_warnings(${name})
+  add_dependencies(${name} bedload_test_nodes bedload_abi_mismatch bedload_duplicate_stokes bedload_drag_stokes)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT OMP_NUM_THREADS=1)
+endfunction()
+bedload_add_test_executable(bedload_tests unit ${BEDLOAD_UNIT_TESTS})
+bedload_add_test_executable(bedload_verification verification ${BEDLOAD_VERIFICATION_TESTS})
 
 # Plugins built only for tests.
 bedload_add_plugin(test_nodes SOURCES support/test_types.cpp ENTRY support/test_nodes_entry.cpp
                    OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/test_plugins)
 target_include_directories(test_nodes_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-bedload_add_plugin(abi_mismatch SOURCES plugins/test_plugin_types.cpp ENTRY plugins/abi_mismatch_entry.cpp
+bedload_add_plugin(abi_mismatch SOURCES framework/core/loader_fixtures/test_plugin_types.cpp
+                   ENTRY framework/core/loader_fixtures/abi_mismatch_entry.cpp
                    OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/test_plugins)
-bedload_add_plugin(duplicate_stokes SOURCES plugins/duplicate_stokes.cpp ENTRY plugins/duplicate_stokes_entry.cpp
+bedload_add_plugin(duplicate_stokes SOURCES framework/core/loader_fixtures/duplicate_stokes.cpp
+                   ENTRY framework/core/loader_fixtures/duplicate_stokes_entry.cpp
                    OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/test_plugins)
 target_include_directories(duplicate_stokes_objects PRIVATE ${PROJECT_SOURCE_DIR}/plugins)
 target_link_libraries(bedload_duplicate_stokes PRIVATE drag_stokes_objects)

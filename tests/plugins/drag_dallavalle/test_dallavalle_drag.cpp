@@ -1,11 +1,10 @@
-// Drag closures against their closed forms. The tolerance (1e-12 relative)
+// The Dallavalle drag with Richardson-Zaki hindrance against its closed form. The tolerance (1e-12 relative)
 // fails for any perturbation of a coefficient beyond rounding, e.g. a = 0.44.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "drag_dallavalle/dallavalle_drag.hpp"
-#include "drag_stokes/stokes_drag.hpp"
 
 namespace bedload {
 namespace {
@@ -27,7 +26,7 @@ double dallavalleClosedForm(double w, double d, double phi, double a, double b, 
   return 0.5 * kWater.density * M_PI * d * d / 4.0 * drag_coefficient * w;
 }
 
-TEST(DragClosures, DallavalleMatchesItsClosedForm) {
+TEST(DallavalleDrag, DallavalleMatchesItsClosedForm) {
   const plugins::DallavalleDrag drag(dallavalleParams(0.4, 24.4, 3.1));
   for (const double w : {1e-4, 0.01, 0.3, 2.0})
     for (const double phi : {0.0, 0.1, 0.45}) {
@@ -38,26 +37,16 @@ TEST(DragClosures, DallavalleMatchesItsClosedForm) {
     }
 }
 
-TEST(DragClosures, DallavalleStaysFiniteAtZeroRelativeSpeed) {
+TEST(DallavalleDrag, DallavalleStaysFiniteAtZeroRelativeSpeed) {
   const plugins::DallavalleDrag drag(dallavalleParams(0.4, 24.4, 3.1));
   const double beta = drag.dragFactor(0.0, 3e-3, 0.0, kWater);
   EXPECT_NEAR(beta, M_PI / 8.0 * 3e-3 * 24.4 * 1e-3, 1e-15) << "Stokes-like limit b/Re";
 }
 
-TEST(DragClosures, StokesIsThreePiMuD) {
-  ParamSet params;
-  params.set("hindrance_exponent", 0.0);
-  const plugins::StokesDrag drag(params);
-  const double expected = 3.0 * M_PI * 1e-3 * 1e-4;
-  EXPECT_NEAR(drag.dragFactor(0.5, 1e-4, 0.0, kWater), expected, 1e-12 * expected);
-  params.set("hindrance_exponent", 2.0);
-  EXPECT_NEAR(plugins::StokesDrag(params).dragFactor(0.5, 1e-4, 0.5, kWater), 4.0 * expected, 1e-12 * expected);
-}
-
 // A batch (its hindrance through the vector pow of libmvec) gives the single
 // calls (scalar pow) to a few ulp; a batch long enough for the vector loop and
 // its remainder, so both paths are compared.
-TEST(DragClosures, BatchEqualsSingleCalls) {
+TEST(DallavalleDrag, BatchEqualsSingleCalls) {
   const plugins::DallavalleDrag drag(dallavalleParams(0.4, 24.4, 3.1));
   std::vector<double> speed, diameter, phi;
   for (int k = 0; k < 21; ++k) {
