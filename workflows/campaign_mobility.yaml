@@ -4,7 +4,7 @@
 # 4 at theta = 0.45, N_l = 2 (d_l = 6 mm fixed), in the paper's 30 d_s box.
 # Each case is 4 replicas (seeds 1-4) of 20 s spin-up + 70 s of averages
 # instead of the paper's one bed of 20 + 280 s: Q_s* is correlated over
-# seconds and beds may keep an offset (README "Replicas"), so independent beds
+# seconds and beds may keep an offset (docs/running.md, "Replicas"), so independent beds
 # give an error that holds and halve any offset, for 20 % more simulated time.
 # Days of computing; the campaign resumes where it stopped when run again.
 #   bedload campaign workflows/campaign_mobility.yaml --threads 8

@@ -6,7 +6,7 @@
 # (1.26 GPa, nu = 0.3) that gives the linear law's overlap, 1e-4 d, under the
 # bed's largest pressure. The contact time falls as v^-1/5, so the time step
 # is sized at `impact_velocity` (1 m/s, above the grains' normal impacts in
-# this flow). Only the contact law changes: README "Contact laws" compares Q_s*.
+# this flow). Only the contact law changes: docs/models.md, "Contact laws", compares Q_s*.
 #   bedload run workflows/hertz_mindlin_reference.yaml --set theta=0.45
 format: bedload-workflow/1
 extends: monodisperse_reference.yaml

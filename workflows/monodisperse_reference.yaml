@@ -3,7 +3,7 @@
 # The paper's monodisperse reference: bidisperse_bedload.yaml with every mobile
 # grain large (d_l = 6 mm) and the same bed height H(theta), over a rough
 # bottom of fixed 6 mm spheres (the grains' own size: on 3 mm spheres this bed
-# orders into layers and slides after ~10 s, see README "The rough bottom").
+# orders into layers and slides after ~10 s, see docs/scene.md, "The rough bottom").
 # The additional transport of a mixture is measured against this run at the
 # same theta.
 #   bedload run workflows/monodisperse_reference.yaml --set theta=0.45

@@ -2,7 +2,7 @@
 #
 # The monodisperse reference with the modelling choices of YADE's
 # HydroForceEngine scripts, the code of the paper's runs, where ours differ
-# (README "Agreement with YADE" measures each): YADE's drag constant
+# (docs/yade.md measures each): YADE's drag constant
 # a = 0.44 (the paper's text says 0.4), the fluid velocity and solid fraction
 # of the cell holding a grain's centre (ours: averaged over its volume), and
 # the engine's default phi_max = 0.64 in the mixing length (the paper: 0.61).

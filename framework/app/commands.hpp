@@ -1,4 +1,4 @@
-// The `bedload` program's commands (README "The program").
+// The `bedload` program's commands (docs/running.md).
 #pragma once
 
 #include <filesystem>

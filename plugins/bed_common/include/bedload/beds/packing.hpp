@@ -46,7 +46,7 @@ double addLooseLattice(Particles& particles, int class_index, std::size_t count,
 // it is nearly flat for them: 6 mm grains over fixed 3 mm spheres order into
 // layers and slide at the base after ~10 s of bedload, Q_s* climbing to 11,
 // where the same bed on a bottom of 6 mm spheres stays at rest below a few
-// diameters with Q_s* steady at about 1.6 (README, "The rough bottom").
+// diameters with Q_s* steady at about 1.6 (docs/scene.md, "The rough bottom").
 struct BedLayers {
   double d_small = 3.0e-3, d_large = 6.0e-3;
   double n_small_layers = 0.0, n_large_layers = 0.0;
