@@ -1,16 +1,18 @@
 # The bedload framework library (runtime, data, workflow, io) and the program.
 set(BEDLOAD_FRAMEWORK_ABI 1)
-execute_process(COMMAND git describe --always --dirty
-                WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE BEDLOAD_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT BEDLOAD_GIT_REVISION)
-  set(BEDLOAD_GIT_REVISION unknown)
-endif()
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/bedload/version.hpp @ONLY)
+# The git revision, taken at every build (not at configure time).
+set(BEDLOAD_GIT_REVISION_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/generated/git_revision.cpp)
+add_custom_target(bedload_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${BEDLOAD_GIT_REVISION_SOURCE}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/git_revision.cmake
+  BYPRODUCTS ${BEDLOAD_GIT_REVISION_SOURCE}
+  COMMENT "git revision")
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 add_library(bedload_framework SHARED
+  ${BEDLOAD_GIT_REVISION_SOURCE}
   src/core/diagnostics.cpp
   src/core/params.cpp
   src/core/component.cpp
@@ -43,6 +45,7 @@ add_library(bedload_framework SHARED
   src/interfaces/drag_closure.cpp
   src/interfaces/contact_law.cpp
   src/interfaces/turbulence_model.cpp)
+add_dependencies(bedload_framework bedload_git_revision)
 add_library(bedload::framework ALIAS bedload_framework)
 set_target_properties(bedload_framework PROPERTIES OUTPUT_NAME bedload EXPORT_NAME framework)
 target_include_directories(bedload_framework PUBLIC

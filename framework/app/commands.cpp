@@ -135,7 +135,7 @@ ResumePoint resumePoint(const Workflow& workflow, RunOptions& options) {
   std::string problem = checkpoint->sameBuild() ? restartProblem(workflow, *checkpoint, without_end)
                                                 : fmt::format("it was written by bedload {} ({}), this is {} ({})",
                                                               checkpoint->header().version,
-                                                              checkpoint->header().git_revision, kVersion, kGitRevision);
+                                                              checkpoint->header().git_revision, kVersion, gitRevision());
   if (!problem.empty())
     throw CheckpointError("--resume: " + file.string() + " holds a run that this build and workflow cannot continue: " +
                           problem + ". Continue it with the build and workflow that wrote it, start a new run from its "

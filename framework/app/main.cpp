@@ -17,7 +17,7 @@ void addRunOptions(CLI::App& command, bedload::app::RunArguments& arguments) {
 
 int main(int argc, char** argv) {
   CLI::App cli{"bedload: coupled fluid-DEM simulation of bedload transport"};
-  cli.set_version_flag("--version", std::string("bedload ") + bedload::kVersion + " (" + bedload::kGitRevision + ")");
+  cli.set_version_flag("--version", std::string("bedload ") + bedload::kVersion + " (" + bedload::gitRevision() + ")");
   cli.require_subcommand(1);
 
   bedload::app::RunArguments run_arguments;

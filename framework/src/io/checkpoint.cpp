@@ -90,12 +90,12 @@ CheckpointFile::CheckpointFile(const std::filesystem::path& file, BuildMatch bui
   header_ = readHeader(top, file);
   if (build == BuildMatch::Required && !sameBuild())
     throw CheckpointError("checkpoint " + file.string() + " was written by bedload " + header_.version + " (" +
-                          header_.git_revision + "); this is bedload " + kVersion + " (" + kGitRevision +
+                          header_.git_revision + "); this is bedload " + kVersion + " (" + gitRevision() +
                           "): a restart continues bit-identically only with the same build (--branch-from starts a new run "
                           "from its state)");
 }
 
-bool CheckpointFile::sameBuild() const { return header_.version == kVersion && header_.git_revision == kGitRevision; }
+bool CheckpointFile::sameBuild() const { return header_.version == kVersion && header_.git_revision == gitRevision(); }
 
 StateReader CheckpointFile::root() const { return StateReader(handle_, file_, "/"); }
 

@@ -158,7 +158,7 @@ class ScheduleClocks {
 void writeMeta(OutputStore& output, const Workflow& workflow, const RunContext& context) {
   output.writeString("/meta/workflow", workflow.resolved().dump(2));
   output.writeString("/meta/version", kVersion);
-  output.writeString("/meta/git_revision", kGitRevision);
+  output.writeString("/meta/git_revision", gitRevision());
   output.writeInt("/meta/seed", static_cast<std::int64_t>(context.seed()));
   output.writeInt("/meta/threads", context.threads());
   output.flush();
@@ -352,7 +352,7 @@ class Runner {
   CheckpointHeader checkpointHeader(std::int64_t step) const {
     CheckpointHeader header;
     header.version = kVersion;
-    header.git_revision = kGitRevision;
+    header.git_revision = gitRevision();
     header.step = step;
     header.time = static_cast<double>(step) * workflow_.run.time_step;
     header.threads = options_.threads;
@@ -455,7 +455,7 @@ class Runner {
     const std::int64_t stepped = steps_done_ - first_step_;
     summary["workflow"] = workflow_.name;
     summary["version"] = kVersion;
-    summary["git_revision"] = kGitRevision;
+    summary["git_revision"] = gitRevision();
     summary["seed"] = workflow_.run.seed;
     summary["threads"] = options_.threads;
     summary["wall_seconds"] = wall_seconds;  // of this run (since the restart, for a restarted one)
@@ -563,7 +563,7 @@ void warnOfDifferences(const CheckpointFile& source, const RunOptions& options) 
               source.header().threads, options.threads);
   if (!source.sameBuild())
     log->warn("the checkpoint was written by bedload {} ({}), this is {} ({}): the branch starts from its state",
-              source.header().version, source.header().git_revision, kVersion, kGitRevision);
+              source.header().version, source.header().git_revision, kVersion, gitRevision());
 }
 
 }  // namespace
