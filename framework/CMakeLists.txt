@@ -41,6 +41,7 @@ add_library(bedload_framework SHARED
   src/workflow/construct.cpp
   src/workflow/resolved.cpp
   src/runtime/simulation.cpp
+  src/runtime/scene_estimate.cpp
   src/builtin/series_writer.cpp
   src/interfaces/drag_closure.cpp
   src/interfaces/contact_law.cpp

@@ -12,6 +12,7 @@
 #include "bedload/core/logging.hpp"
 #include "bedload/core/plugin_loader.hpp"
 #include "bedload/io/checkpoint.hpp"
+#include "bedload/runtime/scene_estimate.hpp"
 #include "bedload/runtime/simulation.hpp"
 #include "bedload/version.hpp"
 #include "bedload/workflow/yaml_values.hpp"
@@ -46,6 +47,31 @@ int guardedCommand(const std::function<int()>& body) {
 }
 
 namespace {
+
+constexpr double kLongRunSeconds = 86400.0;
+
+// The scene's size before anything is allocated: refused (exit 2) when its
+// memory exceeds the limit, told when the run would last more than a day.
+SceneEstimate guardSceneSize(const Workflow& workflow, const RunArguments& arguments) {
+  const double end_time = arguments.until.value_or(workflow.run.end_time);
+  const SceneEstimate estimate = estimateScene(workflow, arguments.threads, end_time);
+  const double limit = arguments.max_memory_gb ? *arguments.max_memory_gb * 1.0e9 : physicalMemoryBytes();
+  if (estimate.bytes > limit) {
+    const ComponentInstance* largest = workflow.find(estimate.largest);
+    Diagnostics diagnostics;
+    diagnostics.add(largest ? largest->where : SourceLocation{arguments.workflow.string(), 0, 0},
+                    largest ? "components." + largest->name : "",
+                    fmt::format("the scene holds {:.3g} particles, about {} of memory; {} {} (the figures: "
+                                "docs/running.md, \"Scene size\"; --max-memory sets another limit)",
+                                estimate.particles, formatBytes(estimate.bytes),
+                                arguments.max_memory_gb ? "--max-memory allows" : "this machine has",
+                                formatBytes(limit)));
+    diagnostics.throwIfAny();
+  }
+  if (estimate.wall_seconds > kLongRunSeconds)
+    componentLogger("bedload")->warn("a long run: {}", estimate.describe(arguments.threads));
+  return estimate;
+}
 
 Workflow load(const RunArguments& arguments, Registry& registry) {
   return loadWithSets(arguments.workflow, arguments.overrides, registry);
@@ -200,6 +226,7 @@ int runCommand(const RunArguments& arguments) {
   return guardedCommand([&] {
     Registry registry = builtinRegistry();
     Workflow workflow = load(arguments, registry);
+    guardSceneSize(workflow, arguments);
     RunOptions options;
     if (!arguments.restart.empty()) options.restart = checkpointPath(arguments.restart);
     if (!arguments.branch_from.empty()) options.branch_from = checkpointPath(arguments.branch_from);
@@ -262,11 +289,13 @@ int checkCommand(const RunArguments& arguments) {
   return guardedCommand([&] {
     Registry registry = builtinRegistry();
     const Workflow workflow = load(arguments, registry);
+    const SceneEstimate estimate = guardSceneSize(workflow, arguments);
     if (arguments.data_flow) printDataFlow(workflow);
     fmt::print("{}: valid: {} components, time step {:.4g} s{}, {} steps to t = {:.4g} s\n",
                arguments.workflow.string(), workflow.components.size(), workflow.run.time_step,
                workflow.run.auto_time_step ? " (auto, " + workflow.run.time_step_reason + ")" : "",
                stepCount(workflow.run.end_time, workflow.run.time_step), workflow.run.end_time);
+    fmt::print("scene: {}\n", estimate.describe(arguments.threads));
     return static_cast<int>(kSuccess);
   });
 }

@@ -28,6 +28,7 @@ struct RunArguments {
   bool resume = false;  // continue the run in out_dir from its checkpoint when it can, else start afresh
   int replicas = 1;  // K > 1: K runs with seeds seed ... seed + K - 1 and their ensemble (ensemble.hpp)
   bool data_flow = false;  // check: print who reads, modifies, adds to and writes what, in schedule order
+  std::optional<double> max_memory_gb;  // the scene-size guard's limit (absent: the machine's memory)
 };
 
 int runCommand(const RunArguments& arguments);

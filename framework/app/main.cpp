@@ -11,6 +11,9 @@ void addRunOptions(CLI::App& command, bedload::app::RunArguments& arguments) {
   command.add_option("workflow", arguments.workflow, "workflow YAML file")->required()->check(CLI::ExistingFile);
   command.add_option("--set", arguments.overrides,
                      "override a workflow parameter (NAME=VALUE) or a component parameter (COMPONENT.PARAM=VALUE)");
+  command.add_option("--max-memory", arguments.max_memory_gb,
+                     "refuse a scene whose estimated memory exceeds this many GB (default: the machine's memory)")
+      ->check(CLI::PositiveNumber);
 }
 
 }  // namespace

@@ -34,6 +34,7 @@ std::vector<std::string> replicaArguments(const RunArguments& arguments, const s
   if (arguments.checkpoint_every)
     words.insert(words.end(), {"--checkpoint-every", fmt::format("{:.17g}", *arguments.checkpoint_every)});
   if (arguments.resume) words.push_back("--resume");
+  if (arguments.max_memory_gb) words.insert(words.end(), {"--max-memory", fmt::format("{:.17g}", *arguments.max_memory_gb)});
   return words;
 }
 

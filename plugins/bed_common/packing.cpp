@@ -87,6 +87,15 @@ std::size_t BedLayers::largeCount(const PeriodicBox& box) const {
   return layerCount(packing_fraction, box, n_large_layers, d_large);
 }
 
+double BedLayers::plannedSpheres(const PeriodicBox& box) const {
+  const auto spheres = [&](double layers, double diameter) {
+    return packing_fraction * box.area() * layers * diameter / (std::numbers::pi * diameter * diameter * diameter / 6.0);
+  };
+  const double bottom = bottomDiameterIn(box);
+  const double sites = std::max(1.0, std::floor(box.length_x / bottom)) * std::max(1.0, std::floor(box.length_y / bottom));
+  return sites + spheres(n_small_layers, d_small) + spheres(n_large_layers, d_large);
+}
+
 double BedLayers::bottomDiameterIn(const PeriodicBox& box) const {
   if (bottom_diameter > 0.0) return bottom_diameter;
   return smallCount(box) > 0 ? d_small : d_large;

@@ -44,6 +44,7 @@ class BedloadBed : public Node {
   explicit BedloadBed(const ParamSet& params);
 
   void connected() override;
+  PlannedSize plannedSize() const override { return {bed_.plannedSpheres(particles_->box), 0.0}; }
   void initialize(RunContext& context) override;
   void execute(RunContext&) override {}
   void finalize(RunContext& context) override;

@@ -71,6 +71,7 @@ class Fluid1D : public Node {
   void saveState(const StateWriter& out) const override;
   void restoreState(const StateReader& in, RunContext& context) override;
   TimeStepLimit timeStepLimit() const override;
+  PlannedSize plannedSize() const override { return {0.0, static_cast<double>(cells_)}; }
 
   const FluidProfile& profile() const { return *profile_; }
   // Advances by dt (one backward-Euler step); returns the iterations used.

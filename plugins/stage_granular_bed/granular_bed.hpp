@@ -32,6 +32,7 @@ class GranularBed : public Node {
   explicit GranularBed(const ParamSet& params);
 
   void initialize(RunContext& context) override;
+  PlannedSize plannedSize() const override { return {bed_.plannedSpheres(particles_->box), 0.0}; }
   void execute(RunContext&) override {}
 
  private:

@@ -6,6 +6,8 @@
 //    half a small diameter, and z = 0 is that top.
 //  - A second run with the same parameters and seed reuses the saved bed:
 //    bit-identical particles.
+//  - The size the stage plans before building (the scene-size guard's figure)
+//    is the built bed's to within the rounding of the two classes' counts.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -37,7 +39,11 @@ run: {time_step: 1.0e-3, end_time: 1.0e-3, seed: 4}
   const auto run = test::runWorkflowText(dir, text, {plugins::registerContactSpringDashpot, plugins::registerBedloadBed},
                                          std::filesystem::path("runs") / run_name);
   EXPECT_EQ(run.result.status, RunStatus::Completed) << run.result.message;
-  return {*std::dynamic_pointer_cast<Particles>(run.node("bed").output("particles")), run.result.summary};
+  const Node& bed = run.node("bed");
+  const Particles& particles = *std::dynamic_pointer_cast<Particles>(bed.output("particles"));
+  EXPECT_NEAR(bed.plannedSize().particles, static_cast<double>(particles.size()), 1.0)
+      << "the scene-size guard's plan against the built bed";
+  return {particles, run.result.summary};
 }
 
 TEST(BedPreparation, CountsHeightAndReuse) {

@@ -111,6 +111,14 @@ struct BEDLOAD_API TimeStepLimit {
   std::string reason;                                            // what sets the limit
 };
 
+// What a node will allocate, known once it is connected (before initialize):
+// the figures of the scene-size guard of `check` and `run`. Real numbers, so
+// that a mistyped box of 1e9 grains per side does not overflow.
+struct PlannedSize {
+  double particles = 0.0;
+  double fluid_cells = 0.0;
+};
+
 class BEDLOAD_API Node : public Component {
  public:
   // Called once, in graph order, before the first step; inputs are connected.
@@ -127,6 +135,8 @@ class BEDLOAD_API Node : public Component {
   virtual TimeStepLimit timeStepLimit() const { return {}; }
   // Number of particles the node moves (for particle-steps per second).
   virtual std::size_t particleCount() const { return 0; }
+  // The particles and fluid cells the node's outputs will hold (see PlannedSize).
+  virtual PlannedSize plannedSize() const { return {}; }
   // Checkpoint: what later steps depend on that `initialize` does not rebuild
   // (running sums, sample clocks, the DEM's contacts). A restart initialises
   // every node as usual, restores the data of the ports, then the nodes in

@@ -59,6 +59,9 @@ struct BedLayers {
   // Grains of each class by the layer rule in `box` (a residue of layers rounds to none).
   std::size_t smallCount(const PeriodicBox& box) const;
   std::size_t largeCount(const PeriodicBox& box) const;
+  // All its spheres in `box` (bottom and both classes), as a real number: the size
+  // of the bed before it is built, for any box (no integer to overflow).
+  double plannedSpheres(const PeriodicBox& box) const;
   // Diameter of the fixed bottom's spheres in `box`: `bottom_diameter`, or d_small when
   // the box holds small grains, else d_large.
   double bottomDiameterIn(const PeriodicBox& box) const;

@@ -1,0 +1,37 @@
+// The size and cost of a scene before a run allocates it, from the nodes'
+// plans (Node::plannedSize) and figures measured on this code (one Debian 12
+// core, Release; docs/running.md, "Scene size"):
+//     memory = 24 MB + particles * (2.0 kB + 0.5 kB per thread beyond the first)
+//              (peak RSS: 25 MB for 1,573 grains and 50 MB for 14,155 on one
+//              thread, 56 MB for 14,155 on two)
+//     wall   = particles * steps / (3.0e6 particle-steps per second per thread)
+//              (2.7e6 - 3.7e6 measured on the bidisperse and monodisperse scenes)
+// `check` prints the estimate; `check` and `run` refuse a scene whose memory
+// exceeds the machine's (or --max-memory), naming the figures.
+#pragma once
+
+#include <string>
+
+#include "bedload/core/export.hpp"
+#include "bedload/workflow/workflow.hpp"
+
+namespace bedload {
+
+struct BEDLOAD_API SceneEstimate {
+  double particles = 0.0, fluid_cells = 0.0;
+  double bytes = 0.0;         // peak resident memory
+  double steps = 0.0;
+  double wall_seconds = 0.0;  // of the time loop
+  std::string largest;        // the component that plans the most particles ("" if none)
+
+  // "2.23e+03 particles, 300 fluid cells, about 31 MB; 1.02e+06 steps, about 13 min on 1 thread"
+  std::string describe(int threads) const;
+};
+
+BEDLOAD_API SceneEstimate estimateScene(const Workflow& workflow, int threads, double end_time);
+// Physical memory of this machine (bytes).
+BEDLOAD_API double physicalMemoryBytes();
+// "31 MB", "1.8 GB", "370 GB".
+BEDLOAD_API std::string formatBytes(double bytes);
+
+}  // namespace bedload
