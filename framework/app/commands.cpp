@@ -40,6 +40,10 @@ int guardedCommand(const std::function<int()>& body) {
   } catch (const CheckpointError& e) {
     std::cerr << "cannot start from the checkpoint: " << e.what() << "\nnothing was run.\n";
     return kInvalidInput;
+  } catch (const std::bad_alloc&) {  // a run's own allocations are reported by the run (exit 3)
+    std::cerr << "out of memory before the run started (reading the workflow, the plugins or the checkpoint); "
+                 "nothing was run.\n";
+    return kInvalidInput;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';
     return kOtherError;

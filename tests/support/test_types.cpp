@@ -77,7 +77,8 @@ class OtherSource : public Node {
 };
 
 // Breaks one particle at one step, for the failure-detection tests: a NaN
-// velocity, a jump far above the bed, or a speed that crosses a diameter in a step.
+// velocity, a jump far above the bed, or a speed that crosses a diameter in a
+// step; or asks for 4 EiB at that step (out_of_memory), which no machine gives.
 class FaultInjector : public Node {
  public:
   static constexpr Kind kind = Kind::Stage;
@@ -86,7 +87,7 @@ class FaultInjector : public Node {
     ParamDecl decl("sets one particle's state to a fault at one step");
     decl.addInt("step", "the step to break").defaultValue(std::int64_t{10}).atLeast(0.0);
     decl.addInt("particle", "index of the particle").defaultValue(std::int64_t{0}).atLeast(0.0);
-    decl.addChoice("fault", {"nan_velocity", "escape", "too_fast"}, "what to do").defaultValue(std::string("nan_velocity"));
+    decl.addChoice("fault", {"nan_velocity", "escape", "too_fast", "out_of_memory"}, "what to do").defaultValue(std::string("nan_velocity"));
     return decl;
   }
   static Ports ports() {
@@ -101,6 +102,7 @@ class FaultInjector : public Node {
     if (fault_ == "nan_velocity") p.velocity(0, i) = std::numeric_limits<double>::quiet_NaN();
     if (fault_ == "escape") p.position(2, i) += 10.0;
     if (fault_ == "too_fast") p.velocity(2, i) = 1.0e3;
+    if (fault_ == "out_of_memory") std::vector<char>().reserve(std::size_t{1} << 62);
   }
 
  private:

@@ -5,7 +5,8 @@ a fluid solve that cannot converge (clear_water.yaml with one iteration) must
 stop the run with exit 3 at the step of the fault, naming the step, the time,
 the particle and the quantity; the state at the failure goes to
 checkpoint_failed.h5 (refused for a restart), and profiles.h5 and summary.json
-stay valid and readable.
+stay valid and readable. An allocation that fails in a node (out_of_memory)
+ends the same way, naming the node, never as a bare std::bad_alloc.
 
 usage: check_failures.py BEDLOAD FAULT_WORKFLOW WORKFLOW_DIR TEST_PLUGIN_DIR"""
 import json
@@ -67,6 +68,13 @@ def main():
             restart = run(bedload, fault_workflow, out, ["--restart", out / "checkpoint_failed.h5"], env)
             if restart.returncode != 2 or "holds the state at a failure" not in restart.stderr:
                 sys.exit(f"FAIL: {fault}: restart from the failure checkpoint: exit {restart.returncode}\n{restart.stderr}")
+        out = root / "out_of_memory"
+        result = run(bedload, fault_workflow, out, ["--set", "fault=out_of_memory", "--set", f"fault_step={FAULT_STEP}"], env)
+        wanted = [f"step {FAULT_STEP}, t = ", "out of memory in 'injector' (a step)"]
+        if result.returncode != 3 or any(w not in result.stderr for w in wanted) or "bad_alloc" in result.stderr:
+            sys.exit(f"FAIL: out_of_memory: exit {result.returncode}:\n{result.stderr[-1500:]}")
+        check_outputs(out, "out_of_memory")
+        print("out_of_memory: exit 3:", result.stderr.strip().splitlines()[-2][len("simulation failed: "):][:170])
         out = root / "fluid"
         result = run(bedload, workflows / "clear_water.yaml", out,
                      ["--set", "fluid.max_iterations=1", "--set", "fluid.tolerance=1e-14"], env)

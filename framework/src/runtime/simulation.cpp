@@ -11,6 +11,7 @@
 #include <csignal>
 #include <fstream>
 #include <map>
+#include <new>
 
 #include "bedload/core/logging.hpp"
 #include "bedload/io/checkpoint.hpp"
@@ -293,10 +294,11 @@ class Runner {
                          " s; checkpoint written to " + checkpointFile().string();
       }
     } catch (const SimulationError& e) {
-      result.status = RunStatus::Failed;
-      result.message = fmt::format("step {}, t = {:.6g} s: {}", context_.step(), context_.time(), e.what());
-      steps_done_ = context_.step();
-      saveFailedCheckpoint(result.message);
+      fail(result, e.what());
+    } catch (const std::bad_alloc&) {
+      fail(result, fmt::format("out of memory in '{}' ({}): the machine could not give it the memory it asked for; "
+                               "`bedload check` prints the scene's estimate",
+                               running_.empty() ? std::string("the set-up") : running_, running_phase_));
     }
     finalizeAll(result);
     result.summary = summary(result, secondsSince(start));
@@ -308,10 +310,23 @@ class Runner {
  private:
   std::filesystem::path checkpointFile() const { return options_.out_dir / "checkpoint.h5"; }
 
+  void fail(RunResult& result, const std::string& reason) {
+    result.status = RunStatus::Failed;
+    result.message = fmt::format("step {}, t = {:.6g} s: {}", context_.step(), context_.time(), reason);
+    steps_done_ = context_.step();
+    saveFailedCheckpoint(result.message);
+  }
+
   void stepThrough(std::int64_t total_steps, double end_time) {
-    for (const auto& name : workflow_.nodesInGraphOrder()) asNode(workflow_, name)->initialize(context_);
+    running_phase_ = "initialize";
+    for (const auto& name : workflow_.nodesInGraphOrder()) {
+      running_ = name;
+      asNode(workflow_, name)->initialize(context_);
+    }
     std::int64_t step = 0;
+    running_phase_ = "a step";
     if (source_ != nullptr) {
+      running_ = "restoring the checkpoint";
       step = restoreAll(*source_);
     } else {
       runOnce(nodesAt(workflow_, ScheduleEntry::When::Start));
@@ -329,6 +344,7 @@ class Runner {
         if (!clocks_.due(scheduled.entry)) continue;
         context_.setCall(clocks_.span(scheduled.entry), clocks_.end(scheduled.entry, context_.time(), dt));
         const auto node_start = Clock::now();
+        running_ = scheduled.name;
         scheduled.node->execute(context_);
         stage_seconds_[scheduled.name] += secondsSince(node_start);
       }
@@ -346,7 +362,10 @@ class Runner {
   // `at: start` and `at: end` entries: one call, covering no simulated time.
   void runOnce(const std::vector<ScheduledNode>& nodes) {
     context_.setCall(0.0, context_.time());
-    for (const auto& scheduled : nodes) scheduled.node->execute(context_);
+    for (const auto& scheduled : nodes) {
+      running_ = scheduled.name;
+      scheduled.node->execute(context_);
+    }
   }
 
   CheckpointHeader checkpointHeader(std::int64_t step) const {
@@ -488,6 +507,8 @@ class Runner {
   OutputStore output_;
   RunContext context_;
   ScheduleClocks clocks_;
+  std::string running_;  // the node being called, for an out-of-memory message
+  const char* running_phase_ = "the set-up";
   std::shared_ptr<spdlog::logger> log_;
   std::int64_t first_step_ = 0;
   std::int64_t steps_done_ = 0;

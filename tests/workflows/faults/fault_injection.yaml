@@ -1,5 +1,6 @@
 # A small dry bed on an incline with the test plugin's fault injector, which
-# breaks one particle at one step (fault: nan_velocity, escape, too_fast).
+# breaks one particle at one step (fault: nan_velocity, escape, too_fast), or
+# asks at that step for more memory than any machine has (out_of_memory).
 # Used by check_failures.py: the run must stop at that step naming the particle.
 format: bedload-workflow/1
 name: fault_injection
