@@ -9,7 +9,14 @@ namespace bedload {
 
 namespace {
 
-int sitesAlong(double length, double pitch) { return std::max(1, static_cast<int>(std::floor(length / pitch))); }
+// Sites of a grid of pitch `pitch` along `length` (at least one), as a real number: no overflow for any box.
+double sitesAlong(double length, double pitch) { return std::max(1.0, std::floor(length / pitch)); }
+
+// The layer rule, unrounded: spheres of `diameter` filling `layers` diameters of `box` at `packing_fraction`.
+double layerSpheres(double packing_fraction, const PeriodicBox& box, double layers, double diameter) {
+  const double volume = std::numbers::pi * diameter * diameter * diameter / 6.0;
+  return packing_fraction * box.area() * layers * diameter / volume;
+}
 
 // Fisher-Yates with the project's own transform of the generator.
 template <class T>
@@ -25,13 +32,13 @@ void shuffle(std::vector<T>& values, std::mt19937_64& generator) {
 double uniform01(std::mt19937_64& generator) { return static_cast<double>(generator() >> 11) * 0x1.0p-53; }
 
 std::size_t layerCount(double packing_fraction, const PeriodicBox& box, double layers, double diameter) {
-  const double volume = std::numbers::pi * diameter * diameter * diameter / 6.0;
-  return static_cast<std::size_t>(std::llround(packing_fraction * box.area() * layers * diameter / volume));
+  return static_cast<std::size_t>(std::llround(layerSpheres(packing_fraction, box, layers, diameter)));
 }
 
 double addRoughBottom(Particles& particles, int class_index, double z_base, std::mt19937_64& generator) {
   const double d = particles.classes.at(static_cast<std::size_t>(class_index)).diameter;
-  const int nx = sitesAlong(particles.box.length_x, d), ny = sitesAlong(particles.box.length_y, d);
+  const int nx = static_cast<int>(sitesAlong(particles.box.length_x, d));
+  const int ny = static_cast<int>(sitesAlong(particles.box.length_y, d));
   const double hx = particles.box.length_x / nx, hy = particles.box.length_y / ny;
   Eigen::Matrix3Xd centres(3, nx * ny);
   double top = z_base;
@@ -50,7 +57,8 @@ double addLooseLattice(Particles& particles, int class_index, std::size_t count,
                        std::mt19937_64& generator) {
   if (!(spacing > 1.0)) throw std::invalid_argument("lattice spacing must exceed one diameter");
   const double d = particles.classes.at(static_cast<std::size_t>(class_index)).diameter;
-  const int nx = sitesAlong(particles.box.length_x, spacing * d), ny = sitesAlong(particles.box.length_y, spacing * d);
+  const int nx = static_cast<int>(sitesAlong(particles.box.length_x, spacing * d));
+  const int ny = static_cast<int>(sitesAlong(particles.box.length_y, spacing * d));
   const double hx = particles.box.length_x / nx, hy = particles.box.length_y / ny, hz = spacing * d;
   const std::size_t per_layer = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
   const std::size_t layers = (count + per_layer - 1) / per_layer;
@@ -88,12 +96,10 @@ std::size_t BedLayers::largeCount(const PeriodicBox& box) const {
 }
 
 double BedLayers::plannedSpheres(const PeriodicBox& box) const {
-  const auto spheres = [&](double layers, double diameter) {
-    return packing_fraction * box.area() * layers * diameter / (std::numbers::pi * diameter * diameter * diameter / 6.0);
-  };
   const double bottom = bottomDiameterIn(box);
-  const double sites = std::max(1.0, std::floor(box.length_x / bottom)) * std::max(1.0, std::floor(box.length_y / bottom));
-  return sites + spheres(n_small_layers, d_small) + spheres(n_large_layers, d_large);
+  return sitesAlong(box.length_x, bottom) * sitesAlong(box.length_y, bottom) +
+         layerSpheres(packing_fraction, box, n_small_layers, d_small) +
+         layerSpheres(packing_fraction, box, n_large_layers, d_large);
 }
 
 double BedLayers::bottomDiameterIn(const PeriodicBox& box) const {

@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "bedload/runtime/simulation.hpp"
+
 namespace bedload {
 
 namespace {
@@ -50,7 +52,7 @@ SceneEstimate estimateScene(const Workflow& workflow, int threads, double end_ti
   const double extra_threads = std::max(0, threads - 1);
   estimate.bytes =
       kBaseBytes + estimate.particles * (kBytesPerParticle + kBytesPerParticleAndExtraThread * extra_threads);
-  estimate.steps = std::ceil(end_time / workflow.run.time_step);
+  estimate.steps = static_cast<double>(stepCount(end_time, workflow.run.time_step));
   estimate.wall_seconds =
       estimate.particles * estimate.steps / (kParticleStepsPerSecondPerThread * std::max(1, threads));
   return estimate;

@@ -267,6 +267,19 @@ class CheckpointClock {
   double next_ = HUGE_VAL;
 };
 
+// One call of node `name` in `phase`: an allocation that fails in it becomes a
+// SimulationError naming the node, not a bare std::bad_alloc.
+template <class Call>
+void callNode(const std::string& name, const char* phase, Call&& call) {
+  try {
+    call();
+  } catch (const std::bad_alloc&) {
+    throw SimulationError(fmt::format("out of memory in '{}' ({}): the machine could not give it the memory it asked "
+                                      "for; `bedload check` prints the scene's estimate",
+                                      name, phase));
+  }
+}
+
 class Runner {
  public:
   // `source`: the checkpoint a restart continues or a branch starts from (null: a new run).
@@ -295,10 +308,8 @@ class Runner {
       }
     } catch (const SimulationError& e) {
       fail(result, e.what());
-    } catch (const std::bad_alloc&) {
-      fail(result, fmt::format("out of memory in '{}' ({}): the machine could not give it the memory it asked for; "
-                               "`bedload check` prints the scene's estimate",
-                               running_.empty() ? std::string("the set-up") : running_, running_phase_));
+    } catch (const std::bad_alloc&) {  // outside the nodes' calls (restoring or writing the state)
+      fail(result, "out of memory in the runtime: the machine could not give it the memory it asked for");
     }
     finalizeAll(result);
     result.summary = summary(result, secondsSince(start));
@@ -318,18 +329,13 @@ class Runner {
   }
 
   void stepThrough(std::int64_t total_steps, double end_time) {
-    running_phase_ = "initialize";
-    for (const auto& name : workflow_.nodesInGraphOrder()) {
-      running_ = name;
-      asNode(workflow_, name)->initialize(context_);
-    }
+    for (const auto& name : workflow_.nodesInGraphOrder())
+      callNode(name, "initialize", [&] { asNode(workflow_, name)->initialize(context_); });
     std::int64_t step = 0;
-    running_phase_ = "a step";
     if (source_ != nullptr) {
-      running_ = "restoring the checkpoint";
       step = restoreAll(*source_);
     } else {
-      runOnce(nodesAt(workflow_, ScheduleEntry::When::Start));
+      runOnce(nodesAt(workflow_, ScheduleEntry::When::Start), "at start");
     }
     first_step_ = step;
     const auto every = nodesAt(workflow_, ScheduleEntry::When::Every);
@@ -344,8 +350,7 @@ class Runner {
         if (!clocks_.due(scheduled.entry)) continue;
         context_.setCall(clocks_.span(scheduled.entry), clocks_.end(scheduled.entry, context_.time(), dt));
         const auto node_start = Clock::now();
-        running_ = scheduled.name;
-        scheduled.node->execute(context_);
+        callNode(scheduled.name, "a step", [&] { scheduled.node->execute(context_); });
         stage_seconds_[scheduled.name] += secondsSince(node_start);
       }
       progress.update(step, context_.time());
@@ -356,16 +361,13 @@ class Runner {
     context_.advanceTo(step);
     steps_done_ = step;
     saveCheckpoint(step);
-    if (g_stop_signal == 0) runOnce(nodesAt(workflow_, ScheduleEntry::When::End));
+    if (g_stop_signal == 0) runOnce(nodesAt(workflow_, ScheduleEntry::When::End), "at end");
   }
 
   // `at: start` and `at: end` entries: one call, covering no simulated time.
-  void runOnce(const std::vector<ScheduledNode>& nodes) {
+  void runOnce(const std::vector<ScheduledNode>& nodes, const char* phase) {
     context_.setCall(0.0, context_.time());
-    for (const auto& scheduled : nodes) {
-      running_ = scheduled.name;
-      scheduled.node->execute(context_);
-    }
+    for (const auto& scheduled : nodes) callNode(scheduled.name, phase, [&] { scheduled.node->execute(context_); });
   }
 
   CheckpointHeader checkpointHeader(std::int64_t step) const {
@@ -507,8 +509,6 @@ class Runner {
   OutputStore output_;
   RunContext context_;
   ScheduleClocks clocks_;
-  std::string running_;  // the node being called, for an out-of-memory message
-  const char* running_phase_ = "the set-up";
   std::shared_ptr<spdlog::logger> log_;
   std::int64_t first_step_ = 0;
   std::int64_t steps_done_ = 0;
