@@ -83,10 +83,6 @@ double addLooseLattice(Particles& particles, int class_index, std::size_t count,
   return z_start + static_cast<double>(layers) * hz;
 }
 
-double BedLayers::maxPressure(double fluid_density, double gravity, double slope) const {
-  return (density - fluid_density) * packing_fraction * gravity * std::cos(std::atan(slope)) * height();
-}
-
 std::size_t BedLayers::smallCount(const PeriodicBox& box) const {
   return layerCount(packing_fraction, box, n_small_layers, d_small);
 }
@@ -109,9 +105,14 @@ double BedLayers::bottomDiameterIn(const PeriodicBox& box) const {
 
 BedClasses addBedClasses(Particles& particles, const BedLayers& bed) {
   BedClasses classes;
-  classes.bottom = particles.addClass({"bottom", bed.bottomDiameterIn(particles.box), bed.density, true});
-  if (bed.smallCount(particles.box) > 0) classes.small = particles.addClass({"small", bed.d_small, bed.density, false});
-  if (bed.largeCount(particles.box) > 0) classes.large = particles.addClass({"large", bed.d_large, bed.density, false});
+  const PeriodicBox& box = particles.box;
+  const double bottom = bed.bottomDiameterIn(box);
+  const auto bottom_count = static_cast<std::size_t>(sitesAlong(box.length_x, bottom) * sitesAlong(box.length_y, bottom));
+  classes.bottom = particles.addClass({"bottom", bottom, bed.density, true, bottom_count});
+  if (const std::size_t count = bed.smallCount(box); count > 0)
+    classes.small = particles.addClass({"small", bed.d_small, bed.density, false, count});
+  if (const std::size_t count = bed.largeCount(box); count > 0)
+    classes.large = particles.addClass({"large", bed.d_large, bed.density, false, count});
   return classes;
 }
 

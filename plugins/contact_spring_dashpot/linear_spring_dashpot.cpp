@@ -21,8 +21,15 @@ ParamDecl LinearSpringDashpot::validParams() {
       .defaultValue(std::string("rigid_grain"));
   decl.addDouble("stiffness_ratio", "k_n / (P_max d) of the rigid-grain rule").unit("1").defaultValue(1.0e4)
       .greaterThan(0.0);
-  decl.addDouble("max_pressure", "P_max of the rigid-grain rule; 0 takes the scene's (bed) value").unit("Pa")
+  decl.addDouble("max_pressure", "P_max of the rigid-grain rule; 0: the buoyant weight of the scene's mobile grains "
+                                 "per unit area of the box").unit("Pa")
       .defaultValue(0.0).atLeast(0.0);
+  decl.addDouble("gravity", "|g|, to weigh the grains for P_max").unit("m/s^2").defaultValue(9.81).atLeast(0.0)
+      .sceneConstant("gravity");
+  decl.addDouble("slope", "tan(a), to weigh the grains for P_max").unit("1").defaultValue(0.0).atLeast(0.0)
+      .sceneConstant("slope");
+  decl.addDouble("fluid_density", "rho_f, to weigh the grains for P_max (0: dry)").unit("kg/m^3")
+      .defaultValue(1000.0).atLeast(0.0).sceneConstant("fluid_density");
   decl.addDouble("normal_stiffness", "k_n of the constant rule").unit("N/m").defaultValue(1.0e4).greaterThan(0.0);
   decl.addDouble("tangential_ratio", "k_s / k_n").unit("1").defaultValue(0.5).atLeast(0.0);
   return decl;
@@ -34,19 +41,38 @@ LinearSpringDashpot::LinearSpringDashpot(const ParamSet& params)
       tangential_ratio_(params.getDouble("tangential_ratio")),
       rigid_grain_rule_(params.getString("stiffness_rule") == "rigid_grain"),
       stiffness_ratio_(params.getDouble("stiffness_ratio")),
-      given_max_pressure_(params.getDouble("max_pressure")) {
+      given_max_pressure_(params.getDouble("max_pressure")),
+      normal_gravity_(params.getDouble("gravity") * std::cos(std::atan(params.getDouble("slope")))),
+      fluid_density_(params.getDouble("fluid_density")) {
   if (!rigid_grain_rule_) stiffness_scale_ = params.getDouble("normal_stiffness");
 }
 
+double LinearSpringDashpot::bedWeightPressure(const Particles& scene) const {
+  if (!(scene.box.area() > 0.0)) return 0.0;
+  double buoyant_mass = 0.0;
+  for (const auto& particle_class : scene.classes)
+    if (!particle_class.fixed)
+      buoyant_mass += static_cast<double>(particle_class.planned_count) * (particle_class.density - fluid_density_) *
+                      particle_class.volume();
+  return buoyant_mass * normal_gravity_ / scene.box.area();
+}
+
 void LinearSpringDashpot::prepareScene(const Particles& scene) {
-  if (rigid_grain_rule_) {
-    const double pressure = given_max_pressure_ > 0.0 ? given_max_pressure_ : scene.max_pressure;
-    if (!(pressure > 0.0))
-      throw std::invalid_argument("contact law '" + name() +
-                                  "': the rigid-grain stiffness rule needs P_max, and this scene states none; set "
-                                  "`max_pressure` or use `stiffness_rule: constant` with `normal_stiffness`");
-    stiffness_scale_ = stiffness_ratio_ * pressure;
-  }
+  if (!rigid_grain_rule_) return;
+  const double pressure = given_max_pressure_ > 0.0 ? given_max_pressure_ : bedWeightPressure(scene);
+  if (!(pressure > 0.0))
+    throw std::invalid_argument(
+        "contact law '" + name() +
+        "': the rigid-grain stiffness rule needs P_max, and this scene's mobile grains weigh nothing on its floor "
+        "(no grains planned, gravity 0, or grains no denser than the fluid); set `max_pressure` or use "
+        "`stiffness_rule: constant` with `normal_stiffness`");
+  max_pressure_ = pressure;
+  stiffness_scale_ = stiffness_ratio_ * pressure;
+}
+
+std::vector<std::pair<std::string, double>> LinearSpringDashpot::resolvedConstants() const {
+  if (!rigid_grain_rule_) return {};
+  return {{"max_pressure", max_pressure_}};
 }
 
 LinearSpringDashpot::Constants LinearSpringDashpot::constantsOf(const ClassPair& pair) const {

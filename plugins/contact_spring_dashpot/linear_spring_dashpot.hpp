@@ -10,7 +10,12 @@
 //              shortening s (Coulomb sliding); no tangential dashpot. s is 0
 //              while the pair is apart.
 // Stiffness:   `stiffness_rule: rigid_grain` (default) sets
-//                  k_n = R P_max d_ij,   d_ij = 2 d_i d_j / (d_i + d_j)
+//                  k_n = R P_max d_ij,   d_ij = 2 d_i d_j / (d_i + d_j),
+//              P_max the static pressure under the bed: `max_pressure`, or by
+//              default the buoyant weight of the scene's mobile grains per unit
+//              area, sum_c N_c (rho_c - rho_f) (pi d_c^3 / 6) |g| cos(a) / (L_x L_y),
+//              N_c the count each class is declared with (the paper's
+//              (rho_p - rho_f) phi_max |g| cos(a) H for a bed built by the layer rule)
 //              (the series combination of sphere stiffnesses 2 R P_max d), so that
 //              k_n / (P_max d) = R for equal spheres (Roux & Combe 2002; R = 1e4
 //              by default; YADE's scripts run at an effective 5e3); a flat wall
@@ -48,6 +53,9 @@ class LinearSpringDashpot : public PairwiseContactLaw<LinearSpringDashpot, Sprin
   double binaryContactTime(double radius_i, double mass_i, double radius_j, double mass_j,
                            double impact_velocity) const override;
   double dampingRatio() const { return damping_ratio_; }
+  // P_max of the rigid-grain rule once prepared (Pa); 0 for the constant rule.
+  double maxPressure() const { return max_pressure_; }
+  std::vector<std::pair<std::string, double>> resolvedConstants() const override;
   // k_n for spheres of radii r_i, r_j (r_j infinite: a wall).
   double normalStiffness(double radius_i, double radius_j) const;
 
@@ -63,7 +71,11 @@ class LinearSpringDashpot : public PairwiseContactLaw<LinearSpringDashpot, Sprin
   double damping_ratio_, friction_, tangential_ratio_;
   bool rigid_grain_rule_;
   double stiffness_ratio_, given_max_pressure_;
+  double normal_gravity_, fluid_density_;  // |g| cos(a), rho_f: to weigh the grains
+  double max_pressure_ = 0.0;
   double stiffness_scale_ = 0.0;  // R P_max (rule) or k_n (constant)
+
+  double bedWeightPressure(const Particles& scene) const;
 };
 
 // The force of the linear law, inlined into the kernel's loops: returned

@@ -127,7 +127,6 @@ BedloadBed::BedloadBed(const ParamSet& params)
   const double length = params.getDouble("domain_length") * bed_.d_small;
   particles_->box = {length, length};
   classes_ = addBedClasses(*particles_, bed_);
-  particles_->max_pressure = bed_.maxPressure(fluid_density_, gravity_, slope_);
   scene_ = provide<BedScene>("scene");
   scene_->theta = params.getDouble("theta");
   scene_->water_depth = BedScene::waterDepth(scene_->theta, bed_.density / fluid_density_, bed_.d_large, slope_);

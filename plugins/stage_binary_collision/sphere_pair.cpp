@@ -18,8 +18,8 @@ ParamDecl SpherePair::validParams() {
       .defaultValue(0.0).atLeast(0.0).lessThan(90.0);
   decl.addDouble("initial_gap", "surface gap at t = 0 (0: touching, contact starts at t = 0)").unit("m")
       .defaultValue(0.0).atLeast(0.0);
-  decl.addDouble("pressure_scale", "P_max stated for the rigid-grain stiffness rule").unit("Pa").defaultValue(0.0)
-      .atLeast(0.0);
+  decl.retire("pressure_scale", "a pair has no bed to weigh: state the rigid-grain rule's P_max as the contact "
+                                "law's `max_pressure` (or use `stiffness_rule: constant`)");
   return decl;
 }
 
@@ -33,10 +33,9 @@ SpherePair::SpherePair(const ParamSet& params)
       gap_(params.getDouble("initial_gap")) {
   particles_ = provide<Particles>("particles");
   particles_->box = {20.0 * diameter_, 20.0 * diameter_};
-  particles_->max_pressure = params.getDouble("pressure_scale");
   const double density = params.getDouble("density");
-  particles_->addClass({"sphere", diameter_, density, false});
-  if (partner_ == "fixed_sphere") particles_->addClass({"fixed", diameter_, density, true});
+  particles_->addClass({"sphere", diameter_, density, false, partner_ == "sphere" ? 2u : 1u});
+  if (partner_ == "fixed_sphere") particles_->addClass({"fixed", diameter_, density, true, 1});
 }
 
 void SpherePair::initialize(RunContext&) {

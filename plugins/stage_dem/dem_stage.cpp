@@ -67,6 +67,8 @@ void DemStage::connected() {
     smallest_diameter = std::min(smallest_diameter, particle_class.diameter);
   settings_.skin = skin_ratio_ * smallest_diameter;
   law_->prepare(*particles_);
+  for (const auto& [constant, value] : law_->resolvedConstants())
+    log().info("contact law '{}': {} = {:.6g} (from the scene)", law_->name(), constant, value);
   NeighbourList(settings_.skin, law_->historySize()).checkScene(*particles_);
   contact_time_ = smallestContactTime(*particles_, *law_, impact_velocity_);
 }
@@ -110,6 +112,7 @@ void DemStage::finalize(RunContext& context) {
   summary["steps_per_contact"] = contact_time_ / context.timeStep();
   summary["max_overlap_ratio"] = largest_overlap_ratio_;  // of the smaller diameter of the pair, over every step
   summary["largest_overlap"] = largest_overlap_;          // m, over every step
+  for (const auto& [constant, value] : law_->resolvedConstants()) summary[constant] = value;  // e.g. P_max (Pa)
   if (!engine_) return;
   summary["neighbour_rebuilds"] = engine_->neighbours().rebuildCount();
   const DemPhaseTimes& times = engine_->phaseTimes();  // wall time of this process's steps
@@ -117,7 +120,6 @@ void DemStage::finalize(RunContext& context) {
                                   {"contact_forces", times.contact_forces},
                                   {"integration", times.integration}};
   summary["dem_memory_bytes"] = engine_->memoryBytes();
-  summary["max_pressure"] = particles_->max_pressure;  // P_max of the stiffness rule (Pa)
 }
 
 void DemStage::saveState(const StateWriter& out) const {

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <random>
+#include <string>
 
 #include "bedload/runtime/run_context.hpp"
 
@@ -15,8 +16,6 @@ void checkBed(const ParamSet& params, std::vector<ParamIssue>& issues) {
     issues.push_back({"d_small", "d_small must not exceed d_large (the large grains lie over the small ones)"});
   if (params.getDouble("n_small_layers") + params.getDouble("n_large_layers") <= 0.0)
     issues.push_back({"n_large_layers", "the bed needs at least some mobile grains (n_small_layers + n_large_layers > 0)"});
-  if (params.getDouble("fluid_density") >= params.getDouble("density"))
-    issues.push_back({"fluid_density", "the grains must be denser than the fluid (fluid_density < density)"});
   const double range = 2.0 * (2.0 * params.getDouble("d_large"));
   for (const char* side : {"domain_length_x", "domain_length_y"})
     if (params.getDouble(side) <= range)
@@ -39,15 +38,11 @@ ParamDecl GranularBed::validParams() {
   decl.addDouble("domain_length_y", "periodic box length spanwise").unit("m").defaultValue(0.09).greaterThan(0.0);
   decl.addDouble("density", "grain density rho_p").unit("kg/m^3").defaultValue(2500.0).greaterThan(0.0)
       .sceneConstant("grain_density");
-  decl.addDouble("fluid_density", "fluid density rho_f for P_max (0: dry)").unit("kg/m^3").defaultValue(1000.0)
-      .atLeast(0.0)
-      .sceneConstant("fluid_density");
-  decl.addDouble("packing_fraction", "phi_max of the layer rule and of P_max").unit("1").defaultValue(0.61)
+  decl.addDouble("packing_fraction", "phi_max of the layer rule").unit("1").defaultValue(0.61)
       .greaterThan(0.0).lessThan(0.75);
-  decl.addDouble("gravity", "|g| for P_max").unit("m/s^2").defaultValue(9.81).greaterThan(0.0)
-      .sceneConstant("gravity");
-  decl.addDouble("slope", "tan(a) for P_max").unit("1").defaultValue(0.1).atLeast(0.0)
-      .sceneConstant("slope");
+  for (const char* constant : {"fluid_density", "gravity", "slope"})
+    decl.retire(constant, "the bed states its grains and the contact law weighs them (the rigid-grain rule's P_max); "
+                          "declare the scene's " + std::string(constant) + " in `physics:`");
   decl.addDouble("lattice_spacing", "pitch of the loose lattice, in diameters").unit("1").defaultValue(1.2)
       .greaterThan(1.0);
   decl.addCrossCheck(checkBed);
@@ -68,8 +63,6 @@ GranularBed::GranularBed(const ParamSet& params) {
   particles_ = provide<Particles>("particles");
   particles_->box = {params.getDouble("domain_length_x"), params.getDouble("domain_length_y")};
   classes_ = addBedClasses(*particles_, bed_);
-  particles_->max_pressure =
-      bed_.maxPressure(params.getDouble("fluid_density"), params.getDouble("gravity"), params.getDouble("slope"));
 }
 
 void GranularBed::initialize(RunContext& context) {

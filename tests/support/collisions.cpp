@@ -18,11 +18,11 @@ namespace {
 std::string number(double value) { return formatValue(ParamValue(value)); }
 
 std::string collisionWorkflow(const CollisionSetup& s) {
-  return "format: bedload-workflow/1\ncomponents:\n"
+  return "format: bedload-workflow/1\nphysics: {gravity: 0.0}\ncomponents:\n"
          "  contacts: {kind: contact_law, type: " + s.law + ", params: {" + s.law_params + "}}\n"
          "  pair: {kind: stage, type: sphere_pair, params: {partner: " + s.partner +
          ", impact_velocity: " + number(s.impact_velocity) + ", impact_angle_deg: " + number(s.angle_deg) + "}}\n"
-         "  dem: {kind: stage, type: dem, params: {contact_law: contacts, gravity: 0.0, time_step_fraction: " +
+         "  dem: {kind: stage, type: dem, params: {contact_law: contacts, time_step_fraction: " +
          number(s.time_step_fraction) + ", impact_velocity: " + number(s.impact_velocity) + "}}\n"
          "  probe: {kind: post_processor, type: collision_probe}\n"
          "graph:\n  - {from: pair.particles, to: dem.particles}\n  - {from: dem.particles, to: probe.particles}\n"

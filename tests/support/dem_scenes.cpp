@@ -16,6 +16,9 @@ ParamSet lawParams(double restitution, double friction, const std::string& rule)
   params.set("stiffness_rule", rule);
   params.set("stiffness_ratio", 1.0e4);
   params.set("max_pressure", 0.0);
+  params.set("gravity", 9.81);
+  params.set("slope", 0.0);
+  params.set("fluid_density", 0.0);  // dry
   params.set("normal_stiffness", 1.0e4);
   params.set("tangential_ratio", 0.5);
   return params;
@@ -31,9 +34,13 @@ std::shared_ptr<plugins::LinearSpringDashpot> springDashpot(double restitution, 
   return std::make_shared<plugins::LinearSpringDashpot>(params);
 }
 
-std::shared_ptr<plugins::LinearSpringDashpot> rigidGrainLaw(double restitution, double friction, double ratio) {
+std::shared_ptr<plugins::LinearSpringDashpot> rigidGrainLaw(double restitution, double friction, double ratio,
+                                                            const SceneWeight& weight) {
   ParamSet params = lawParams(restitution, friction, "rigid_grain");
   params.set("stiffness_ratio", ratio);
+  params.set("gravity", weight.gravity);
+  params.set("slope", weight.slope);
+  params.set("fluid_density", weight.fluid_density);
   return std::make_shared<plugins::LinearSpringDashpot>(params);
 }
 

@@ -15,8 +15,13 @@ constexpr double kDiameter = 3.0e-3, kDensity = 2500.0;
 // The paper's law with the constant-stiffness rule (k_n given).
 std::shared_ptr<plugins::LinearSpringDashpot> springDashpot(double restitution, double friction,
                                                             double normal_stiffness, double tangential_ratio = 0.5);
-// The paper's law with the rigid-grain rule k_n = ratio P_max d_ij (P_max from the scene).
-std::shared_ptr<plugins::LinearSpringDashpot> rigidGrainLaw(double restitution, double friction, double ratio);
+// What the rigid-grain rule weighs the planned grains with.
+struct SceneWeight {
+  double gravity = 9.81, slope = 0.0, fluid_density = 0.0;  // dry by default
+};
+// The paper's law with the rigid-grain rule k_n = ratio P_max d_ij (P_max: the planned grains' weight).
+std::shared_ptr<plugins::LinearSpringDashpot> rigidGrainLaw(double restitution, double friction, double ratio,
+                                                            const SceneWeight& weight = {});
 
 DemSettings settingsWithGravity(const Eigen::Vector3d& gravity, double skin = 0.3 * kDiameter);
 

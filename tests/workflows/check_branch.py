@@ -62,7 +62,7 @@ def half_step_branch(bedload, workflow, root, whole, spun_up):
     if abs(half["branched_at_time"] - summary(spun_up)["simulated_time"]) > 1e-12:
         sys.exit(f"FAIL: branched at t = {half['branched_at_time']}, the checkpoint is at "
                  f"{summary(spun_up)['simulated_time']}")
-    stepped_full = full["steps"] - round(SPINUP / full["dt"])
+    stepped_full = full["steps"] - summary(spun_up)["steps"]
     stepped_half = half["steps"] - round(half["branched_at_time"] / half["dt"])
     if abs(stepped_half - 2 * stepped_full) > 2:
         sys.exit(f"FAIL: the half-step branch ran {stepped_half} steps after the branch, not about 2 x {stepped_full}")

@@ -43,13 +43,15 @@ Scene makeScene(double n_large_layers) {
   const BedClasses classes = addBedClasses(scene.particles, bed);
   std::mt19937_64 generator(1);
   placeLooseBed(scene.particles, bed, classes, generator);
-  scene.particles.max_pressure = bed.maxPressure(rho_f, g, slope);
   ParamSet params;
   params.set("restitution", 0.5);
   params.set("friction", 0.4);
   params.set("stiffness_rule", std::string("rigid_grain"));
   params.set("stiffness_ratio", 1.0e4);
   params.set("max_pressure", 0.0);
+  params.set("gravity", g);
+  params.set("slope", slope);
+  params.set("fluid_density", rho_f);
   params.set("normal_stiffness", 1.0);
   params.set("tangential_ratio", 0.5);
   scene.law = std::make_shared<plugins::LinearSpringDashpot>(params);
@@ -122,7 +124,7 @@ int main(int argc, char** argv) {
   Scene scene = makeScene(n_large_layers);
   std::cout << "scene: " << scene.particles.mobileCount() << " mobile and "
             << scene.particles.size() - scene.particles.mobileCount() << " fixed spheres, P_max "
-            << scene.particles.max_pressure << " Pa, t_c " << scene.contact_time << " s\n";
+            << scene.law->maxPressure() << " Pa, t_c " << scene.contact_time << " s\n";
   const auto file = cache / ("bidisperse_nl" + std::to_string(n_large_layers) + ".bin");
   if (!load(scene.particles, file)) {
     settle(scene);

@@ -124,15 +124,16 @@ TEST(NeighbourSearch, MatchesBruteForceAfterManyStepsOfMotion) {
 TEST(SettledBed, BottomCarriesTheWeightWithSmallOverlaps) {
   Particles bed;
   bed.box = {0.03, 0.03};
+  const std::size_t small_count = layerCount(0.61, bed.box, 2.0, test::kDiameter);
+  const std::size_t large_count = layerCount(0.61, bed.box, 1.0, 2.0 * test::kDiameter);
   const int bottom = bed.addClass({"bottom", test::kDiameter, test::kDensity, true});
-  const int small = bed.addClass({"small", test::kDiameter, test::kDensity, false});
-  const int large = bed.addClass({"large", 2.0 * test::kDiameter, test::kDensity, false});
+  const int small = bed.addClass({"small", test::kDiameter, test::kDensity, false, small_count});
+  const int large = bed.addClass({"large", 2.0 * test::kDiameter, test::kDensity, false, large_count});
   std::mt19937_64 generator(3);
   double top = addRoughBottom(bed, bottom, 0.0, generator);
-  top = addLooseLattice(bed, small, layerCount(0.61, bed.box, 2.0, test::kDiameter), top, 1.2, generator);
-  addLooseLattice(bed, large, layerCount(0.61, bed.box, 1.0, 2.0 * test::kDiameter), top, 1.2, generator);
-  const double g = 9.81, height = 2.0 * test::kDiameter + 2.0 * test::kDiameter;
-  bed.max_pressure = test::kDensity * 0.61 * g * height;
+  top = addLooseLattice(bed, small, small_count, top, 1.2, generator);
+  addLooseLattice(bed, large, large_count, top, 1.2, generator);
+  const double g = 9.81;
   auto law = test::rigidGrainLaw(0.5, 0.4, 1.0e4);
   law->prepare(bed);
   DemEngine engine(bed, law, test::settingsWithGravity(Eigen::Vector3d(0.0, 0.0, -g)));

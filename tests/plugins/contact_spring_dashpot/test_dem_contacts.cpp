@@ -13,12 +13,17 @@
 //  - Oblique impact in full sliding: spin 5 mu (1 + e) v_n / (2 r) within 1 % (a 2 % change of mu fails).
 //  - Periodicity: a contact across each periodic boundary gives the force of
 //    the same contact inside the box, to rounding.
+//  - The rigid-grain rule's P_max: the buoyant weight of the planned mobile
+//    grains per unit area, to rounding (counting the fixed class, dropping the
+//    fluid or the slope fails), and for a bed of the layer rule the paper's
+//    (rho_p - rho_f) phi_max g cos(a) H within the rounding of the counts.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 
+#include "bedload/beds/packing.hpp"
 #include "bedload/runtime/simulation.hpp"
 #include "contact_spring_dashpot/restitution.hpp"
 #include "support/collisions.hpp"
@@ -233,6 +238,48 @@ TEST(ContactHistory, SurvivesNeighbourListRebuilds) {
   EXPECT_LT((rebuilt - reference).norm(), 1e-12 * reference.norm());
   // The spring matters: without history (frictionless) the tangential motion differs.
   EXPECT_GT(std::abs(reference(0, 0) - 0.02), 1e-4);
+}
+
+TEST(RigidGrainRule, MaxPressureIsTheBuoyantWeightOfThePlannedGrainsPerArea) {
+  Particles scene;
+  scene.box = {0.03, 0.024};
+  scene.addClass({"bottom", 3.0e-3, 2500.0, true, 80});  // fixed: carries, does not load
+  scene.addClass({"small", 3.0e-3, 2500.0, false, 500});
+  scene.addClass({"large", 6.0e-3, 2650.0, false, 40});
+  const test::SceneWeight weight{9.81, 0.1, 1000.0};
+  auto law = test::rigidGrainLaw(0.5, 0.4, 1.0e4, weight);
+  law->prepare(scene);
+  const double g_normal = 9.81 * std::cos(std::atan(0.1));
+  const double expected = (500.0 * 1500.0 * scene.classes[1].volume() + 40.0 * 1650.0 * scene.classes[2].volume()) *
+                          g_normal / scene.box.area();
+  EXPECT_NEAR(law->maxPressure(), expected, 1e-12 * expected);
+  EXPECT_NEAR(law->normalStiffness(1.5e-3, 1.5e-3), 1.0e4 * expected * 3.0e-3, 1e-9 * 1.0e4 * expected * 3.0e-3);
+  ASSERT_EQ(law->resolvedConstants().size(), 1u);
+  EXPECT_EQ(law->resolvedConstants()[0].second, law->maxPressure());
+}
+
+TEST(RigidGrainRule, ABedOfTheLayerRuleGivesThePapersMaxPressure) {
+  BedLayers bed;  // 3 mm under 6 mm grains, phi_max 0.61
+  bed.n_small_layers = 4.5;
+  bed.n_large_layers = 2.0;
+  Particles scene;
+  scene.box = {0.09, 0.09};
+  addBedClasses(scene, bed);
+  auto law = test::rigidGrainLaw(0.5, 0.4, 1.0e4, {9.81, 0.1, 1000.0});
+  law->prepare(scene);
+  const double paper = (2500.0 - 1000.0) * 0.61 * 9.81 * std::cos(std::atan(0.1)) * bed.height();
+  // Each count rounds to a whole grain: at most half a grain of each class (cos(a) alone is 0.5 %).
+  const double rounding = 0.5 * (scene.classes[1].volume() + scene.classes[2].volume()) /
+                          (0.61 * scene.box.area() * bed.height());
+  EXPECT_NEAR(law->maxPressure(), paper, rounding * paper);
+}
+
+TEST(RigidGrainRule, AWeightlessSceneNeedsAGivenPressure) {
+  Particles scene;
+  scene.box = {0.03, 0.03};
+  scene.addClass({"sphere", 3.0e-3, 2500.0, false, 2});
+  EXPECT_THROW(test::rigidGrainLaw(0.5, 0.4, 1.0e4, {0.0, 0.0, 0.0})->prepare(scene), std::invalid_argument);
+  EXPECT_THROW(test::rigidGrainLaw(0.5, 0.4, 1.0e4, {9.81, 0.0, 2500.0})->prepare(scene), std::invalid_argument);
 }
 
 }  // namespace

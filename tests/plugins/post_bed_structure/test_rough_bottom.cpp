@@ -6,14 +6,16 @@
 //    highest layer's worth of grains (the layer rule): on a linear velocity
 //    profile v_x = a z they equal a times the mean height of those grains.
 //  - The cause of the monodisperse reference's liquefaction, in a dry scene
-//    cheap enough for CI: three layers of 6 mm grains on a 0.45 incline. On a
+//    cheap enough for CI: three layers of 6 mm grains on a 0.42 incline. On a
 //    bottom of fixed spheres of their own diameter (the default) they stay at
 //    rest; on fixed 3 mm spheres (the bottom before) they flow and slide on
-//    it, the lowest layer at more than 10 % of the surface velocity. Measured:
-//    own-size bottom at rest up to tan 0.45, flowing without basal slip at 0.5
-//    (0.3 % of the surface velocity); 3 mm bottom flowing from 0.4 on with
-//    the lowest layer at 14-16 % of the surface velocity (slice profiles of
-//    workflows/dry_incline.yaml, 3 s).
+//    it, the lowest layer at more than 10 % of the surface velocity. Measured
+//    at 2.5 s over beds 1-3: own-size bottom at rest at tan 0.42 (|v| < 1e-10
+//    m/s), creeping on some beds from 0.43 (bed 2: 0.029 m/s; at 0.45 beds 1
+//    and 3: 0.018, 0.003 m/s), flowing without basal slip at 0.5 (0.3 % of the
+//    surface velocity); 3 mm bottom flowing at 0.19-0.25 m/s at 0.42 with the
+//    lowest layer at 20-27 % of the surface velocity. 0.45 sat on the edge: a
+//    0.14 % change of the stiffness set the layer of bed 1 creeping.
 #include <gtest/gtest.h>
 #include <fmt/format.h>
 
@@ -83,14 +85,15 @@ TEST(BedStructure, BasalAndSurfaceVelocityOfALinearProfile) {
 BedStructureSample dryLayerOnIncline(double bottom_diameter) {
   test::TempDir dir;
   const std::string text = fmt::format(R"(format: bedload-workflow/1
+physics: {{slope: 0.42, fluid_density: 0.0}}
 components:
   contacts: {{kind: contact_law, type: linear_spring_dashpot}}
   bed:
     kind: stage
     type: granular_bed
     params: {{d_small: 3.0e-3, d_large: 6.0e-3, n_small_layers: 0.0, n_large_layers: 3.0, bottom_diameter: {},
-              domain_length_x: {}, domain_length_y: {}, fluid_density: 0.0, slope: 0.45}}
-  dem: {{kind: stage, type: dem, params: {{contact_law: contacts, slope: 0.45}}}}
+              domain_length_x: {}, domain_length_y: {}}}
+  dem: {{kind: stage, type: dem, params: {{contact_law: contacts}}}}
 graph:
   - {{from: bed.particles, to: dem.particles}}
 schedule:

@@ -28,6 +28,7 @@ struct BedRun {
 
 BedRun prepare(const test::TempDir& dir, const std::string& run_name) {
   const std::string text = R"(format: bedload-workflow/1
+physics: {slope: 0.1}
 components:
   contacts: {kind: contact_law, type: linear_spring_dashpot}
   bed: {kind: stage, type: bedload_bed, params: {contact_law: contacts, n_large_layers: 1.0, bed_height: 3.0,

@@ -295,13 +295,14 @@ class Ledger : public ::testing::TestWithParam<double> {};
 TEST_P(Ledger, BalancesAtEveryCouplingStep) {
   test::TempDir dir;
   const std::string text = R"(format: bedload-workflow/1
+physics: {slope: 0.1}
 components:
   contacts: {kind: contact_law, type: linear_spring_dashpot}
   drag: {kind: drag_closure, type: dallavalle_richardson_zaki}
   mixing: {kind: turbulence_model, type: li_sawamoto}
   bed: {kind: stage, type: granular_bed, params: {n_small_layers: 0.0, n_large_layers: 3.0, domain_length_x: 0.03, domain_length_y: 0.03}}
   forces: {kind: stage, type: fluid_forces, params: {drag: drag}}
-  dem: {kind: stage, type: dem, params: {contact_law: contacts, slope: 0.1}}
+  dem: {kind: stage, type: dem, params: {contact_law: contacts}}
   fluid: {kind: stage, type: fluid_1d, params: {turbulence: mixing, bottom: 0.0, free_surface: 0.06, n_cells: 100, fluid_time_step: 1.0e-3,
           held_bed_spinup: )" + std::to_string(GetParam()) + R"(}}
 graph:

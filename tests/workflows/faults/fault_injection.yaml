@@ -8,6 +8,7 @@ parameters:
   fault: {default: nan_velocity, unit: "", doc: what the injector does}
   fault_step: {default: 400, unit: "1", doc: the step it does it at}
   fault_particle: {default: 123, unit: "1", doc: index of the particle}
+physics: {slope: 0.4452, fluid_density: 0.0}  # dry
 plugins: [contact_spring_dashpot, stage_dem, stage_granular_bed, averager_slices, test_nodes]
 components:
   contacts:
@@ -18,7 +19,7 @@ components:
     kind: stage
     type: granular_bed
     params: {d_small: 3.0e-3, d_large: 3.0e-3, n_small_layers: 4.0, n_large_layers: 0.0, domain_length_x: 0.02,
-             domain_length_y: 0.02, fluid_density: 0.0, slope: 0.4452}
+             domain_length_y: 0.02}
   injector:
     kind: stage
     type: fault_injector
@@ -26,7 +27,7 @@ components:
   dem:
     kind: stage
     type: dem
-    params: {contact_law: contacts, slope: 0.4452, sample_interval: 1.0e-3}
+    params: {contact_law: contacts, sample_interval: 1.0e-3}
   slices:
     kind: averager
     type: volume_slices

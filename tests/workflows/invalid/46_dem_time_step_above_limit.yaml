@@ -1,5 +1,5 @@
 # what: a DEM step above 0.3 t_c is refused before the run, with the limit
-# expect: 63:14: run.time_step: time step 5e-05 s is above the stable limit of 'dem' (2.915e-05 s per base step: DEM contacts, smallest binary contact time t_c = 9.717e-0
+# expect: 64:14: run.time_step: time step 5e-05 s is above the stable limit of 'dem' (2.915e-05 s per base step: DEM contacts, smallest binary contact time t_c = 9.717e-0
 # yaml-language-server: $schema=../schemas/workflow.schema.json
 #
 # Two 3 mm glass-like spheres (2500 kg/m^3) colliding without gravity: the
@@ -21,6 +21,7 @@ parameters:
   impact_angle_deg: {default: 0.0, unit: deg, doc: angle between the velocity and the line of centres}
   diameter: {default: 3.0e-3, unit: m, doc: sphere diameter}
 plugins: [contact_spring_dashpot, stage_binary_collision, stage_dem]
+physics: {gravity: 0.0}  # no gravity: the collision alone
 components:
   contacts:
     kind: contact_law
@@ -44,7 +45,7 @@ components:
   dem:
     kind: stage
     type: dem
-    params: {contact_law: contacts, gravity: 0.0, time_step_fraction: 0.01, sample_interval: 1.0e-5}
+    params: {contact_law: contacts, time_step_fraction: 0.01, sample_interval: 1.0e-5}
   probe:
     kind: post_processor
     type: collision_probe

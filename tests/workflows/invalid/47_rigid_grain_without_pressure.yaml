@@ -1,5 +1,5 @@
 # what: the rigid-grain stiffness rule without any P_max
-# expect: 43:3: components.dem: contact law 'contacts': the rigid-grain stiffness rule needs P_max, and this scene states none; set `max_pressure` or use `stiffness_rule:
+# expect: 44:3: components.dem: contact law 'contacts': the rigid-grain stiffness rule needs P_max, and this scene's mobile grains weigh nothing on its floor
 # yaml-language-server: $schema=../schemas/workflow.schema.json
 #
 # Two 3 mm glass-like spheres (2500 kg/m^3) colliding without gravity: the
@@ -21,6 +21,7 @@ parameters:
   impact_angle_deg: {default: 0.0, unit: deg, doc: angle between the velocity and the line of centres}
   diameter: {default: 3.0e-3, unit: m, doc: sphere diameter}
 plugins: [contact_spring_dashpot, stage_binary_collision, stage_dem]
+physics: {gravity: 0.0}  # no gravity: the collision alone
 components:
   contacts:
     kind: contact_law
@@ -43,7 +44,7 @@ components:
   dem:
     kind: stage
     type: dem
-    params: {contact_law: contacts, gravity: 0.0, time_step_fraction: 0.01, sample_interval: 1.0e-5}
+    params: {contact_law: contacts, time_step_fraction: 0.01, sample_interval: 1.0e-5}
   probe:
     kind: post_processor
     type: collision_probe

@@ -1,7 +1,8 @@
 # what: a fluid given both a free surface and the scene of a bedload bed
-# expect: 12:3: components.fluid: give the domain either by bottom/free_surface or by the scene input, not both
+# expect: 13:3: components.fluid: give the domain either by bottom/free_surface or by the scene input, not both
 format: bedload-workflow/1
 plugins: [contact_spring_dashpot, stage_bedload_bed, stage_fluid_1d, turbulence_mixing_length]
+physics: {slope: 0.1}
 components:
   contacts: {kind: contact_law, type: linear_spring_dashpot}
   mixing: {kind: turbulence_model, type: li_sawamoto}

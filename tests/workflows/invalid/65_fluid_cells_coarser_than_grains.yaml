@@ -1,7 +1,8 @@
 # what: fluid cells (which are also the averaging slices) coarser than the small diameter
-# expect: 12:3: components.fluid: n_cells: 20 cells over the bed and the flow (about 0.0917 m) are up to 0.00459 m high, coarser than the small diameter d_s = 0.003 m; the profiles would not resolve the grains: use n_cells >= 31
+# expect: 13:3: components.fluid: n_cells: 20 cells over the bed and the flow (about 0.0917 m) are up to 0.00459 m high, coarser than the small diameter d_s = 0.003 m; the profiles would not resolve the grains: use n_cells >= 31
 format: bedload-workflow/1
 plugins: [contact_spring_dashpot, stage_bedload_bed, stage_fluid_1d, turbulence_mixing_length]
+physics: {slope: 0.1}
 components:
   contacts: {kind: contact_law, type: linear_spring_dashpot}
   mixing: {kind: turbulence_model, type: li_sawamoto}

@@ -1,8 +1,9 @@
 # what: a box mistyped 1000 times too long: the bed would not fit in memory (refused before anything is allocated)
-# expect: 8:3: components.bed: the scene holds 1.51e+10 particles, about 3.01e+04 GB of memory; this machine has
+# expect: 9:3: components.bed: the scene holds 1.51e+10 particles, about 3.01e+04 GB of memory; this machine has
 format: bedload-workflow/1
 name: bed_only
 plugins: [contact_spring_dashpot, stage_bedload_bed]
+physics: {slope: 0.1}
 components:
   contacts: {kind: contact_law, type: linear_spring_dashpot}
   bed:

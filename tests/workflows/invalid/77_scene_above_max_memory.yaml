@@ -1,9 +1,10 @@
 # what: a scene above the memory limit given with --max-memory
-# expect: 9:3: components.bed: the scene holds 1.51e+04 particles, about 54 MB of memory; --max-memory allows 10 MB
+# expect: 10:3: components.bed: the scene holds 1.51e+04 particles, about 54 MB of memory; --max-memory allows 10 MB
 # args: --max-memory 0.01
 format: bedload-workflow/1
 name: bed_only
 plugins: [contact_spring_dashpot, stage_bedload_bed]
+physics: {slope: 0.1}
 components:
   contacts: {kind: contact_law, type: linear_spring_dashpot}
   bed:

@@ -10,12 +10,15 @@
 // list is rebuilt; between rebuilds a particle may sit up to half the Verlet
 // skin outside the box (see NeighbourList).
 //
-// The stage that produces the particles (a bed, a collision set-up) also
-// states the scene facts that the contact law's stiffness rule needs before
-// the run: the classes present and the largest static granular pressure.
+// The stage that produces the particles (a bed, a collision set-up) states
+// the scene before the run: the box, the walls and the classes with the number
+// of members each will have, so that a contact law can size its constants (a
+// stiffness from the bed's weight, say) and the runtime its time step before a
+// particle exists.
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -32,6 +35,7 @@ struct BEDLOAD_API ParticleClass {
   double diameter = 0.0;  // m
   double density = 0.0;   // kg/m^3
   bool fixed = false;     // members never move
+  std::size_t planned_count = 0;  // members the producing stage will add (known before the run)
 
   double volume() const;  // pi d^3 / 6
   double mass() const { return density * volume(); }
@@ -59,8 +63,6 @@ class BEDLOAD_API Particles : public PortData {
   PeriodicBox box;
   std::vector<Wall> walls;
   std::vector<ParticleClass> classes;
-  // Largest static granular pressure the contacts carry (Pa), 0 when the scene has none.
-  double max_pressure = 0.0;
   // Heights no mobile particle can reach in a sound run (m): below the rough
   // bottom, far above the free surface. The DEM stops the run when one does.
   double floor = -std::numeric_limits<double>::infinity();

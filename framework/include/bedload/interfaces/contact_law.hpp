@@ -24,7 +24,9 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "bedload/core/component.hpp"
@@ -102,9 +104,12 @@ class BEDLOAD_API ContactLaw : public Closure {
   static constexpr Kind kind = Kind::ContactLaw;
 
   // Before the run: checks that the scene allows the law (e.g. a stiffness rule
-  // needs the scene's pressure scale) and fixes scene-dependent constants.
+  // that weighs the planned grains) and fixes scene-dependent constants.
   // Throws std::invalid_argument with the reason when it cannot.
   virtual void prepare(const Particles& scene) = 0;
+  // The scene-dependent constants prepare() fixed, as (name, value in SI units), for the
+  // run's summary (e.g. the rigid-grain rule's {"max_pressure", P_max}).
+  virtual std::vector<std::pair<std::string, double>> resolvedConstants() const { return {}; }
   // Doubles of history the law keeps per contact (the rows of ContactPairs::history).
   virtual int historySize() const = 0;
   // Duration of a binary collision between spheres of the given radii and

@@ -65,9 +65,6 @@ struct BedLayers {
   // Diameter of the fixed bottom's spheres in `box`: `bottom_diameter`, or d_small when
   // the box holds small grains, else d_large.
   double bottomDiameterIn(const PeriodicBox& box) const;
-  // The largest static granular pressure, P_max = (rho_p - rho_f) phi_max |g| cos(a) H (Pa),
-  // for the rigid-grain stiffness rule; rho_f = 0 for a dry bed.
-  double maxPressure(double fluid_density, double gravity, double slope) const;
 };
 
 // Class indices of a bed's classes in a Particles (-1: class absent).
@@ -76,7 +73,8 @@ struct BedClasses {
 };
 
 // Declares the classes "bottom" (fixed), "small" and "large" (those with at least one
-// grain in the box, so no class exists for a rounding residue of layers).
+// grain in the box, so no class exists for a rounding residue of layers), each with
+// the number of spheres placeLooseBed will add.
 BedClasses addBedClasses(Particles& particles, const BedLayers& bed);
 // Places the rough bottom from z = 0 and the loose lattices of small, then large,
 // spheres above it; returns the number of mobile spheres of each class.
