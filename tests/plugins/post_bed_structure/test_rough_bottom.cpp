@@ -5,6 +5,12 @@
 //  - Basal slip and surface velocity are the mean v_x of the lowest and the
 //    highest layer's worth of grains (the layer rule): on a linear velocity
 //    profile v_x = a z they equal a times the mean height of those grains.
+//  - The median height weighs volume (a median by count fails the bidisperse
+//    case). Through the node: a bed that swells uniformly so that its median
+//    rises 0.6 d_l warns, one rising 0.3 d_l does not, nor one whose top three
+//    layers' worth of grains rise by up to 3 d_l (bedload); grains at rest at
+//    theta 0.45 warn that they never moved, not at theta 0.05, nor when the
+//    surface moves at twice the threshold of 1e-3 sqrt(g d_l).
 //  - The cause of the monodisperse reference's liquefaction, in a dry scene
 //    cheap enough for CI: three layers of 6 mm grains on a 0.42 incline. On a
 //    bottom of fixed spheres of their own diameter (the default) they stay at
@@ -21,12 +27,15 @@
 
 #include <cmath>
 #include <numbers>
+#include <functional>
 #include <random>
+#include <utility>
 
 #include "contact_spring_dashpot/linear_spring_dashpot.hpp"
 #include "post_bed_structure/bed_structure.hpp"
 #include "stage_dem/dem_stage.hpp"
 #include "stage_granular_bed/granular_bed.hpp"
+#include "bedload/runtime/run_context.hpp"
 #include "support/runs.hpp"
 
 namespace bedload {
@@ -107,6 +116,84 @@ run: {{time_step: auto, end_time: 2.5, seed: 1}}
   EXPECT_EQ(run.result.status, RunStatus::Completed) << run.result.message;
   const auto& particles = *std::dynamic_pointer_cast<Particles>(run.node("bed").output("particles"));
   return sampleBedStructure(particles, 0.0, 0.61);
+}
+
+TEST(BedStructure, MedianHeightWeighsVolume) {
+  Particles p;
+  p.box = {kLength, kLength};
+  const int small = p.addClass({"small", kDiameter, 2500.0, false});
+  const int large = p.addClass({"large", 2.0 * kDiameter, 2500.0, false});
+  for (int i = 0; i < 4; ++i) p.add(small, Eigen::Vector3d((i + 0.5) * kDiameter, 0.0, -0.02));
+  p.add(large, Eigen::Vector3d(0.03, 0.03, -0.01));  // 8 small grains' volume: half of it lies above -0.02
+  EXPECT_DOUBLE_EQ(sampleBedStructure(p, 0.0, 0.61).median_height, -0.01);
+}
+
+// bed_structure called every 0.1 s for 3 s on a bed of random heights in [-0.06, 0], whose grains
+// above z = -0.012 move at `surface_speed`; `deform` moves the grains' heights from t = 1.5 s on.
+nlohmann::json bedStructureSummary(double theta, double surface_speed, const std::function<double(double)>& deform) {
+  std::mt19937_64 generator(5);
+  auto particles = std::make_shared<Particles>(gridOfGrains(8, 0.0, &generator));
+  particles->velocity.setZero();
+  for (Eigen::Index i = 0; i < particles->position.cols(); ++i)
+    if (particles->position(2, i) > -0.012) particles->velocity(0, i) = surface_speed;
+  const Eigen::VectorXd rest = particles->position.row(2).transpose();
+  auto scene = std::make_shared<BedScene>();
+  scene->theta = theta;
+  scene->d_large = kDiameter;
+  scene->packing_fraction = 0.61;
+  scene->gravity = 9.81;
+  ParamSet params;
+  for (const auto& [name, value] : {std::pair{"window_layers", 2.5}, {"average_start", 0.0}, {"warning_window", 1.0},
+                                    {"layering_warning", 0.15}, {"slip_warning", 0.01}, {"swell_warning", 0.5},
+                                    {"motion_shields", 0.1}})
+    params.set(name, value);
+  plugins::BedStructure node(params);
+  node.setName("structure");
+  node.connectInput("particles", particles);
+  node.connectInput("scene", scene);
+  test::NodeContext node_context(0.1);
+  RunContext& context = node_context.get();
+  node.connected();
+  for (std::int64_t step = 0; step <= 30; ++step) {
+    context.advanceTo(step);
+    for (Eigen::Index i = 0; i < particles->position.cols(); ++i)
+      particles->position(2, i) = context.time() < 1.5 ? rest[i] : deform(rest[i]);
+    node.execute(context);
+  }
+  node.finalize(context);
+  return context.summary();
+}
+
+bool warns(const nlohmann::json& summary, const std::string& words) {
+  if (!summary.contains("warnings")) return false;
+  for (const auto& warning : summary["warnings"])
+    if (warning.get<std::string>().find(words) != std::string::npos) return true;
+  return false;
+}
+
+TEST(BedStructure, WarnsWhenTheBedSwellsNotWhenItsTopDilates) {
+  const double bottom = -0.06, moving = 0.1;
+  // Uniform swelling by a factor 1 + f about the bottom raises the median (about -0.03) by f * 0.03 = f * 5 d_l.
+  const auto swelling = [&](double f) { return [=](double z) { return bottom + (z - bottom) * (1.0 + f); }; };
+  const nlohmann::json swollen = bedStructureSummary(0.45, moving, swelling(0.12));
+  EXPECT_TRUE(warns(swollen, "the bed swells")) << swollen.dump();
+  EXPECT_NEAR(swollen.at("median_rise").get<double>() / kDiameter, 0.6, 0.05);
+  EXPECT_NEAR(swollen.at("swell_warning_time").get<double>(), 3.0, 1e-9);  // the first window swollen throughout
+  EXPECT_FALSE(warns(bedStructureSummary(0.45, moving, swelling(0.06)), "the bed swells"));
+  // Bedload: the grains of the top 3 d_l rise by up to 3 d_l, the rest stays packed.
+  const auto top_dilation = [](double z) { return z > -0.018 ? z + (z + 0.018) / 0.018 * 3.0 * kDiameter : z; };
+  const nlohmann::json transport = bedStructureSummary(0.45, moving, top_dilation);
+  EXPECT_FALSE(transport.contains("warnings")) << transport.dump();
+  EXPECT_LT(std::abs(transport.at("median_rise").get<double>()), 1e-12);
+}
+
+TEST(BedStructure, WarnsWhenTheGrainsNeverMoveAboveTheMotionThreshold) {
+  const auto still = [](double z) { return z; };
+  const double threshold = 1e-3 * std::sqrt(9.81 * kDiameter);
+  const nlohmann::json resting = bedStructureSummary(0.45, 0.0, still);
+  EXPECT_TRUE(warns(resting, "the grains never moved")) << resting.dump();
+  EXPECT_FALSE(bedStructureSummary(0.05, 0.0, still).contains("warnings"));  // below the threshold of motion
+  EXPECT_FALSE(bedStructureSummary(0.45, 2.0 * threshold, still).contains("warnings"));
 }
 
 TEST(RoughBottom, GrainsRestOnABottomOfTheirOwnSizeAndSlideOnSmallerSpheres) {
