@@ -31,6 +31,7 @@ add_library(bedload_framework SHARED
   src/io/output_store.cpp
   src/io/state_archive.cpp
   src/io/checkpoint.cpp
+  src/io/process_lock.cpp
   src/workflow/yaml_values.cpp
   src/workflow/loader.cpp
   src/workflow/parameters.cpp

@@ -14,6 +14,7 @@ set(BEDLOAD_UNIT_TESTS
   framework/core/test_registry.cpp
   framework/core/test_plugin_loader.cpp
   framework/core/test_port_access.cpp
+  framework/io/test_process_lock.cpp
   framework/workflow/test_workflow.cpp
   plugins/bed_common/test_regime_map.cpp
   plugins/post_transport_rate/test_transient.cpp)
@@ -120,6 +121,9 @@ add_test(NAME workflows.failures
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_failures.py ${BEDLOAD_EXE}
                  ${CMAKE_CURRENT_SOURCE_DIR}/workflows/faults/fault_injection.yaml ${PROJECT_SOURCE_DIR}/workflows
                  ${CMAKE_CURRENT_BINARY_DIR}/test_plugins)
+add_test(NAME workflows.locks
+         COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_locks.py ${BEDLOAD_EXE}
+                 ${PROJECT_SOURCE_DIR}/workflows ${CMAKE_CURRENT_SOURCE_DIR}/workflows/campaigns)
 add_test(NAME workflows.transport_rate
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_transport_rate.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows/coupled_bed.yaml)
@@ -129,10 +133,11 @@ add_test(NAME workflows.monodisperse_time_step
 set_tests_properties(workflows.invalid_corpus workflows.swap_closure workflows.shipped_run_check schemas.up_to_date
                      workflows.binary_collision workflows.coupled_balance workflows.transport_rate
                      workflows.additional_transport workflows.campaign workflows.restart workflows.branch workflows.failures
-                     workflows.monodisperse_time_step workflows.replicas workflows.physics PROPERTIES LABELS workflows)
+                     workflows.monodisperse_time_step workflows.replicas workflows.physics workflows.locks
+                     PROPERTIES LABELS workflows)
 # These run their cases on 2 threads (or 2 processes): ctest -j 2 gives them the machine.
 set_tests_properties(workflows.coupled_balance workflows.campaign workflows.restart workflows.branch workflows.shipped_run_check
-                     workflows.replicas PROPERTIES PROCESSORS 2)
+                     workflows.replicas workflows.locks PROPERTIES PROCESSORS 2)
 # Slow checks: ctest --test-dir build -L slow
 add_test(NAME slow.dry_incline
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_dry_incline.py ${BEDLOAD_EXE}

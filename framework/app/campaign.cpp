@@ -84,7 +84,7 @@ class CampaignRunner {
       log_->info("case {}: {}{}", runs_[k].label, resuming ? "resumed from its checkpoint" : "started", onRank(rank));
     };
     const auto finished = [this](std::size_t k, int rank, const std::string& outcome) {
-      if (outcome.rfind("failed", 0) == 0) log_->warn("case {}: {}{}", runs_[k].label, outcome, onRank(rank));
+      if (outcome != "completed" && outcome != "interrupted") log_->warn("case {}: {}{}", runs_[k].label, outcome, onRank(rank));
       else log_->info("case {}: {}{}", runs_[k].label, outcome, onRank(rank));
     };
 #ifdef BEDLOAD_HAVE_MPI
@@ -201,6 +201,8 @@ int campaignCommand(const CampaignArguments& arguments) {
     spec.common_sets.insert(spec.common_sets.end(), arguments.overrides.begin(), arguments.overrides.end());
     const auto out = arguments.out_dir.empty() ? std::filesystem::path("runs") / spec.name : arguments.out_dir;
     if (!arguments.slurm_dir.empty()) return emitSlurm(spec, arguments, out);
+    std::optional<ProcessLock> lock;  // the ranks of one campaign share it: rank 0 holds it
+    if (speaks) lock.emplace(lockFolder(out, "bedload campaign " + arguments.file.string()));
     CampaignRunner runner(std::move(spec), out, arguments.threads);
     if (arguments.collect) return runner.collect();
     installCampaignStopHandlers();

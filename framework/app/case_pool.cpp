@@ -92,6 +92,8 @@ std::string runOutcome(const std::filesystem::path& folder, const std::filesyste
   const int code = WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : 128 + WTERMSIG(wait_status);
   const std::string status = runStatus(folder);
   if (code == 0 && (status == "completed" || status == "interrupted")) return status;
+  if (const auto holder = ProcessLock::holderOf(folderLockFile(folder)))
+    return "not run: its folder is in use by " + holder->describe();
   return "failed: exit " + std::to_string(code) + ": " + lastLine(log);
 }
 

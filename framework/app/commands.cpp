@@ -197,6 +197,21 @@ nlohmann::json readRunSummary(const std::filesystem::path& run_dir) {
   }
 }
 
+std::filesystem::path folderLockFile(const std::filesystem::path& folder) { return folder / ".bedload.lock"; }
+
+ProcessLock lockFolder(const std::filesystem::path& folder, const std::string& what) {
+  std::filesystem::create_directories(folder);
+  auto taken = ProcessLock::acquire(folderLockFile(folder), what);
+  if (auto* holder = std::get_if<LockHolder>(&taken))
+    throw std::runtime_error(folder.string() + " is in use by " + holder->describe() +
+                             "; nothing was run: wait for it to end or stop it, or use another --out");
+  auto& lock = std::get<ProcessLock>(taken);
+  if (lock.previousHolder())
+    componentLogger("bedload")->info("{}: took over the lock of {}, which ended without letting go", folder.string(),
+                                     lock.previousHolder()->describe());
+  return std::move(lock);
+}
+
 std::string runStatus(const std::filesystem::path& run_dir) {
   const auto summary = readRunSummary(run_dir);
   return summary.is_object() ? summary.value("status", std::string()) : "";
@@ -237,6 +252,7 @@ int runCommand(const RunArguments& arguments) {
     options.out_dir = !arguments.out_dir.empty()   ? arguments.out_dir
                       : !options.restart.empty() ? options.restart.parent_path()
                                                  : std::filesystem::path("runs") / workflow.name;
+    const ProcessLock lock = lockFolder(options.out_dir, "bedload run " + arguments.workflow.string());
     options.threads = arguments.threads;
     options.until = arguments.until;
     options.checkpoint_every = arguments.checkpoint_every;

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bedload/core/registry.hpp"
+#include "bedload/io/process_lock.hpp"
 #include "bedload/workflow/workflow.hpp"
 
 namespace bedload::app {
@@ -46,6 +47,12 @@ Workflow loadWithSets(const std::filesystem::path& file, const std::vector<std::
 // A run folder's summary.json (null when missing or unreadable), and its status ("" without one).
 nlohmann::json readRunSummary(const std::filesystem::path& run_dir);
 std::string runStatus(const std::filesystem::path& run_dir);
+
+// The lock file of a run, ensemble or campaign folder (see process_lock.hpp).
+std::filesystem::path folderLockFile(const std::filesystem::path& folder);
+// Takes `folder` (created if need be) for this command, which does `what`; throws
+// std::runtime_error naming the live holder when another process has it.
+ProcessLock lockFolder(const std::filesystem::path& folder, const std::string& what);
 
 // Prints the results a reader looks for first, when the run has them (bedload scenes).
 void printHeadline(const nlohmann::json& summary, const std::filesystem::path& out_dir);

@@ -63,6 +63,8 @@ int replicasCommand(const RunArguments& arguments) {
     const auto out = arguments.out_dir.empty() ? std::filesystem::path("runs") / start.workflow_name : arguments.out_dir;
     const int threads_each = std::max(1, arguments.threads / arguments.replicas);
     const int slots = std::max(1, arguments.threads / threads_each);
+    const ProcessLock lock = lockFolder(out, fmt::format("bedload run {} --replicas {}", arguments.workflow.string(),
+                                                         arguments.replicas));
     auto log = componentLogger("bedload.replicas");
     std::vector<std::size_t> pending;
     for (std::size_t k = 0; k < seeds.size(); ++k)

@@ -13,6 +13,10 @@
 
 #include <unistd.h>
 
+#include <chrono>
+#include <optional>
+#include <thread>
+
 #include "bedload/dem/engine.hpp"
 #include "bedload/dem/slice_volumes.hpp"
 #include "bedload/runtime/run_context.hpp"
@@ -168,8 +172,10 @@ void BedloadBed::initialize(RunContext& context) {
              small, large, particles_->size() - small - large, 1e3 * bottomDiameter(), bed_.height(),
              bed_.n_small_layers, bed_.n_large_layers);
   std::filesystem::path file;
+  std::optional<ProcessLock> settling;  // held until the bed is in the cache
   if (!cache_folder_.empty()) {
     file = context.runDirectory().parent_path() / cache_folder_ / (cacheKey(context.seed()) + ".bin");
+    settling.emplace(lockBed(file, context));
     reused_ = load(file);
   }
   if (reused_) {
@@ -241,6 +247,21 @@ double BedloadBed::bedTop() const {
   for (std::size_t k = 0; k < phi.size(); ++k)
     if (phi[k] > 0.5 * bulk) top = k;
   return grid.centres()[top];
+}
+
+// The lock of the cached bed `file`, waiting while another run settles it.
+ProcessLock BedloadBed::lockBed(const std::filesystem::path& file, const RunContext& context) const {
+  std::filesystem::create_directories(file.parent_path());
+  const std::string lock_file = file.string() + ".lock";
+  bool told = false;
+  while (true) {
+    auto taken = ProcessLock::acquire(lock_file, "the run in " + context.runDirectory().string() + " settling this bed");
+    if (auto* lock = std::get_if<ProcessLock>(&taken)) return std::move(*lock);
+    if (!told)
+      log().info("waiting for {}: {}, to reuse it", file.string(), std::get<LockHolder>(taken).describe());
+    told = true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
 }
 
 bool BedloadBed::load(const std::filesystem::path& file) {

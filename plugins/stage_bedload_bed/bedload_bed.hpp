@@ -16,12 +16,15 @@
 //  - The settled bed is saved under `cache_folder` (relative to the run folder's
 //    parent, so the runs of a sweep share it) with a key from the bed parameters,
 //    the seed and the contact law's binary contact times; a later run with the
-//    same key reuses it bit for bit.
+//    same key reuses it bit for bit. A run settling a bed holds KEY.bin.lock
+//    (process_lock.hpp); another run wanting the same bed meanwhile (the cases
+//    of a sweep at other theta, say) waits for it and reuses it, so a bed is
+//    settled once and never written by two runs at once.
 //  - Shields forcing: `theta` (on d_l) sets the water depth above z = 0,
 //    h_w = theta (rho_p / rho_f - 1) d_l / sin(a), stated on the `scene` output
 //    with the fixed bottom (the lowest centre of the rough bottom: the fluid's
 //    no-slip wall), H and the interface z_i = -N_l d_l.
-// Scene facts: the classes and P_max = (rho_p - rho_f) phi_max g cos(a) H.
+// Scene facts: the classes, each with its planned count (a rigid-grain contact law weighs them).
 #pragma once
 
 #include <filesystem>
@@ -32,6 +35,7 @@
 #include "bedload/data/particles.hpp"
 #include "bedload/beds/packing.hpp"
 #include "bedload/interfaces/contact_law.hpp"
+#include "bedload/io/process_lock.hpp"
 
 namespace bedload::plugins {
 
@@ -61,6 +65,7 @@ class BedloadBed : public Node {
   double bedTop() const;
   void stateFixedBottom();
   bool load(const std::filesystem::path& file);
+  ProcessLock lockBed(const std::filesystem::path& file, const RunContext& context) const;
   void save(const std::filesystem::path& file) const;
 
   std::shared_ptr<ContactLaw> law_;
