@@ -32,6 +32,7 @@ add_library(bedload_framework SHARED
   src/io/state_archive.cpp
   src/io/checkpoint.cpp
   src/io/process_lock.cpp
+  src/io/disk_space.cpp
   src/workflow/yaml_values.cpp
   src/workflow/loader.cpp
   src/workflow/parameters.cpp

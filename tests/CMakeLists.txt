@@ -124,6 +124,10 @@ add_test(NAME workflows.failures
 add_test(NAME workflows.locks
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_locks.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows ${CMAKE_CURRENT_SOURCE_DIR}/workflows/campaigns)
+add_test(NAME workflows.disk_full
+         COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_disk_full.py ${BEDLOAD_EXE}
+                 ${PROJECT_SOURCE_DIR}/workflows)
+set_tests_properties(workflows.disk_full PROPERTIES SKIP_RETURN_CODE 77)  # needs root to mount a tmpfs
 add_test(NAME workflows.transport_rate
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_transport_rate.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows/coupled_bed.yaml)
@@ -134,7 +138,7 @@ set_tests_properties(workflows.invalid_corpus workflows.swap_closure workflows.s
                      workflows.binary_collision workflows.coupled_balance workflows.transport_rate
                      workflows.additional_transport workflows.campaign workflows.restart workflows.branch workflows.failures
                      workflows.monodisperse_time_step workflows.replicas workflows.physics workflows.locks
-                     PROPERTIES LABELS workflows)
+                     workflows.disk_full PROPERTIES LABELS workflows)
 # These run their cases on 2 threads (or 2 processes): ctest -j 2 gives them the machine.
 set_tests_properties(workflows.coupled_balance workflows.campaign workflows.restart workflows.branch workflows.shipped_run_check
                      workflows.replicas workflows.locks PROPERTIES PROCESSORS 2)

@@ -1,5 +1,11 @@
 // bedload: declare a coupled fluid-DEM experiment in YAML and run it.
 #include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "bedload/io/output_store.hpp"
 
 #include "bedload/version.hpp"
 #include "campaign.hpp"
@@ -14,6 +20,15 @@ void addRunOptions(CLI::App& command, bedload::app::RunArguments& arguments) {
   command.add_option("--max-memory", arguments.max_memory_gb,
                      "refuse a scene whose estimated memory exceeds this many GB (default: the machine's memory)")
       ->check(CLI::PositiveNumber);
+}
+
+// The exit code; after an HDF5 file failed to close (a full disk), the process ends
+// here without HDF5's exit handler, which would crash closing it again.
+int finish(int code) {
+  if (!bedload::hdf5CloseFailed()) return code;
+  spdlog::shutdown();
+  std::fflush(nullptr);
+  std::_Exit(code);
 }
 
 }  // namespace
@@ -86,9 +101,9 @@ int main(int argc, char** argv) {
     const int code = cli.exit(e);
     return code == 0 ? 0 : bedload::app::kInvalidInput;
   }
-  if (*run) return bedload::app::runCommand(run_arguments);
+  if (*run) return finish(bedload::app::runCommand(run_arguments));
   if (*check) return bedload::app::checkCommand(check_arguments);
   if (*plugins) return bedload::app::pluginsCommand(as_json, markdown_dir);
-  if (*campaign) return bedload::app::campaignCommand(campaign_arguments);
+  if (*campaign) return finish(bedload::app::campaignCommand(campaign_arguments));
   return bedload::app::schemaCommand(schema_dir);
 }

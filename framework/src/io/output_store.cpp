@@ -3,7 +3,10 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <atomic>
 #include <stdexcept>
+
+#include "hdf5_handles.hpp"
 
 namespace bedload {
 
@@ -29,14 +32,30 @@ bool exists(hid_t file, const std::string& path) {
 
 }  // namespace
 
+namespace hdf5 {
+
+namespace {
+std::atomic<bool> g_close_failed{false};
+}  // namespace
+
+herr_t closeRemembering(hid_t id, herr_t (*close)(hid_t)) {
+  const herr_t status = close(id);
+  if (status < 0) g_close_failed = true;
+  return status;
+}
+
+}  // namespace hdf5
+
+bool hdf5CloseFailed() { return hdf5::g_close_failed; }
+
 OutputStore::OutputStore(const std::filesystem::path& file) : file_(file) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   handle_ = checkId(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "create " + file.string());
 }
 
 OutputStore::~OutputStore() {
-  for (auto& [path, dataset] : growing_) H5Dclose(dataset);
-  if (handle_ >= 0) H5Fclose(handle_);
+  for (auto& [path, dataset] : growing_) hdf5::closeRemembering(dataset, H5Dclose);
+  if (handle_ >= 0) hdf5::closeRemembering(handle_, H5Fclose);
 }
 
 void OutputStore::createParentGroups(const std::string& path) {

@@ -15,6 +15,7 @@
 
 #include "bedload/core/logging.hpp"
 #include "bedload/io/checkpoint.hpp"
+#include "bedload/io/disk_space.hpp"
 #include "bedload/runtime/run_context.hpp"
 #include "bedload/version.hpp"
 
@@ -25,6 +26,8 @@
 namespace bedload {
 
 namespace {
+
+constexpr const char* kFreeSpaceAdvice = "free some space and continue with --resume";
 
 std::atomic<int> g_stop_signal{0};
 
@@ -310,11 +313,13 @@ class Runner {
       fail(result, e.what());
     } catch (const std::bad_alloc&) {  // outside the nodes' calls (restoring or writing the state)
       fail(result, "out of memory in the runtime: the machine could not give it the memory it asked for");
+    } catch (const std::exception& e) {  // an output that cannot be written
+      const auto full = diskFullReason(options_.out_dir);
+      fail(result, full ? fmt::format("{}: {}; {}", e.what(), *full, kFreeSpaceAdvice) : std::string(e.what()));
     }
     finalizeAll(result);
     result.summary = summary(result, secondsSince(start));
-    writeJsonAtomically(options_.out_dir / "summary.json", result.summary);
-    output_.flush();
+    writeSummary(result.summary);
     return result;
   }
 
@@ -325,7 +330,20 @@ class Runner {
     result.status = RunStatus::Failed;
     result.message = fmt::format("step {}, t = {:.6g} s: {}", context_.step(), context_.time(), reason);
     steps_done_ = context_.step();
-    saveFailedCheckpoint(result.message);
+    if (const auto full = diskFullReason(options_.out_dir))
+      log_->error("no checkpoint of the failed state: {}", *full);
+    else
+      saveFailedCheckpoint(result.message);
+  }
+
+  // summary.json and the last of profiles.h5, on a disk that may be full: a failure is logged, the run's status stands.
+  void writeSummary(const nlohmann::json& summary) {
+    try {
+      writeJsonAtomically(options_.out_dir / "summary.json", summary);
+      output_.flush();
+    } catch (const std::exception& e) {
+      log_->error("could not finish the outputs: {}", e.what());
+    }
   }
 
   void stepThrough(std::int64_t total_steps, double end_time) {
@@ -396,15 +414,26 @@ class Runner {
     }
   }
 
-  // A checkpoint that cannot be written (disk full) is reported; the run goes on.
+  // A checkpoint that cannot be written is removed and reported; the run goes on,
+  // unless the disk is full: then it stops (checkpoint.h5 stays the last good one).
   void saveCheckpoint(std::int64_t step) {
     try {
       writeCheckpoint(checkpointFile(), checkpointHeader(step), [this](const StateWriter& root) { saveState(root); });
       log_->info("checkpoint at step {}, t = {:.6g} s: {}", step, static_cast<double>(step) * workflow_.run.time_step,
                  checkpointFile().string());
     } catch (const std::exception& e) {
+      std::error_code ignored;
+      std::filesystem::remove(checkpointFile().string() + ".tmp", ignored);
+      if (const auto full = diskFullReason(options_.out_dir))
+        throw SimulationError(fmt::format("cannot write the checkpoint: {}; {}; {}", *full, lastCheckpointNote(),
+                                          kFreeSpaceAdvice));
       log_->error("could not write the checkpoint at step {}: {}", step, e.what());
     }
+  }
+
+  std::string lastCheckpointNote() const {
+    if (!std::filesystem::exists(checkpointFile())) return "no checkpoint was written before (--resume starts afresh)";
+    return checkpointFile().string() + " is the last good one";
   }
 
   // The state as the failure left it, for inspection; checkpoint.h5 stays the last good one.
@@ -606,9 +635,13 @@ RunResult runWorkflow(Workflow& workflow, const RunOptions& options) {
 
 void writeJsonAtomically(const std::filesystem::path& file, const nlohmann::json& value) {
   const auto temporary = file.string() + ".tmp";
-  {
-    std::ofstream out(temporary);
-    out << value.dump(2) << '\n';
+  std::ofstream out(temporary);
+  out << value.dump(2) << '\n';
+  out.close();
+  if (!out) {  // a full disk: the previous file stays
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    throw std::runtime_error("cannot write " + file.string());
   }
   std::filesystem::rename(temporary, file);
 }

@@ -38,6 +38,12 @@ class BEDLOAD_API OutputStore {
   std::map<std::string, std::int64_t> growing_;  // open appendable datasets
 };
 
+// Whether an HDF5 file or object of this process failed to close (a full disk
+// leaves HDF5 unable to flush it). HDF5 then keeps it open, and its exit
+// handler crashes closing it again: a program should end with std::_Exit once
+// its own files are closed.
+BEDLOAD_API bool hdf5CloseFailed();
+
 // The 1-D double dataset `path` of a finished run's HDF5 file (e.g. /profiles/vx);
 // throws std::runtime_error naming the file and the dataset when either is missing.
 BEDLOAD_API std::vector<double> readDoubles(const std::filesystem::path& file, const std::string& path);
