@@ -143,6 +143,10 @@ set_tests_properties(workflows.invalid_corpus workflows.swap_closure workflows.s
 set_tests_properties(workflows.coupled_balance workflows.campaign workflows.restart workflows.branch workflows.shipped_run_check
                      workflows.replicas workflows.locks PROPERTIES PROCESSORS 2)
 # Slow checks: ctest --test-dir build -L slow
+add_test(NAME slow.soak
+         COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/soak_restart.py ${BEDLOAD_EXE}
+                 ${PROJECT_SOURCE_DIR}/workflows)
+set_tests_properties(slow.soak PROPERTIES LABELS slow PROCESSORS 2 TIMEOUT 14400)
 add_test(NAME slow.dry_incline
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_dry_incline.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows/dry_incline.yaml)
