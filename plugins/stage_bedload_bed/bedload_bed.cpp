@@ -298,6 +298,12 @@ void BedloadBed::save(const std::filesystem::path& file) const {
     out.write(reinterpret_cast<const char*>(particles_->position.data()),
               static_cast<std::streamsize>(sizeof(double) * 3 * count));
     out.write(reinterpret_cast<const char*>(&bed_top_), sizeof(bed_top_));
+    out.close();
+    if (!out) {  // a full disk: never rename half a bed into the cache
+      std::error_code ignored;
+      std::filesystem::remove(temporary, ignored);
+      throw std::runtime_error("cannot write the settled bed " + file.string());
+    }
   }
   std::filesystem::rename(temporary, file);
 }

@@ -61,13 +61,17 @@ void writeCheckpoint(const std::filesystem::path& file, const CheckpointHeader& 
                      const std::function<void(const StateWriter&)>& body) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const std::filesystem::path temporary = file.string() + ".tmp";
-  {
+  try {
     const hid_t id = H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     if (id < 0) throw CheckpointError("cannot create " + temporary.string());
     const StateWriter root(hdf5::sharedId(id, H5Fclose), temporary, "/");
     writeHeader(root, header);
     body(root);
     if (H5Fflush(id, H5F_SCOPE_GLOBAL) < 0) throw CheckpointError("cannot flush " + temporary.string());
+  } catch (...) {  // a half-written file would hold the space of a full disk
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    throw;
   }
   syncToDisk(temporary);
   std::filesystem::rename(temporary, file);

@@ -414,7 +414,7 @@ class Runner {
     }
   }
 
-  // A checkpoint that cannot be written is removed and reported; the run goes on,
+  // A checkpoint that cannot be written is reported (writeCheckpoint removes it); the run goes on,
   // unless the disk is full: then it stops (checkpoint.h5 stays the last good one).
   void saveCheckpoint(std::int64_t step) {
     try {
@@ -422,8 +422,6 @@ class Runner {
       log_->info("checkpoint at step {}, t = {:.6g} s: {}", step, static_cast<double>(step) * workflow_.run.time_step,
                  checkpointFile().string());
     } catch (const std::exception& e) {
-      std::error_code ignored;
-      std::filesystem::remove(checkpointFile().string() + ".tmp", ignored);
       if (const auto full = diskFullReason(options_.out_dir))
         throw SimulationError(fmt::format("cannot write the checkpoint: {}; {}; {}", *full, lastCheckpointNote(),
                                           kFreeSpaceAdvice));
