@@ -125,9 +125,32 @@ class SpecReader {
 
   void readSizeRatio(const YAML::Node& node, CampaignSpec& spec) {
     if (!node) return;
+    checkKeys(node, "size_ratio", {"theta", "n_large_layers", "d_small", "box_length"});
     spec.size_theta = number(node["theta"], "size_ratio.theta", 0.0);
     spec.size_layers = number(node["n_large_layers"], "size_ratio.n_large_layers", 0.0);
     spec.small_diameters = numbers(node["d_small"], "size_ratio.d_small");
+    if (node["box_length"]) spec.size_box_length = positive(node["box_length"], "size_ratio.box_length");
+  }
+
+  // Every key of the mapping `node` is one of `valid`.
+  void checkKeys(const YAML::Node& node, const std::string& path, const std::vector<std::string>& valid) {
+    if (!node.IsMap()) {
+      error(node, path, "expected a mapping with keys " + joinNames(valid));
+      return;
+    }
+    for (const auto& item : node)
+      if (std::find(valid.begin(), valid.end(), item.first.Scalar()) == valid.end())
+        error(item.first, path + "." + item.first.Scalar(),
+              "unknown key" + didYouMean(item.first.Scalar(), valid) + "; valid keys: " + joinNames(valid));
+  }
+
+  double positive(const YAML::Node& node, const std::string& path) {
+    const auto value = scalarAsDouble(node);
+    if (!value || !(*value > 0.0)) {
+      error(node, path, fmt::format("expected a number > 0, got {}", describeNode(node)));
+      return 1.0;
+    }
+    return *value;
   }
 
   void readThresholds(const YAML::Node& node, RegimeThresholds& thresholds) {
@@ -174,11 +197,14 @@ std::vector<CaseSpec> casesOf(const CampaignSpec& spec) {
     for (const double layers : spec.layers)
       add("theta" + numberText(theta) + "_nl" + numberText(layers),
           {"theta=" + numberText(theta), "n_large_layers=" + numberText(layers)}, theta, layers);
-  for (const double d_small : spec.small_diameters)
+  for (const double d_small : spec.small_diameters) {
+    std::vector<std::string> sets = {"theta=" + numberText(spec.size_theta),
+                                     "n_large_layers=" + numberText(spec.size_layers), "d_small=" + numberText(d_small)};
+    // The same box in metres for every size ratio: the workflow's box is in small diameters.
+    if (spec.size_box_length > 0.0) sets.push_back(fmt::format("domain_length={:.17g}", spec.size_box_length / d_small));
     add("ds" + numberText(d_small) + "_theta" + numberText(spec.size_theta) + "_nl" + numberText(spec.size_layers),
-        {"theta=" + numberText(spec.size_theta), "n_large_layers=" + numberText(spec.size_layers),
-         "d_small=" + numberText(d_small)},
-        spec.size_theta, spec.size_layers);
+        sets, spec.size_theta, spec.size_layers);
+  }
   return cases;
 }
 

@@ -6,6 +6,8 @@
 //   set: {average_time: 2.0}               # overrides of every case (NAME or COMPONENT.PARAM)
 //   grid: {theta: [0.3, 0.45], n_large_layers: [1, 2]}
 //   size_ratio: {theta: 0.45, n_large_layers: 2, d_small: [2.4e-3, 4.0e-3]}   # optional, d_large fixed
+//               box_length: 0.09          # optional (m): one box for every size ratio (sets domain_length,
+//                                         # the workflow's box in small diameters, to box_length / d_small)
 //   reference: {mixture: monodisperse}     # what turns a case into its monodisperse reference
 //   threads_per_case: 1
 //   replicas: 1                            # beds (seeds) per case, averaged into one result (ensemble.hpp)
@@ -43,6 +45,7 @@ struct CampaignSpec {
   std::vector<double> thetas, layers;
   double size_theta = 0.0, size_layers = 0.0;
   std::vector<double> small_diameters;
+  double size_box_length = 0.0;  // m: the size-ratio cases' box (domain_length = it / d_small); 0: the workflow's
   int threads_per_case = 1;
   int replicas = 1;  // runs per case with seeds seed, seed + 1, ...; their ensemble is the case's result
   double checkpoint_every = 10.0;  // simulated seconds

@@ -11,7 +11,10 @@ size ratios, and their references), shortened to 0.15 s a case with --set:
   still run and their rows say failed, naming the reference and its cause;
 - `--emit-slurm DIR` writes scripts that pass `bash -n`, one array task per case,
   and task 0 run by hand (SLURM_ARRAY_TASK_ID=0) gives the campaign's results
-  for that case; `--collect` rebuilds the same table from the case folders.
+  for that case; `--collect` rebuilds the same table from the case folders;
+- `size_ratio.box_length` gives every size-ratio case and its reference the same
+  box in metres (domain_length = box_length / d_small, the grid's cases keep
+  theirs), and a misspelled key of `size_ratio` is refused at its line.
 
 usage: check_campaign.py BEDLOAD WORKFLOW_DIR CAMPAIGN_DIR [MPIEXEC]"""
 import csv
@@ -127,6 +130,31 @@ def check_slurm(bedload, spec, out, folder, table, problems):
         problems.append(f"--collect (exit {code}) gives another table than the campaign")
 
 
+def check_box_length(bedload, spec, folder, problems):
+    """The size-ratio cases' box fixed in metres (read from the emitted case workflows; nothing runs)."""
+    text = spec.read_text().replace("  d_small: [4.0e-3, 3.5e-3]", "  d_small: [4.0e-3, 3.5e-3]\n  box_length: 0.027")
+    fixed = Path(folder) / "box_length.yaml"
+    fixed.write_text(text.replace("workflow: quickstart.yaml", f"workflow: {spec.parent / 'quickstart.yaml'}"))
+    slurm = Path(folder) / "box_slurm"
+    emitted = subprocess.run([bedload, "campaign", str(fixed), "--out", str(Path(folder) / "box"), "--emit-slurm",
+                              str(slurm)], capture_output=True, text=True)
+    lengths, expected = {}, {}  # domain_length (in small diameters) of each case, and what it should be
+    for case in sorted((slurm / "cases").glob("*.yaml")) if emitted.returncode == 0 else []:
+        text = case.read_text()
+        lengths[case.stem] = float(re.search(r"domain_length: \{default: ([0-9.e+-]+)", text).group(1))
+        d_small = re.search(r"d_small: \{default: ([0-9.e+-]+)", text)
+        expected[case.stem] = 0.027 / float(d_small.group(1)) if d_small else 9.0  # the grid's: the campaign's set
+    print("domain_length with size_ratio.box_length 0.027 m:", lengths)
+    if len(lengths) != 8 or any(abs(lengths[name] - expected[name]) > 1e-12 * expected[name] for name in lengths):
+        problems.append(f"size_ratio.box_length: domain_length {lengths}, expected {expected}\n{emitted.stderr}")
+    misspelled = Path(folder) / "box_misspelled.yaml"
+    misspelled.write_text(fixed.read_text().replace("box_length", "box_lenght"))
+    refused = subprocess.run([bedload, "campaign", str(misspelled), "--emit-slurm", str(Path(folder) / "never")],
+                             capture_output=True, text=True)
+    if refused.returncode != 2 or "size_ratio.box_lenght: unknown key (did you mean 'box_length'?)" not in refused.stderr:
+        problems.append(f"a misspelled size_ratio key: exit {refused.returncode}\n{refused.stderr}")
+
+
 def main():
     bedload, workflows, campaigns = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])
     mpiexec = sys.argv[4] if len(sys.argv) > 4 and sys.argv[4] else None
@@ -149,6 +177,7 @@ def main():
                 problems.append(f"mpirun -n 2 (exit {code}) gives another table than the campaign on one machine\n{log}")
         check_resume(bedload, spec, folder, table, mpiexec, problems)
         check_slurm(bedload, spec, out, folder, table, problems)
+        check_box_length(bedload, spec, folder, problems)
 
         out = Path(folder) / "failing"
         code, log = campaign(bedload, campaigns / "tiny_failing_reference.yaml", out, SHARED_BEDS)
