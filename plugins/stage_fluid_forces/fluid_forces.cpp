@@ -77,23 +77,30 @@ void FluidForces::placeSpheres() {
 // in blocks of particles whose sums are added in block order (the same values
 // for a given thread count).
 template <class Weight>
-void FluidForces::depositInBlocks(Weight&& weight, std::vector<double>& out) const {
-  const int blocks = omp_get_max_threads();
-  std::vector<ColumnIntegrals::Deposit> parts(static_cast<std::size_t>(blocks), ColumnIntegrals::Deposit(*column_));
-#pragma omp parallel num_threads(blocks)
+void FluidForces::depositInBlocks(Weight&& weight, std::vector<double>& out) {
+  prepareDeposits();
+#pragma omp parallel num_threads(static_cast<int>(first_deposits_.size()))
   {
-    ColumnIntegrals::Deposit& part = parts[static_cast<std::size_t>(omp_get_thread_num())];
+    ColumnIntegrals::Deposit& part = first_deposits_[static_cast<std::size_t>(omp_get_thread_num())];
     const ItemRange share = threadShare(placement_.size());
     for (std::size_t i = share.begin; i < share.end; ++i)
       if (isWet(i)) part.add(placement_[i], weight(i));
   }
-  for (auto& part : parts) part.finish(out);
+  for (auto& part : first_deposits_) part.finish(out);
+}
+
+// One pair of deposits per thread, on the current column (kept from step to step).
+void FluidForces::prepareDeposits() {
+  const auto blocks = static_cast<std::size_t>(omp_get_max_threads());
+  if (first_deposits_.size() == blocks) return;
+  first_deposits_.clear(), second_deposits_.clear();
+  for (std::size_t b = 0; b < blocks; ++b) first_deposits_.emplace_back(*column_), second_deposits_.emplace_back(*column_);
 }
 
 // Deposits each wet sphere's weight(p) into the cells it samples: sum_p weight(p) w_pk,
 // w_pk = V_pk / V_p, or (centre_cell) all of it into the cell of its centre, in particle order.
 template <class Weight>
-void FluidForces::depositShares(Weight&& weight, std::vector<double>& out) const {
+void FluidForces::depositShares(Weight&& weight, std::vector<double>& out) {
   if (!centre_sampling_) {
     depositInBlocks([&](std::size_t i) { return weight(i) / placement_[i].volume; }, out);
     return;
@@ -114,13 +121,26 @@ double FluidForces::seenBy(const ColumnIntegrals::Moments& profile, std::size_t 
 
 void FluidForces::execute(RunContext& context) {
   const double dt = context.nodeTimeStep();
-  Particles& p = *particles_;
   // The fluid may build its grid in its own initialize (from a bed scene), after this one.
   if (exchange_->solid_fraction.size() != fluid_->grid.cells()) exchange_->resize(fluid_->grid.cells());
-  if (!column_ || column_->cells() != fluid_->grid.cells()) column_.emplace(fluid_->grid);
+  if (!column_ || column_->cells() != fluid_->grid.cells()) {
+    column_.emplace(fluid_->grid);
+    first_deposits_.clear(), second_deposits_.clear();
+  }
   placeSpheres();
-  const auto velocity = column_->moments(fluid_->velocity);
-  const auto solid_fraction = column_->moments(exchange_->solid_fraction);
+  sampleFluid();
+  drag_->dragFactors(speed_, diameter_, phi_, {fluid_->density, fluid_->kinematic_viscosity}, beta_);
+  applyDrag(dt);
+  deliverCorrection(dt);
+  addForces(dt);
+  exchange_->elapsed += dt;
+}
+
+// What each sphere sees of the fluid: its velocity u_p, the relative speed |u_p e_x - v_p| and phi_p.
+void FluidForces::sampleFluid() {
+  const Particles& p = *particles_;
+  column_->moments(fluid_->velocity, velocity_moments_);
+  column_->moments(exchange_->solid_fraction, solid_fraction_moments_);
   const std::size_t n = p.size();
   speed_.resize(n), diameter_.resize(n), phi_.resize(n), beta_.resize(n);
   fluid_velocity_.assign(n, 0.0);
@@ -129,34 +149,68 @@ void FluidForces::execute(RunContext& context) {
   for (std::size_t i = 0; i < n; ++i) {
     double phi = 0.0;
     if (isWet(i)) {
-      fluid_velocity_[i] = seenBy(velocity, i);
-      phi = seenBy(solid_fraction, i);
+      fluid_velocity_[i] = seenBy(velocity_moments_, i);
+      phi = seenBy(solid_fraction_moments_, i);
     }
     const auto c = static_cast<Eigen::Index>(i);
     speed_[i] = (Eigen::Vector3d(fluid_velocity_[i], 0.0, 0.0) - p.velocity.col(c)).norm();
     diameter_[i] = 2.0 * p.radius[i];
     phi_[i] = std::min(imposed_hindrance_ ? imposed_solid_fraction_ : phi, 0.74);
   }
-  drag_->dragFactors(speed_, diameter_, phi_, {fluid_->density, fluid_->kinematic_viscosity}, beta_);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+}
+
+// The drag f = beta_p (u_p e_x - v_p) on each sphere, and what it exchanges with
+// the cells it samples: the momentum f_x dt and the drag coefficient beta_p dt,
+// deposited in the same pass (w_pk shares), per block of particles in block order.
+void FluidForces::applyDrag(double dt) {
+  Particles& p = *particles_;
+  const std::size_t n = p.size();
+  const auto drag_on = [&](std::size_t i) {
     const auto c = static_cast<Eigen::Index>(i);
     const double beta = isWet(i) ? beta_[i] : 0.0;
-    const Eigen::Vector3d drag = beta * (Eigen::Vector3d(fluid_velocity_[i], 0.0, 0.0) - p.velocity.col(c));
-    p.fluid_drag.col(c) = drag;
+    p.fluid_drag.col(c) = beta * (Eigen::Vector3d(fluid_velocity_[i], 0.0, 0.0) - p.velocity.col(c));
+  };
+  if (centre_sampling_) {
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) drag_on(i);
+    depositShares([&](std::size_t i) { return p.fluid_drag(0, static_cast<Eigen::Index>(i)) * dt; }, exchange_->momentum);
+    depositShares([&](std::size_t i) { return beta_[i] * dt; }, exchange_->drag_coefficient);
+    return;
   }
-  depositShares([&](std::size_t i) { return p.fluid_drag(0, static_cast<Eigen::Index>(i)) * dt; }, exchange_->momentum);
-  depositShares([&](std::size_t i) { return beta_[i] * dt; }, exchange_->drag_coefficient);
-  deliverCorrection(dt);
-  // The one place the force is written; the ledger counts its drag part (summed in particle order).
+  prepareDeposits();
+#pragma omp parallel num_threads(static_cast<int>(first_deposits_.size()))
+  {
+    const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+    ColumnIntegrals::Deposit& momentum = first_deposits_[thread];
+    ColumnIntegrals::Deposit& coefficient = second_deposits_[thread];
+    const ItemRange share = threadShare(n);
+    for (std::size_t i = share.begin; i < share.end; ++i) {
+      drag_on(i);
+      if (!isWet(i)) continue;
+      const ColumnIntegrals::Placement& sphere = placement_[i];
+      momentum.add(sphere, p.fluid_drag(0, static_cast<Eigen::Index>(i)) * dt / sphere.volume);
+      coefficient.add(sphere, beta_[i] * dt / sphere.volume);
+    }
+  }
+  for (auto& part : first_deposits_) part.finish(exchange_->momentum);
+  for (auto& part : second_deposits_) part.finish(exchange_->drag_coefficient);
+}
+
+// The one place the force is written: drag and buoyancy; the ledger counts the drag part (summed in particle order).
+void FluidForces::addForces(double dt) {
+  Particles& p = *particles_;
+  const std::size_t n = p.size();
+  class_volume_.resize(p.classes.size());
+  for (std::size_t k = 0; k < p.classes.size(); ++k) class_volume_[k] = p.classes[k].volume();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const auto c = static_cast<Eigen::Index>(i);
-    const double wet_volume = isWet(i) ? p.classes[static_cast<std::size_t>(p.class_index[i])].volume() : 0.0;
+    const double wet_volume = isWet(i) ? class_volume_[static_cast<std::size_t>(p.class_index[i])] : 0.0;
     p.external_force.col(c) += p.fluid_drag.col(c) + wet_volume * buoyancy_per_volume_;
   }
-  for (std::size_t i = 0; i < n; ++i) exchange_->given_total += p.fluid_drag(0, static_cast<Eigen::Index>(i)) * dt;
-  exchange_->elapsed += dt;
+  double given = exchange_->given_total;
+  for (std::size_t i = 0; i < n; ++i) given += p.fluid_drag(0, static_cast<Eigen::Index>(i)) * dt;
+  exchange_->given_total = given;
 }
 
 // Hands the fluid's correction of each cell to the grains that sample it, in proportion to w_pk beta_p.

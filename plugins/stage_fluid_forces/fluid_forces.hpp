@@ -52,10 +52,14 @@ class FluidForces : public Node {
 
  private:
   void placeSpheres();
+  void sampleFluid();
+  void applyDrag(double dt);
+  void addForces(double dt);
+  void prepareDeposits();
   template <class Weight>
-  void depositInBlocks(Weight&& weight, std::vector<double>& out) const;
+  void depositInBlocks(Weight&& weight, std::vector<double>& out);
   template <class Weight>
-  void depositShares(Weight&& weight, std::vector<double>& out) const;
+  void depositShares(Weight&& weight, std::vector<double>& out);
   std::size_t centreCell(std::size_t i) const;
   double seenBy(const ColumnIntegrals::Moments& profile, std::size_t i) const;
   void deliverCorrection(double dt);
@@ -72,6 +76,11 @@ class FluidForces : public Node {
   std::vector<ColumnIntegrals::Placement> placement_;  // of each sphere, this step
   Eigen::Vector3d buoyancy_per_volume_ = Eigen::Vector3d::Zero();
   std::vector<double> speed_, diameter_, phi_, beta_, fluid_velocity_;
+  // Kept from step to step so that a step allocates nothing: the profiles' prefix
+  // moments, a pair of deposits per thread, the volume of each class.
+  ColumnIntegrals::Moments velocity_moments_, solid_fraction_moments_;
+  std::vector<ColumnIntegrals::Deposit> first_deposits_, second_deposits_;
+  std::vector<double> class_volume_;
 };
 
 void registerStageFluidForces(Registrar& registrar);

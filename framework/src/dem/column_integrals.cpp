@@ -69,14 +69,18 @@ ColumnIntegrals::Placement ColumnIntegrals::place(double z0, double r) const {
 }
 
 ColumnIntegrals::Moments ColumnIntegrals::moments(const std::vector<double>& profile) const {
-  Moments moments;
-  moments.value = profile;
+  Moments out;
+  moments(profile, out);
+  return out;
+}
+
+void ColumnIntegrals::moments(const std::vector<double>& profile, Moments& out) const {
+  out.value = profile;
   for (std::size_t j = 0; j < 3; ++j) {
-    auto& prefix = moments.prefix[j];
+    auto& prefix = out.prefix[j];
     prefix.assign(profile.size() + 1, 0.0);
     for (std::size_t k = 0; k < profile.size(); ++k) prefix[k + 1] = prefix[k] + profile[k] * cell_moments_[j][k];
   }
-  return moments;
 }
 
 double ColumnIntegrals::integrate(const Moments& moments, const Placement& sphere) const {
@@ -119,6 +123,9 @@ void ColumnIntegrals::Deposit::finish(std::vector<double>& out) {
     }
     out[k] += direct_[k] + inner;
   }
+  for (auto& steps : coefficient_steps_) std::fill(steps.begin(), steps.end(), 0.0);
+  std::fill(covering_steps_.begin(), covering_steps_.end(), 0);
+  std::fill(direct_.begin(), direct_.end(), 0.0);
 }
 
 }  // namespace bedload

@@ -62,5 +62,24 @@ TEST(ColumnIntegrals, MatchCellByCellCapsOnAStretchedGrid) {
   expectSameSums(Grid1D::stretched(0.0, 0.06, 80, 1.03));
 }
 
+// finish() leaves the deposit empty: the fluid-force stage keeps its deposits
+// from step to step, so a second sum must equal a first one bit for bit (a
+// deposit that kept its sums would double every cell), and finishing an empty
+// deposit adds exactly nothing.
+TEST(ColumnIntegrals, DepositIsEmptyAfterFinish) {
+  const Grid1D grid = Grid1D::uniform(0.0, 0.06, 100);
+  const ColumnIntegrals column(grid);
+  ColumnIntegrals::Deposit deposit(column);
+  std::vector<std::vector<double>> sums(2, std::vector<double>(grid.cells(), 0.0));
+  for (auto& sum : sums) {
+    for (const auto& [z, r] : spheres()) deposit.add(column.place(z, r), 1.0 + z);
+    deposit.finish(sum);
+  }
+  EXPECT_EQ(sums[0], sums[1]);
+  std::vector<double> untouched = sums[0];
+  deposit.finish(untouched);
+  EXPECT_EQ(untouched, sums[0]);
+}
+
 }  // namespace
 }  // namespace bedload

@@ -50,11 +50,13 @@ class BEDLOAD_API ColumnIntegrals {
     std::vector<double> value;                  // q_k
   };
   Moments moments(const std::vector<double>& profile) const;
+  void moments(const std::vector<double>& profile, Moments& out) const;  // the same, into `out`'s storage
 
   // sum_k q_k V_k of a placed sphere.
   double integrate(const Moments& moments, const Placement& sphere) const;
 
-  // out_k += sum over the added spheres of weight V_k (one finish() per Deposit).
+  // out_k += sum over the added spheres of weight V_k; finish() adds them to
+  // `out` and leaves the deposit empty, ready for the next sum.
   class Deposit {
    public:
     explicit Deposit(const ColumnIntegrals& column);
