@@ -33,10 +33,7 @@ class SpecReader {
       throw InputError({name_, e.mark.line + 1, e.mark.column + 1}, "", "YAML: " + e.msg);
     }
     if (!root.IsMap()) throw InputError({name_, 1, 1}, "", "a campaign must be a mapping");
-    for (const auto& item : root)
-      if (std::find(kCampaignKeys.begin(), kCampaignKeys.end(), item.first.Scalar()) == kCampaignKeys.end())
-        error(item.first, item.first.Scalar(), "unknown key" + didYouMean(item.first.Scalar(), kCampaignKeys) +
-                                                   "; valid keys: " + joinNames(kCampaignKeys));
+    checkKeys(root, "", kCampaignKeys);
     if (!root["format"] || root["format"].Scalar() != kCampaignFormat)
       error(root["format"] ? root["format"] : root, "format", std::string("expected ") + kCampaignFormat);
     CampaignSpec spec;
@@ -132,7 +129,7 @@ class SpecReader {
     if (node["box_length"]) spec.size_box_length = positive(node["box_length"], "size_ratio.box_length");
   }
 
-  // Every key of the mapping `node` is one of `valid`.
+  // Every key of the mapping `node` (at `path`, "" for the file's top level) is one of `valid`.
   void checkKeys(const YAML::Node& node, const std::string& path, const std::vector<std::string>& valid) {
     if (!node.IsMap()) {
       error(node, path, "expected a mapping with keys " + joinNames(valid));
@@ -140,7 +137,7 @@ class SpecReader {
     }
     for (const auto& item : node)
       if (std::find(valid.begin(), valid.end(), item.first.Scalar()) == valid.end())
-        error(item.first, path + "." + item.first.Scalar(),
+        error(item.first, path.empty() ? item.first.Scalar() : path + "." + item.first.Scalar(),
               "unknown key" + didYouMean(item.first.Scalar(), valid) + "; valid keys: " + joinNames(valid));
   }
 

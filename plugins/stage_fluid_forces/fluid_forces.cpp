@@ -78,23 +78,27 @@ void FluidForces::placeSpheres() {
 // for a given thread count).
 template <class Weight>
 void FluidForces::depositInBlocks(Weight&& weight, std::vector<double>& out) {
-  prepareDeposits();
-#pragma omp parallel num_threads(static_cast<int>(first_deposits_.size()))
-  {
-    ColumnIntegrals::Deposit& part = first_deposits_[static_cast<std::size_t>(omp_get_thread_num())];
-    const ItemRange share = threadShare(placement_.size());
-    for (std::size_t i = share.begin; i < share.end; ++i)
-      if (isWet(i)) part.add(placement_[i], weight(i));
-  }
+  forEachInBlocks([&](std::size_t i, ColumnIntegrals::Deposit& part, ColumnIntegrals::Deposit&) {
+    if (isWet(i)) part.add(placement_[i], weight(i));
+  });
   for (auto& part : first_deposits_) part.finish(out);
 }
 
-// One pair of deposits per thread, on the current column (kept from step to step).
-void FluidForces::prepareDeposits() {
+// body(i, first, second) for every sphere, each thread over its contiguous block
+// of spheres with its own pair of deposits (kept from step to step, on the current column).
+template <class Body>
+void FluidForces::forEachInBlocks(Body&& body) {
   const auto blocks = static_cast<std::size_t>(omp_get_max_threads());
-  if (first_deposits_.size() == blocks) return;
-  first_deposits_.clear(), second_deposits_.clear();
-  for (std::size_t b = 0; b < blocks; ++b) first_deposits_.emplace_back(*column_), second_deposits_.emplace_back(*column_);
+  if (first_deposits_.size() != blocks) {
+    first_deposits_.clear(), second_deposits_.clear();
+    for (std::size_t b = 0; b < blocks; ++b) first_deposits_.emplace_back(*column_), second_deposits_.emplace_back(*column_);
+  }
+#pragma omp parallel num_threads(static_cast<int>(blocks))
+  {
+    const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+    const ItemRange share = threadShare(placement_.size());
+    for (std::size_t i = share.begin; i < share.end; ++i) body(i, first_deposits_[thread], second_deposits_[thread]);
+  }
 }
 
 // Deposits each wet sphere's weight(p) into the cells it samples: sum_p weight(p) w_pk,
@@ -177,21 +181,13 @@ void FluidForces::applyDrag(double dt) {
     depositShares([&](std::size_t i) { return beta_[i] * dt; }, exchange_->drag_coefficient);
     return;
   }
-  prepareDeposits();
-#pragma omp parallel num_threads(static_cast<int>(first_deposits_.size()))
-  {
-    const auto thread = static_cast<std::size_t>(omp_get_thread_num());
-    ColumnIntegrals::Deposit& momentum = first_deposits_[thread];
-    ColumnIntegrals::Deposit& coefficient = second_deposits_[thread];
-    const ItemRange share = threadShare(n);
-    for (std::size_t i = share.begin; i < share.end; ++i) {
-      drag_on(i);
-      if (!isWet(i)) continue;
-      const ColumnIntegrals::Placement& sphere = placement_[i];
-      momentum.add(sphere, p.fluid_drag(0, static_cast<Eigen::Index>(i)) * dt / sphere.volume);
-      coefficient.add(sphere, beta_[i] * dt / sphere.volume);
-    }
-  }
+  forEachInBlocks([&](std::size_t i, ColumnIntegrals::Deposit& momentum, ColumnIntegrals::Deposit& coefficient) {
+    drag_on(i);
+    if (!isWet(i)) return;
+    const ColumnIntegrals::Placement& sphere = placement_[i];
+    momentum.add(sphere, p.fluid_drag(0, static_cast<Eigen::Index>(i)) * dt / sphere.volume);
+    coefficient.add(sphere, beta_[i] * dt / sphere.volume);
+  });
   for (auto& part : first_deposits_) part.finish(exchange_->momentum);
   for (auto& part : second_deposits_) part.finish(exchange_->drag_coefficient);
 }

@@ -55,7 +55,8 @@ class FluidForces : public Node {
   void sampleFluid();
   void applyDrag(double dt);
   void addForces(double dt);
-  void prepareDeposits();
+  template <class Body>
+  void forEachInBlocks(Body&& body);
   template <class Weight>
   void depositInBlocks(Weight&& weight, std::vector<double>& out);
   template <class Weight>
