@@ -30,6 +30,7 @@ set(BEDLOAD_VERIFICATION_TESTS
   plugins/post_predictive_model/test_predictive_model.cpp
   plugins/post_surface_diameter/test_surface_diameter.cpp
   plugins/stage_bedload_bed/test_bed_preparation.cpp
+  plugins/stage_dem/test_stability_limit.cpp
   plugins/stage_fluid_1d/test_fluid_1d.cpp
   plugins/stage_fluid_forces/test_coupling.cpp
   plugins/stage_settling_sphere/test_settling_sphere.cpp)

@@ -5,10 +5,14 @@
 // external forces from other stages, contact forces from the `contact_law`.
 //
 // Time step: the smallest binary contact time t_c over the class pairs of the
-// scene sets it. `time_step: auto` takes `time_step_fraction` t_c (0.1 by
-// default); a step above 0.2 t_c is refused: the explicit limit 2 / w0 ~ 0.64 t_c
-// of one pair, divided by sqrt(10) for the stiffest modes of a packing with
-// about ten contacts per grain.
+// scene sets it. `time_step: auto` takes `time_step_fraction` t_c (0.15 by
+// default); a step above 0.2 t_c is refused. The limit is that of the packing,
+// not of one pair (whose explicit limit is 2 / w0 ~ 0.64 t_c): a small grain
+// caged by large ones and the rotations the undamped tangential springs drive
+// vibrate several times faster than a binary collision. Measured on a dry
+// bidisperse bed at rest on a 0.1 slope (tests/plugins/stage_dem): mean grain
+// speed 1e-8 m/s at 0.15 t_c, 4e-6 at 0.2, 2e-4 at 0.22; a 6 mm bed's yield
+// slope is the same at 0.05-0.2 t_c and collapses at 0.25.
 //
 // Series (every `sample_interval`): t, kinetic energy of the mobile grains,
 // largest overlap (m and fraction of the diameter), touching contacts.
@@ -29,7 +33,7 @@ class DemStage : public Node {
  public:
   static constexpr Kind kind = Kind::Stage;
   static constexpr const char* type_name = "dem";
-  static constexpr double kStableContactTimeFraction = 0.3;
+  static constexpr double kStableContactTimeFraction = 0.2;
   static ParamDecl validParams();
   static Ports ports();
   explicit DemStage(const ParamSet& params);

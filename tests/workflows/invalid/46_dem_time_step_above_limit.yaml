@@ -1,5 +1,5 @@
-# what: a DEM step above 0.3 t_c is refused before the run, with the limit
-# expect: 64:14: run.time_step: time step 5e-05 s is above the stable limit of 'dem' (2.915e-05 s per base step: DEM contacts, smallest binary contact time t_c = 9.717e-0
+# what: a DEM step above 0.2 t_c is refused before the run, with the limit
+# expect: 64:14: run.time_step: time step 5e-05 s is above the stable limit of 'dem' (1.943e-05 s per base step: DEM contacts, smallest binary contact time t_c = 9.717e-0
 # yaml-language-server: $schema=../schemas/workflow.schema.json
 #
 # Two 3 mm glass-like spheres (2500 kg/m^3) colliding without gravity: the

@@ -1,5 +1,5 @@
 # what: an auto step fraction beyond the stable 0.2 t_c
-# expect: 47:71: components.dem.params.time_step_fraction: value 0.5 is out of range (0, 0.3]
+# expect: 47:71: components.dem.params.time_step_fraction: value 0.5 is out of range (0, 0.2]
 # yaml-language-server: $schema=../schemas/workflow.schema.json
 #
 # Two 3 mm glass-like spheres (2500 kg/m^3) colliding without gravity: the
