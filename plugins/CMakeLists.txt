@@ -12,6 +12,7 @@ set(BEDLOAD_PLUGINS
     post_transport_rate
     drag_dallavalle
     drag_stokes
+    fluctuation_random_walk
     stage_bedload_bed
     stage_binary_collision
     stage_dem

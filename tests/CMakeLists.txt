@@ -26,6 +26,7 @@ set(BEDLOAD_VERIFICATION_TESTS
   plugins/contact_spring_dashpot/test_dem_contacts.cpp
   plugins/drag_dallavalle/test_dallavalle_drag.cpp
   plugins/drag_stokes/test_stokes_drag.cpp
+  plugins/fluctuation_random_walk/test_random_walk.cpp
   plugins/post_bed_structure/test_rough_bottom.cpp
   plugins/post_predictive_model/test_predictive_model.cpp
   plugins/post_surface_diameter/test_surface_diameter.cpp
@@ -40,7 +41,7 @@ add_library(bedload_test_support STATIC support/temp_files.cpp support/dem_scene
 target_include_directories(bedload_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/plugins
                            ${PROJECT_SOURCE_DIR}/framework/app)
 target_link_libraries(bedload_test_support PUBLIC bedload::framework GTest::gtest_main
-  drag_dallavalle_objects drag_stokes_objects stage_settling_sphere_objects test_nodes_objects
+  drag_dallavalle_objects drag_stokes_objects fluctuation_random_walk_objects stage_settling_sphere_objects test_nodes_objects
   contact_spring_dashpot_objects contact_hertz_mindlin_objects stage_dem_objects stage_binary_collision_objects stage_granular_bed_objects
   stage_fluid_1d_objects stage_fluid_forces_objects turbulence_mixing_length_objects averager_slices_objects
   stage_bedload_bed_objects post_surface_diameter_objects post_predictive_model_objects

@@ -41,6 +41,7 @@ parameters:
   contact_law: {default: contacts, doc: "the grains' contact law, a component: contacts (the paper's linear spring-dashpot) or hertz_contacts (Hertz-Mindlin)"}
   impact_velocity: {default: 1.0, unit: m/s, doc: "fastest normal impact the time step is sized for (Hertz-Mindlin's contact time falls as v^-1/5; the linear law ignores it)"}
   coupling_period: {default: 1.0e-2, unit: s, doc: "simulated time between fluid solves (the paper's 1e-2 s)"}
+  velocity_fluctuation: {default: no_fluctuation, doc: "turbulent velocity fluctuation the grains see, a component: no_fluctuation (the paper's text names none) or yade_fluctuation (the random walk of eddies of YADE's HydroForceEngine)"}
   fluid_spinup: {default: 0.0, unit: s, doc: "fluid time solved alone over the held bed at the start of the flow, before the grains feel it (YADE's scripts: 1 s; 0: none)"}
 physics:  # the scene's constants, read by every stage that needs them
   gravity: 9.81
@@ -48,7 +49,7 @@ physics:  # the scene's constants, read by every stage that needs them
   grain_density: ${grain_density}
   fluid_density: ${fluid_density}
   fluid_viscosity: 1.0e-6
-plugins: [averager_slices, contact_hertz_mindlin, contact_spring_dashpot, drag_dallavalle, post_bed_structure, post_particle_snapshots, post_surface_diameter,
+plugins: [averager_slices, contact_hertz_mindlin, contact_spring_dashpot, drag_dallavalle, fluctuation_random_walk, post_bed_structure, post_particle_snapshots, post_surface_diameter,
           post_transport_rate, stage_bedload_bed, stage_dem, stage_fluid_1d, stage_fluid_forces, turbulence_mixing_length]
 components:
   contacts:
@@ -63,6 +64,11 @@ components:
     kind: drag_closure
     type: dallavalle_richardson_zaki
     params: {a: "${drag_constant}"}
+  no_fluctuation: {kind: velocity_fluctuation, type: none}
+  yade_fluctuation:  # eddies above z = 0, the bed top at rest
+    kind: velocity_fluctuation
+    type: yade_random_walk
+    params: {bed_elevation: 0.0}
   mixing:
     kind: turbulence_model
     type: li_sawamoto
@@ -81,7 +87,7 @@ components:
   forces:
     kind: stage
     type: fluid_forces
-    params: {drag: drag, sampling: "${fluid_sampling}"}
+    params: {drag: drag, sampling: "${fluid_sampling}", fluctuation: "${velocity_fluctuation}"}
   dem:
     kind: stage
     type: dem

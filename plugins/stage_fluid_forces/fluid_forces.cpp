@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <omp.h>
 
 #include "bedload/core/thread_blocks.hpp"
 #include "bedload/dem/engine.hpp"
+#include "bedload/io/state_archive.hpp"
 #include "bedload/runtime/run_context.hpp"
 
 namespace bedload::plugins {
@@ -14,6 +16,9 @@ namespace bedload::plugins {
 ParamDecl FluidForces::validParams() {
   ParamDecl decl("Drag and buoyancy of the 1-D fluid on every sphere, and the momentum exchange back to the fluid");
   decl.addReference("drag", Kind::DragClosure, "drag closure");
+  decl.addReference("fluctuation", Kind::VelocityFluctuation,
+                    "turbulent velocity fluctuation the grains see (a velocity_fluctuation closure); none if left out")
+      .optional();
   decl.addChoice("buoyancy", {"bed_normal", "full"},
                  "bed_normal: rho_f V |g| cos(a) e_z (the paper's); full: -rho_f V g")
       .defaultValue(std::string("bed_normal"));
@@ -42,6 +47,7 @@ Ports FluidForces::ports() {
 
 FluidForces::FluidForces(const ParamSet& params)
     : drag_(params.reference<DragClosure>("drag")),
+      fluctuation_(params.has("fluctuation") ? params.reference<VelocityFluctuation>("fluctuation") : nullptr),
       full_buoyancy_(params.getString("buoyancy") == "full"),
       imposed_hindrance_(params.getString("hindrance") == "imposed"),
       centre_sampling_(params.getString("sampling") == "centre_cell"),
@@ -49,6 +55,7 @@ FluidForces::FluidForces(const ParamSet& params)
       gravity_(params.getDouble("gravity")),
       slope_(params.getDouble("slope")) {
   exchange_ = provide<DragExchange>("exchange");
+  if (fluctuation_ && !fluctuation_->fluctuates()) fluctuation_.reset();  // `none`: nothing to draw or keep
 }
 
 void FluidForces::initialize(RunContext&) {
@@ -132,6 +139,7 @@ void FluidForces::execute(RunContext& context) {
     first_deposits_.clear(), second_deposits_.clear();
   }
   placeSpheres();
+  if (fluctuation_) renewEddies(context);
   sampleFluid();
   drag_->dragFactors(speed_, diameter_, phi_, {fluid_->density, fluid_->kinematic_viscosity}, beta_);
   applyDrag(dt);
@@ -140,7 +148,7 @@ void FluidForces::execute(RunContext& context) {
   exchange_->elapsed += dt;
 }
 
-// What each sphere sees of the fluid: its velocity u_p, the relative speed |u_p e_x - v_p| and phi_p.
+// What each sphere sees of the fluid: its velocity u_p, the relative speed |u_p e_x + u' - v_p| and phi_p.
 void FluidForces::sampleFluid() {
   const Particles& p = *particles_;
   column_->moments(fluid_->velocity, velocity_moments_);
@@ -156,14 +164,13 @@ void FluidForces::sampleFluid() {
       fluid_velocity_[i] = seenBy(velocity_moments_, i);
       phi = seenBy(solid_fraction_moments_, i);
     }
-    const auto c = static_cast<Eigen::Index>(i);
-    speed_[i] = (Eigen::Vector3d(fluid_velocity_[i], 0.0, 0.0) - p.velocity.col(c)).norm();
+    speed_[i] = (seenFluidVelocity(i) - p.velocity.col(static_cast<Eigen::Index>(i))).norm();
     diameter_[i] = 2.0 * p.radius[i];
     phi_[i] = std::min(imposed_hindrance_ ? imposed_solid_fraction_ : phi, 0.74);
   }
 }
 
-// The drag f = beta_p (u_p e_x - v_p) on each sphere, and what it exchanges with
+// The drag f = beta_p (u_p e_x + u' - v_p) on each sphere, and what it exchanges with
 // the cells it samples: the momentum f_x dt and the drag coefficient beta_p dt,
 // deposited in the same pass (w_pk shares), per block of particles in block order.
 void FluidForces::applyDrag(double dt) {
@@ -172,7 +179,7 @@ void FluidForces::applyDrag(double dt) {
   const auto drag_on = [&](std::size_t i) {
     const auto c = static_cast<Eigen::Index>(i);
     const double beta = isWet(i) ? beta_[i] : 0.0;
-    p.fluid_drag.col(c) = beta * (Eigen::Vector3d(fluid_velocity_[i], 0.0, 0.0) - p.velocity.col(c));
+    p.fluid_drag.col(c) = beta * (seenFluidVelocity(i) - p.velocity.col(c));
   };
   if (centre_sampling_) {
 #pragma omp parallel for schedule(static)
@@ -227,6 +234,55 @@ void FluidForces::deliverCorrection(double dt) {
     if (isWet(i)) particles_->fluid_drag(0, static_cast<Eigen::Index>(i)) += beta_[i] * seenBy(correction, i) / dt;
   for (std::size_t k = 0; k < weight_sum.size(); ++k)
     if (weight_sum[k] > 0.0) exchange_->correction[k] = 0.0;  // delivered; kept where no grain can take it
+}
+
+Eigen::Vector3d FluidForces::seenFluidVelocity(std::size_t i) const {
+  const Eigen::Vector3d mean(fluid_velocity_[i], 0.0, 0.0);
+  return fluctuation_ ? Eigen::Vector3d(mean + eddy_velocity_.col(static_cast<Eigen::Index>(i))) : mean;
+}
+
+// A new eddy for each wet mobile grain whose eddy expired (its k-th from the seed, its id and k);
+// no eddy for fixed or dry grains. Each grain on its own: any thread count gives the same values.
+void FluidForces::renewEddies(const RunContext& context) {
+  const Particles& p = *particles_;
+  const auto n = static_cast<Eigen::Index>(p.size());
+  if (eddy_velocity_.cols() != n) {
+    eddy_velocity_ = Eigen::Matrix3Xd::Zero(3, n);
+    eddy_expiry_.assign(p.size(), -std::numeric_limits<double>::infinity());
+    eddy_draws_.assign(p.size(), 0);
+  }
+  const double now = context.time();
+  const FluidProperties fluid{fluid_->density, fluid_->kinematic_viscosity};
+  const auto& stress = fluid_->reynolds_stress;
+  if (stress.size() != fluid_->grid.cells() + 1) return;  // before the fluid's first solve: no stress yet
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index c = 0; c < n; ++c) {
+    const auto i = static_cast<std::size_t>(c);
+    if (now < eddy_expiry_[i]) continue;
+    const std::size_t cell = centreCell(i);
+    const VelocityFluctuation::Site site{p.position(2, c), fluid_->grid.top(), 0.5 * (stress[cell] + stress[cell + 1])};
+    if (p.fixed[i] || !isWet(i) || !fluctuation_->inFlow(site)) {
+      eddy_velocity_.col(c).setZero();  // looked at again at the next step
+      continue;
+    }
+    const auto eddy = fluctuation_->draw(site, fluid, eddyNormals(context.seed(), p.id[i], eddy_draws_[i]++));
+    eddy_velocity_.col(c) = eddy.velocity;
+    eddy_expiry_[i] = now + eddy.lifetime;
+  }
+}
+
+void FluidForces::saveState(const StateWriter& out) const {
+  if (!fluctuation_) return;
+  out.put("eddy_velocity", eddy_velocity_);
+  out.put("eddy_expiry", eddy_expiry_);
+  out.put("eddy_draws", eddy_draws_);
+}
+
+void FluidForces::restoreState(const StateReader& in, RunContext&) {
+  if (!fluctuation_) return;
+  in.get("eddy_velocity", eddy_velocity_);
+  in.get("eddy_expiry", eddy_expiry_);
+  in.get("eddy_draws", eddy_draws_);
 }
 
 void registerStageFluidForces(Registrar& registrar) { registerType<FluidForces>(registrar); }

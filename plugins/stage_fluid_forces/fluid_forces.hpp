@@ -25,6 +25,12 @@
 // the fluid in a bed with no eddy viscosity diverged.) Fixed spheres exert
 // drag on the fluid like the others (they do not move): the fluid seeping
 // through the rough bottom needs it, and YADE's engine counts them too.
+//
+// `fluctuation` (optional, a velocity_fluctuation closure) adds a turbulent
+// velocity u' to what each mobile grain sees: f_D = beta_p (u_p e_x + u' - v_p),
+// beta_p from |u_p e_x + u' - v_p|. Each grain keeps its eddy until it expires
+// (checked every step); the eddies are checkpointed with their draw counts.
+// Only the streamwise drag goes back to the 1-D fluid.
 #pragma once
 
 #include <memory>
@@ -36,6 +42,7 @@
 #include "bedload/data/particles.hpp"
 #include "bedload/dem/column_integrals.hpp"
 #include "bedload/interfaces/drag_closure.hpp"
+#include "bedload/interfaces/velocity_fluctuation.hpp"
 
 namespace bedload::plugins {
 
@@ -49,8 +56,13 @@ class FluidForces : public Node {
 
   void initialize(RunContext& context) override;
   void execute(RunContext& context) override;
+  void saveState(const StateWriter& out) const override;
+  void restoreState(const StateReader& in, RunContext& context) override;
 
  private:
+  void renewEddies(const RunContext& context);
+  // The fluid velocity sphere i sees: its mean u_p e_x and its eddy's u'.
+  Eigen::Vector3d seenFluidVelocity(std::size_t i) const;
   void placeSpheres();
   void sampleFluid();
   void applyDrag(double dt);
@@ -68,6 +80,7 @@ class FluidForces : public Node {
   bool isWet(std::size_t i) const { return placement_[i].volume > 0.0; }
 
   std::shared_ptr<DragClosure> drag_;
+  std::shared_ptr<VelocityFluctuation> fluctuation_;  // null: none
   std::shared_ptr<DragExchange> exchange_;
   Particles* particles_ = nullptr;
   const FluidProfile* fluid_ = nullptr;
@@ -82,6 +95,10 @@ class FluidForces : public Node {
   ColumnIntegrals::Moments velocity_moments_, solid_fraction_moments_;
   std::vector<ColumnIntegrals::Deposit> first_deposits_, second_deposits_;
   std::vector<double> class_volume_;
+  // Each grain's eddy: u' (3 x N), when it expires, how many it has drawn.
+  Eigen::Matrix3Xd eddy_velocity_;
+  std::vector<double> eddy_expiry_;
+  std::vector<std::int64_t> eddy_draws_;
 };
 
 void registerStageFluidForces(Registrar& registrar);

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Checkpoint and restart on a coupled bidisperse bed (workflows/quickstart.yaml
-shortened with --set): every continued run must give the uninterrupted run's
+shortened with --set, with YADE's velocity fluctuation on, so that the grains'
+eddies are checkpointed too): every continued run must give the uninterrupted run's
 outputs, final state and snapshots bit for bit (compare_runs.py).
 
 - stopped by --until twice and continued each time (three pieces: --restart
@@ -29,7 +30,7 @@ import numpy
 
 HERE = Path(__file__).resolve().parent
 SHORT = ["--set", "spinup_time=0.05", "--set", "average_time=0.1", "--set", "snapshot_interval=0.02",
-         "--set", "sample_steps=50", "--set", "domain_length=9"]
+         "--set", "sample_steps=50", "--set", "domain_length=9", "--set", "velocity_fluctuation=yade_fluctuation"]
 END_TIME = 0.15
 
 

@@ -13,9 +13,13 @@ struct KindName {
   Kind kind;
   const char* name;
 };
-constexpr KindName kKindNames[] = {{Kind::ContactLaw, "contact_law"},     {Kind::DragClosure, "drag_closure"},
-                                   {Kind::TurbulenceModel, "turbulence_model"}, {Kind::Stage, "stage"},
-                                   {Kind::Averager, "averager"},          {Kind::PostProcessor, "post_processor"}};
+constexpr KindName kKindNames[] = {{Kind::ContactLaw, "contact_law"},
+                                   {Kind::DragClosure, "drag_closure"},
+                                   {Kind::TurbulenceModel, "turbulence_model"},
+                                   {Kind::VelocityFluctuation, "velocity_fluctuation"},
+                                   {Kind::Stage, "stage"},
+                                   {Kind::Averager, "averager"},
+                                   {Kind::PostProcessor, "post_processor"}};
 }  // namespace
 
 std::string toString(Kind kind) {

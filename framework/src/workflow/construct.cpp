@@ -23,7 +23,8 @@ std::shared_ptr<Component> createObject(const ComponentInstance& instance) {
 std::vector<std::string> referencedNames(const ComponentInstance& instance) {
   std::vector<std::string> names;
   for (const auto& spec : instance.type->params.specs())
-    if (spec.type == ParamType::Reference) names.push_back(instance.params.getString(spec.name));
+    if (spec.type == ParamType::Reference && instance.params.has(spec.name))  // an optional one may be left out
+      names.push_back(instance.params.getString(spec.name));
   return names;
 }
 
@@ -55,7 +56,7 @@ std::vector<std::size_t> constructionOrder(LoaderContext& context) {
 
 void construct(LoaderContext& context, ComponentInstance& instance) {
   for (const auto& spec : instance.type->params.specs()) {
-    if (spec.type != ParamType::Reference) continue;
+    if (spec.type != ParamType::Reference || !instance.params.has(spec.name)) continue;
     const std::string target = instance.params.getString(spec.name);
     instance.params.setReference(spec.name, target, context.workflow().find(target)->object);
   }

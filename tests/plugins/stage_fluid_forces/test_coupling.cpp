@@ -20,6 +20,13 @@
 //    they are owed) equals momentum taken from the fluid at every coupling step
 //    to 1e-11 relative, also with a held-bed spin-up of the fluid (what the
 //    held grains take goes to the ground, not into the ledger).
+//  - Fluctuation (yade_random_walk): a mobile and a fixed sphere at rest in a
+//    uniform stream under a uniform Reynolds stress. The mobile one is dragged
+//    by beta (u e_x + u') with u' its first eddy (the run's seed, its id, draw
+//    0) and beta of |u e_x + u'|, to 1e-12; the fixed one by beta u e_x alone;
+//    the exchange holds the streamwise drag only. The eddy stays until its
+//    lifetime is over and the next one (draw 1) follows; without the
+//    reference the drag is that of the mean flow.
 //  - Held-bed spin-up: a laminar film (no turbulence, no grains) spun up for
 //    40 s at its first solve, which itself covers 1e-2 s, has the surface
 //    velocity of the steady half-Poiseuille film g sin(a) h^2 / (2 nu) within
@@ -38,6 +45,7 @@
 #include "bedload/runtime/simulation.hpp"
 #include "contact_spring_dashpot/linear_spring_dashpot.hpp"
 #include "drag_dallavalle/dallavalle_drag.hpp"
+#include "fluctuation_random_walk/random_walk.hpp"
 #include "stage_dem/dem_stage.hpp"
 #include "stage_fluid_1d/fluid_1d.hpp"
 #include "stage_fluid_forces/fluid_forces.hpp"
@@ -66,6 +74,13 @@ double terminalVelocity(double d, double phi) {
   const double scale = 0.5 * kRhoF * std::numbers::pi * d * d / 4.0 * std::pow(1.0 - phi, -3.1);
   const double a = scale * 0.4, b = scale * 24.4 * kNu / d;  // a v^2 + b v = weight
   return (-b + std::sqrt(b * b + 4.0 * a * weight)) / (2.0 * a);
+}
+
+ParamSet walkParams() {
+  ParamSet params;
+  params.set("bed_elevation", 0.0);
+  params.set("max_lifetime", 10.0);
+  return params;
 }
 
 // fluid_forces with the closure above, full buoyancy on a level bed, the fluid sampled over each sphere.
@@ -204,6 +219,64 @@ TEST(Sampling, SphereAverageAndCentreCellGiveTheirClosedForms) {
     EXPECT_NEAR(centred.exchanged[k], k == 3 ? 2.0 * centred.mobile : 0.0, 1e-12 * centred.mobile) << "cell " << k;
     EXPECT_NEAR(centred.implicit[k], k == 3 ? 2.0 * beta : 0.0, 1e-12 * beta) << "cell " << k;
   }
+}
+
+struct EddyDrag {
+  Eigen::Vector3d mobile, fixed;
+  double exchanged;  // x-momentum per unit time in the exchange (N)
+};
+
+// Both spheres at rest at z = 20 mm in a 0.5 m/s stream under R_xz = 1 Pa, after `steps` steps of dt.
+EddyDrag eddyDrag(bool fluctuating, int steps, double dt) {
+  test::NodeContext node_context(dt);
+  RunContext& context = node_context.get();
+  auto particles = std::make_shared<Particles>();
+  particles->box = {0.1, 0.1};
+  particles->addClass({"mobile", 6.0e-3, test::kDensity, false});
+  particles->addClass({"fixed", 6.0e-3, test::kDensity, true});
+  particles->add(0, Eigen::Vector3d(0.02, 0.05, 0.02));
+  particles->add(1, Eigen::Vector3d(0.07, 0.05, 0.02));
+  auto fluid = std::make_shared<FluidProfile>();
+  fluid->grid = Grid1D::uniform(0.0, 0.05, 50);
+  fluid->velocity.assign(fluid->grid.cells(), 0.5);
+  fluid->reynolds_stress.assign(fluid->grid.cells() + 1, 1.0);
+  ParamSet params = forcesParams();
+  params.set("hindrance", std::string("imposed"));
+  if (fluctuating) params.setReference("fluctuation", "eddies", std::make_shared<plugins::YadeRandomWalk>(walkParams()));
+  const auto forces = connectedForces(params, particles, fluid, context);
+  context.setCall(dt, dt);
+  for (int step = 0; step < steps; ++step) {
+    context.advanceTo(step);
+    particles->fluid_drag.setZero();
+    forces->execute(context);
+  }
+  const auto& exchange = dynamic_cast<const DragExchange&>(*forces->output("exchange"));
+  double exchanged = 0.0;
+  for (const double momentum : exchange.momentum) exchanged += momentum;
+  return {particles->fluid_drag.col(0), particles->fluid_drag.col(1), exchanged / (dt * steps)};
+}
+
+TEST(Fluctuation, TheGrainIsDraggedByItsEddyUntilItExpires) {
+  const double dt = 1.0e-3;
+  const plugins::YadeRandomWalk walk(walkParams());
+  const VelocityFluctuation::Site site{0.02, 0.05, 1.0};
+  const FluidProperties water{kRhoF, kNu};
+  const auto drag_of = [&](const Eigen::Vector3d& fluid_velocity) {
+    return dallavalle()->dragFactor(fluid_velocity.norm(), 6.0e-3, 0.0, water) * fluid_velocity;
+  };
+  const auto first = walk.draw(site, water, eddyNormals(0, 0, 0)), second = walk.draw(site, water, eddyNormals(0, 0, 1));
+  const auto steps_in_first = static_cast<int>(std::ceil(first.lifetime / dt));  // steps 0 .. n - 1 see the first eddy
+  ASSERT_GT(steps_in_first, 10);
+  const Eigen::Vector3d mean(0.5, 0.0, 0.0);
+  const EddyDrag during = eddyDrag(true, steps_in_first, dt), after = eddyDrag(true, steps_in_first + 1, dt);
+  const Eigen::Vector3d expected = drag_of(mean + first.velocity), next = drag_of(mean + second.velocity);
+  EXPECT_LT((during.mobile - expected).norm(), 1e-12 * expected.norm());
+  EXPECT_LT((after.mobile - next).norm(), 1e-12 * next.norm());
+  EXPECT_LT((during.fixed - drag_of(mean)).norm(), 1e-12 * drag_of(mean).norm()) << "a fixed sphere has no eddy";
+  EXPECT_NEAR(during.exchanged, expected.x() + drag_of(mean).x(), 1e-9 * expected.norm())
+      << "only the streamwise drag goes to the fluid";
+  const EddyDrag plain = eddyDrag(false, 3, dt);
+  EXPECT_LT((plain.mobile - drag_of(mean)).norm(), 1e-12 * drag_of(mean).norm());
 }
 
 // A column of the slice profile of `particles` on slices of thickness h from z_bottom to z_top.

@@ -1,5 +1,5 @@
 // Components: the two roles of a workflow's building blocks.
-//  - Closures (contact_law, drag_closure, turbulence_model) are models called
+//  - Closures (contact_law, drag_closure, turbulence_model, velocity_fluctuation) are models called
 //    from inner loops; a node holds one through a reference parameter.
 //  - Nodes (stage, averager, post_processor) are scheduled in the workflow
 //    graph and exchange data through typed ports.
@@ -21,7 +21,7 @@ class logger;
 
 namespace bedload {
 
-enum class Kind { ContactLaw, DragClosure, TurbulenceModel, Stage, Averager, PostProcessor };
+enum class Kind { ContactLaw, DragClosure, TurbulenceModel, VelocityFluctuation, Stage, Averager, PostProcessor };
 
 BEDLOAD_API std::string toString(Kind kind);
 BEDLOAD_API std::optional<Kind> kindFromString(const std::string& text);
