@@ -258,10 +258,10 @@ void FluidForces::renewEddies(const RunContext& context) {
 #pragma omp parallel for schedule(static)
   for (Eigen::Index c = 0; c < n; ++c) {
     const auto i = static_cast<std::size_t>(c);
-    if (now < eddy_expiry_[i]) continue;
+    if (now < eddy_expiry_[i] || p.fixed[i]) continue;  // a fixed grain's eddy stays zero
     const std::size_t cell = centreCell(i);
     const VelocityFluctuation::Site site{p.position(2, c), fluid_->grid.top(), 0.5 * (stress[cell] + stress[cell + 1])};
-    if (p.fixed[i] || !isWet(i) || !fluctuation_->inFlow(site)) {
+    if (!isWet(i) || !fluctuation_->inFlow(site)) {
       eddy_velocity_.col(c).setZero();  // looked at again at the next step
       continue;
     }
