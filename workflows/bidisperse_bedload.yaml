@@ -9,7 +9,8 @@
 # k_n = 1e4 P_max d), Dallavalle drag with Richardson-Zaki hindrance,
 # buoyancy normal to the bed, Li & Sawamoto mixing length from the top of
 # the packing (as the paper's code, YADE's HydroForceEngine); the fluid is
-# solved every 1e-2 s in steps of 1e-5 s on the slices' grid, so every
+# solved every 1e-2 s in steps of 1e-5 s on the slices' grid (each grain
+# sampling it every 3e-4 s, dragged at every step), so every
 # profile in profiles.h5 shares /profiles/z (z = 0 at the bed top at rest).
 # Protocol: spin-up, then time averages over average_time (the paper: 20 s
 # then 280 s). Settled beds are cached in ../bed_cache and reused by any run
@@ -41,6 +42,7 @@ parameters:
   contact_law: {default: contacts, doc: "the grains' contact law, a component: contacts (the paper's linear spring-dashpot) or hertz_contacts (Hertz-Mindlin)"}
   impact_velocity: {default: 1.0, unit: m/s, doc: "fastest normal impact the time step is sized for (Hertz-Mindlin's contact time falls as v^-1/5; the linear law ignores it)"}
   coupling_period: {default: 1.0e-2, unit: s, doc: "simulated time between fluid solves (the paper's 1e-2 s)"}
+  resample_period: {default: 3.0e-4, unit: s, doc: "simulated time between fresh samples of the fluid each grain sees (its place on the grid, u_p, phi_p, beta_p); the steps in between drag it with their own grain velocity (0: every step)"}
   velocity_fluctuation: {default: no_fluctuation, doc: "turbulent velocity fluctuation the grains see, a component: no_fluctuation (the paper's text names none) or yade_fluctuation (the random walk of eddies of YADE's HydroForceEngine)"}
   fluid_spinup: {default: 0.0, unit: s, doc: "fluid time solved alone over the held bed at the start of the flow, before the grains feel it (YADE's scripts: 1 s; 0: none)"}
 physics:  # the scene's constants, read by every stage that needs them
@@ -87,7 +89,8 @@ components:
   forces:
     kind: stage
     type: fluid_forces
-    params: {drag: drag, sampling: "${fluid_sampling}", fluctuation: "${velocity_fluctuation}"}
+    params: {drag: drag, sampling: "${fluid_sampling}", fluctuation: "${velocity_fluctuation}",
+             resample_period: "${resample_period}"}
   dem:
     kind: stage
     type: dem

@@ -266,7 +266,7 @@ void Fluid1D::endCouplingPeriod() {
     removed += exchange_->momentum[k] + period_correction_[k];
   }
   exchange_->removed_total += removed;
-  ledger_to_grains_ = exchange_->given_total + exchange_->pendingCorrection();
+  ledger_to_grains_ = exchange_->given_total - exchange_->held_back + exchange_->pendingCorrection();
   const double imbalance = exchange_->removed_total - ledger_to_grains_;
   largest_imbalance_ = std::max(largest_imbalance_, std::abs(imbalance) / std::max(std::abs(exchange_->removed_total), 1e-300));
   std::fill(exchange_->momentum.begin(), exchange_->momentum.end(), 0.0);

@@ -30,6 +30,10 @@ ParamDecl FluidForces::validParams() {
                  "fluid velocity and solid fraction seen by a sphere: averaged over its volume, or those of the cell "
                  "holding its centre (YADE's)")
       .defaultValue(std::string("sphere_average"));
+  decl.addDouble("resample_period",
+                 "simulated time between fresh samples of each sphere (its place on the grid, u_p, phi_p, beta_p, its "
+                 "eddy); in between, each step drags it by beta_p (u_p e_x + u' - v_p) with that step's v_p; 0: every step")
+      .unit("s").defaultValue(0.0).atLeast(0.0);
   decl.addDouble("gravity", "|g|").unit("m/s^2").defaultValue(9.81).atLeast(0.0)
       .sceneConstant("gravity");
   decl.addDouble("slope", "tan(a) of the bed").unit("1").defaultValue(0.1).atLeast(0.0)
@@ -53,7 +57,8 @@ FluidForces::FluidForces(const ParamSet& params)
       centre_sampling_(params.getString("sampling") == "centre_cell"),
       imposed_solid_fraction_(params.getDouble("imposed_solid_fraction")),
       gravity_(params.getDouble("gravity")),
-      slope_(params.getDouble("slope")) {
+      slope_(params.getDouble("slope")),
+      resample_period_(params.getDouble("resample_period")) {
   exchange_ = provide<DragExchange>("exchange");
   if (fluctuation_ && !fluctuation_->fluctuates()) fluctuation_.reset();  // `none`: nothing to draw or keep
 }
@@ -71,9 +76,11 @@ void FluidForces::initialize(RunContext&) {
 void FluidForces::placeSpheres() {
   const Particles& p = *particles_;
   const auto n = static_cast<std::ptrdiff_t>(p.size());
+  sampled_height_.resize(p.size());
+  for (std::ptrdiff_t i = 0; i < n; ++i) sampled_height_[i] = p.position(2, i);
   placement_.resize(p.size());
 #pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < n; ++i) placement_[i] = column_->place(p.position(2, i), p.radius[i]);
+  for (std::ptrdiff_t i = 0; i < n; ++i) placement_[i] = column_->place(sampled_height_[i], p.radius[i]);
   std::vector<double>& phi = exchange_->solid_fraction;
   std::fill(phi.begin(), phi.end(), 0.0);
   depositInBlocks([](std::size_t) { return 1.0; }, phi);
@@ -120,9 +127,7 @@ void FluidForces::depositShares(Weight&& weight, std::vector<double>& out) {
     if (isWet(i)) out[centreCell(i)] += weight(i);
 }
 
-std::size_t FluidForces::centreCell(std::size_t i) const {
-  return column_->cellAt(particles_->position(2, static_cast<Eigen::Index>(i)));
-}
+std::size_t FluidForces::centreCell(std::size_t i) const { return column_->cellAt(sampled_height_[i]); }
 
 // What wet sphere i sees of a per-cell profile q: sum_k q_k w_pk, or (centre_cell) q of its centre's cell.
 double FluidForces::seenBy(const ColumnIntegrals::Moments& profile, std::size_t i) const {
@@ -132,20 +137,50 @@ double FluidForces::seenBy(const ColumnIntegrals::Moments& profile, std::size_t 
 
 void FluidForces::execute(RunContext& context) {
   const double dt = context.nodeTimeStep();
-  // The fluid may build its grid in its own initialize (from a bed scene), after this one.
+  prepareColumn();
+  if (sample_steps_ == 0) sampleAfresh(context);
+  applyDrag(dt);
+  deliverCorrection(dt);
+  addForces(dt);
+  exchange_->elapsed += dt;
+  sample_time_ += dt;
+  if (++sample_steps_ >= stepsPerSample(dt)) handOverToFluid();
+}
+
+// The fluid may build its grid in its own initialize (from a bed scene), after this one;
+// a restored sample places its spheres again at their sampled heights.
+void FluidForces::prepareColumn() {
   if (exchange_->solid_fraction.size() != fluid_->grid.cells()) exchange_->resize(fluid_->grid.cells());
   if (!column_ || column_->cells() != fluid_->grid.cells()) {
     column_.emplace(fluid_->grid);
     first_deposits_.clear(), second_deposits_.clear();
   }
+  if (sample_steps_ > 0 && placement_.size() != sampled_height_.size()) {
+    placement_.resize(sampled_height_.size());
+    for (std::size_t i = 0; i < placement_.size(); ++i)
+      placement_[i] = column_->place(sampled_height_[i], particles_->radius[i]);
+  }
+}
+
+// Each sphere's place, eddy, fluid velocity, solid fraction and drag factor at this step.
+void FluidForces::sampleAfresh(const RunContext& context) {
   placeSpheres();
   if (fluctuation_) renewEddies(context);
   sampleFluid();
   drag_->dragFactors(speed_, diameter_, phi_, {fluid_->density, fluid_->kinematic_viscosity}, beta_);
-  applyDrag(dt);
-  deliverCorrection(dt);
-  addForces(dt);
-  exchange_->elapsed += dt;
+  held_momentum_.assign(particles_->size(), 0.0);
+}
+
+std::int64_t FluidForces::stepsPerSample(double dt) const {
+  return std::max<std::int64_t>(1, std::llround(resample_period_ / dt));
+}
+
+// The end of a sample: its momentum and drag coefficient go to the cells of each sphere's sampled place.
+void FluidForces::handOverToFluid() {
+  depositHeldMomentum();
+  exchange_->held_back = 0.0;
+  sample_steps_ = 0;
+  sample_time_ = 0.0;
 }
 
 // What each sphere sees of the fluid: its velocity u_p, the relative speed |u_p e_x + u' - v_p| and phi_p.
@@ -170,30 +205,34 @@ void FluidForces::sampleFluid() {
   }
 }
 
-// The drag f = beta_p (u_p e_x + u' - v_p) on each sphere, and what it exchanges with
-// the cells it samples: the momentum f_x dt and the drag coefficient beta_p dt,
-// deposited in the same pass (w_pk shares), per block of particles in block order.
+// The drag f = beta_p (u_p e_x + u' - v_p) on each sphere, from its sample and this step's v_p,
+// and its momentum f_x dt added to what the sphere holds for the fluid. Each sphere on its own.
 void FluidForces::applyDrag(double dt) {
   Particles& p = *particles_;
   const std::size_t n = p.size();
-  const auto drag_on = [&](std::size_t i) {
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
     const auto c = static_cast<Eigen::Index>(i);
     const double beta = isWet(i) ? beta_[i] : 0.0;
     p.fluid_drag.col(c) = beta * (seenFluidVelocity(i) - p.velocity.col(c));
-  };
+    held_momentum_[i] += p.fluid_drag(0, c) * dt;
+  }
+}
+
+// What the spheres exchanged over the sample, into the cells they sampled (w_pk shares): the
+// momentum sum f_x dt and the drag coefficient beta_p times the sample's time, per block of
+// particles in block order.
+void FluidForces::depositHeldMomentum() {
   if (centre_sampling_) {
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) drag_on(i);
-    depositShares([&](std::size_t i) { return p.fluid_drag(0, static_cast<Eigen::Index>(i)) * dt; }, exchange_->momentum);
-    depositShares([&](std::size_t i) { return beta_[i] * dt; }, exchange_->drag_coefficient);
+    depositShares([&](std::size_t i) { return held_momentum_[i]; }, exchange_->momentum);
+    depositShares([&](std::size_t i) { return beta_[i] * sample_time_; }, exchange_->drag_coefficient);
     return;
   }
   forEachInBlocks([&](std::size_t i, ColumnIntegrals::Deposit& momentum, ColumnIntegrals::Deposit& coefficient) {
-    drag_on(i);
     if (!isWet(i)) return;
     const ColumnIntegrals::Placement& sphere = placement_[i];
-    momentum.add(sphere, p.fluid_drag(0, static_cast<Eigen::Index>(i)) * dt / sphere.volume);
-    coefficient.add(sphere, beta_[i] * dt / sphere.volume);
+    momentum.add(sphere, held_momentum_[i] / sphere.volume);
+    coefficient.add(sphere, beta_[i] * sample_time_ / sphere.volume);
   });
   for (auto& part : first_deposits_) part.finish(exchange_->momentum);
   for (auto& part : second_deposits_) part.finish(exchange_->drag_coefficient);
@@ -211,9 +250,13 @@ void FluidForces::addForces(double dt) {
     const double wet_volume = isWet(i) ? class_volume_[static_cast<std::size_t>(p.class_index[i])] : 0.0;
     p.external_force.col(c) += p.fluid_drag.col(c) + wet_volume * buoyancy_per_volume_;
   }
-  double given = exchange_->given_total;
-  for (std::size_t i = 0; i < n; ++i) given += p.fluid_drag(0, static_cast<Eigen::Index>(i)) * dt;
+  double given = exchange_->given_total, held = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    given += p.fluid_drag(0, static_cast<Eigen::Index>(i)) * dt;
+    held += held_momentum_[i];
+  }
   exchange_->given_total = given;
+  exchange_->held_back = held;
 }
 
 // Hands the fluid's correction of each cell to the grains that sample it, in proportion to w_pk beta_p.
@@ -271,7 +314,16 @@ void FluidForces::renewEddies(const RunContext& context) {
   }
 }
 
+// A sample in progress (resample_period above a step) and the eddies.
 void FluidForces::saveState(const StateWriter& out) const {
+  if (sample_steps_ > 0) {
+    out.put("sample_steps", sample_steps_);
+    out.put("sample_time", sample_time_);
+    out.put("sampled_height", sampled_height_);
+    out.put("drag_factor", beta_);
+    out.put("fluid_velocity", fluid_velocity_);
+    out.put("held_momentum", held_momentum_);
+  }
   if (!fluctuation_) return;
   out.put("eddy_velocity", eddy_velocity_);
   out.put("eddy_expiry", eddy_expiry_);
@@ -279,6 +331,16 @@ void FluidForces::saveState(const StateWriter& out) const {
 }
 
 void FluidForces::restoreState(const StateReader& in, RunContext&) {
+  sample_steps_ = in.has("sample_steps") ? in.getInt("sample_steps") : 0;
+  sample_time_ = 0.0;
+  if (sample_steps_ > 0) {
+    sample_time_ = in.getDouble("sample_time");
+    in.get("sampled_height", sampled_height_);
+    in.get("drag_factor", beta_);
+    in.get("fluid_velocity", fluid_velocity_);
+    in.get("held_momentum", held_momentum_);
+    placement_.clear();  // placed again from the sampled heights once the grid is there
+  }
   if (!fluctuation_) return;
   in.get("eddy_velocity", eddy_velocity_);
   in.get("eddy_expiry", eddy_expiry_);

@@ -26,10 +26,22 @@
 // drag on the fluid like the others (they do not move): the fluid seeping
 // through the rough bottom needs it, and YADE's engine counts them too.
 //
+// `resample_period` (s; 0: every step) sets how often each sphere is sampled
+// afresh: its place on the grid, u_p, phi_p, beta_p (and its eddy). In between,
+// every step drags it by f_D = beta_p (u_p e_x + u' - v_p) with the sampled
+// beta_p, u_p, u' and that step's v_p, and its streamwise momentum f_x dt is
+// summed per sphere; at the end of the period the sums, and beta_p times the
+// period, go to the cells of its sampled place. The exchange is the same as
+// depositing at every step from the sampled place; momentum the grains received
+// in a period that is not over when the fluid solves is held back
+// (DragExchange::held_back) and reaches the fluid at its next solve. The
+// particle relaxation time m / beta_p (~0.1 s for 6 mm grains at 0.5 m/s) is
+// hundreds of periods of 3e-4 s, so the sample follows each grain closely.
+//
 // `fluctuation` (optional, a velocity_fluctuation closure) adds a turbulent
 // velocity u' to what each mobile grain sees: f_D = beta_p (u_p e_x + u' - v_p),
 // beta_p from |u_p e_x + u' - v_p|. Each grain keeps its eddy until it expires
-// (checked every step); the eddies are checkpointed with their draw counts.
+// (checked at each sample); the eddies are checkpointed with their draw counts.
 // Only the streamwise drag goes back to the 1-D fluid.
 #pragma once
 
@@ -60,6 +72,10 @@ class FluidForces : public Node {
   void restoreState(const StateReader& in, RunContext& context) override;
 
  private:
+  void prepareColumn();
+  void sampleAfresh(const RunContext& context);
+  void handOverToFluid();
+  std::int64_t stepsPerSample(double dt) const;
   void renewEddies(const RunContext& context);
   // The fluid velocity sphere i sees: its mean u_p e_x and its eddy's u'.
   Eigen::Vector3d seenFluidVelocity(std::size_t i) const;
@@ -67,6 +83,7 @@ class FluidForces : public Node {
   void sampleFluid();
   void applyDrag(double dt);
   void addForces(double dt);
+  void depositHeldMomentum();
   template <class Body>
   void forEachInBlocks(Body&& body);
   template <class Weight>
@@ -85,11 +102,16 @@ class FluidForces : public Node {
   Particles* particles_ = nullptr;
   const FluidProfile* fluid_ = nullptr;
   bool full_buoyancy_, imposed_hindrance_, centre_sampling_;
-  double imposed_solid_fraction_, gravity_, slope_;
+  double imposed_solid_fraction_, gravity_, slope_, resample_period_;
   std::optional<ColumnIntegrals> column_;  // of the fluid's grid
-  std::vector<ColumnIntegrals::Placement> placement_;  // of each sphere, this step
+  std::vector<ColumnIntegrals::Placement> placement_;  // of each sphere, at its last sample
+  std::vector<double> sampled_height_;                  // z of each sphere at its last sample
   Eigen::Vector3d buoyancy_per_volume_ = Eigen::Vector3d::Zero();
   std::vector<double> speed_, diameter_, phi_, beta_, fluid_velocity_;
+  // The sample in progress: its steps and time so far, each sphere's x-momentum f_x dt summed over it.
+  std::int64_t sample_steps_ = 0;
+  double sample_time_ = 0.0;
+  std::vector<double> held_momentum_;
   // Kept from step to step so that a step allocates nothing: the profiles' prefix
   // moments, a pair of deposits per thread, the volume of each class.
   ColumnIntegrals::Moments velocity_moments_, solid_fraction_moments_;

@@ -20,6 +20,7 @@ void DragExchange::saveState(const StateWriter& out) const {
   out.put("elapsed", elapsed);
   out.put("given_total", given_total);
   out.put("removed_total", removed_total);
+  out.put("held_back", held_back);
 }
 
 void DragExchange::restoreState(const StateReader& in) {
@@ -30,6 +31,7 @@ void DragExchange::restoreState(const StateReader& in) {
   elapsed = in.getDouble("elapsed");
   given_total = in.getDouble("given_total");
   removed_total = in.getDouble("removed_total");
+  held_back = in.has("held_back") ? in.getDouble("held_back") : 0.0;
 }
 
 }  // namespace bedload

@@ -20,6 +20,11 @@
 //    they are owed) equals momentum taken from the fluid at every coupling step
 //    to 1e-11 relative, also with a held-bed spin-up of the fluid (what the
 //    held grains take goes to the ground, not into the ledger).
+//  - Resampling: between samples the drag takes the sampled factor and each
+//    step's velocity, and the momentum reaches the exchange when the sample
+//    ends (closed form, 1e-12); a sphere sampled every 10 steps settles at the
+//    closed-form terminal velocity; the ledger balances with samples that the
+//    fluid's solves cut.
 //  - Fluctuation (yade_random_walk): a mobile and a fixed sphere at rest in a
 //    uniform stream under a uniform Reynolds stress. The mobile one is dragged
 //    by beta (u e_x + u') with u' its first eddy (the run's seed, its id, draw
@@ -93,6 +98,7 @@ ParamSet forcesParams() {
   params.set("sampling", std::string("sphere_average"));
   params.set("gravity", kG);
   params.set("slope", 0.0);
+  params.set("resample_period", 0.0);
   return params;
 }
 
@@ -106,7 +112,7 @@ std::unique_ptr<plugins::FluidForces> connectedForces(const ParamSet& params, st
   return forces;
 }
 
-double settle(double d, const std::string& hindrance, double phi) {
+double settle(double d, const std::string& hindrance, double phi, double resample_period = 0.0) {
   const double dt = 1.0e-4;
   test::NodeContext node_context(dt);
   RunContext& context = node_context.get();
@@ -120,6 +126,7 @@ double settle(double d, const std::string& hindrance, double phi) {
   ParamSet params = forcesParams();
   params.set("hindrance", hindrance);
   params.set("imposed_solid_fraction", phi);
+  params.set("resample_period", resample_period);
   const auto forces = connectedForces(params, particles, fluid, context);
   auto law = test::springDashpot(0.5, 0.4, 1.0e4);
   law->prepare(*particles);
@@ -139,6 +146,15 @@ TEST(Settling, TerminalVelocityOfGlassSpheres) {
     const double expected = terminalVelocity(d, 0.0);
     EXPECT_NEAR(settle(d, "local", 0.0), expected, 5e-3 * expected) << "d = " << d;
   }
+}
+
+// Sampled every 10 steps, the drag factor of a settling sphere follows its
+// speed: at the terminal velocity the sample is that of the steady state. (A
+// factor kept from rest is the viscous one, under which a 4 mm sphere would
+// fall 30x faster: 12.9 against 0.435 m/s.)
+TEST(Settling, TerminalVelocityWithASampleEveryTenSteps) {
+  const double d = 4.0e-3, expected = terminalVelocity(d, 0.0);
+  EXPECT_NEAR(settle(d, "local", 0.0, 1.0e-3), expected, 5e-3 * expected);
 }
 
 TEST(Settling, HinderedByAnImposedSolidFraction) {
@@ -219,6 +235,52 @@ TEST(Sampling, SphereAverageAndCentreCellGiveTheirClosedForms) {
     EXPECT_NEAR(centred.exchanged[k], k == 3 ? 2.0 * centred.mobile : 0.0, 1e-12 * centred.mobile) << "cell " << k;
     EXPECT_NEAR(centred.implicit[k], k == 3 ? 2.0 * beta : 0.0, 1e-12 * beta) << "cell " << k;
   }
+}
+
+// A mobile 6 mm sphere at rest in a uniform 0.5 m/s stream, sampled every 5
+// steps of 1e-4 s; after the first step it is set moving at 0.2 m/s (no DEM).
+// Steps 1-4 drag it by the sampled factor beta(0.5) times 0.5 - 0.2, the
+// resample at step 5 by beta(0.3) times 0.3 (a factor taken at every step
+// differs by 38 %); the momentum reaches the exchange at the end of the sample,
+// held back until then, to 1e-12.
+TEST(Resampling, BetweenSamplesTheDragTakesTheSampledFactorAndTheStepsVelocity) {
+  const double dt = 1.0e-4, d = 6.0e-3;
+  test::NodeContext node_context(dt);
+  RunContext& context = node_context.get();
+  auto particles = std::make_shared<Particles>();
+  particles->box = {0.1, 0.1};
+  particles->addClass({"mobile", d, test::kDensity, false});
+  particles->add(0, Eigen::Vector3d(0.05, 0.05, 0.02));
+  auto fluid = std::make_shared<FluidProfile>();
+  fluid->grid = Grid1D::uniform(0.0, 0.05, 50);
+  fluid->velocity.assign(fluid->grid.cells(), 0.5);
+  ParamSet params = forcesParams();
+  params.set("hindrance", std::string("imposed"));
+  params.set("resample_period", 5.0 * dt);
+  const auto forces = connectedForces(params, particles, fluid, context);
+  const auto& exchange = dynamic_cast<const DragExchange&>(*forces->output("exchange"));
+  const auto exchanged = [&] {
+    double sum = 0.0;
+    for (const double momentum : exchange.momentum) sum += momentum;
+    return sum;
+  };
+  context.setCall(dt, dt);
+  const double beta_at_rest = dragAtRest(d, 0.5) / 0.5, beta_moving = dragAtRest(d, 0.3) / 0.3;
+  ASSERT_GT(beta_at_rest / beta_moving, 1.3);
+  forces->execute(context);
+  EXPECT_NEAR(particles->fluid_drag(0, 0), dragAtRest(d, 0.5), 1e-12 * dragAtRest(d, 0.5));
+  particles->velocity(0, 0) = 0.2;
+  for (int step = 1; step < 4; ++step) forces->execute(context);
+  const double sampled = beta_at_rest * 0.3;
+  EXPECT_NEAR(particles->fluid_drag(0, 0), sampled, 1e-12 * sampled);
+  const double held = (dragAtRest(d, 0.5) + 3.0 * sampled) * dt;
+  EXPECT_EQ(exchanged(), 0.0) << "nothing reaches the fluid before the sample ends";
+  EXPECT_NEAR(exchange.held_back, held, 1e-12 * held);
+  forces->execute(context);
+  EXPECT_NEAR(exchanged(), held + sampled * dt, 1e-12 * held);
+  EXPECT_EQ(exchange.held_back, 0.0);
+  forces->execute(context);
+  EXPECT_NEAR(particles->fluid_drag(0, 0), dragAtRest(d, 0.3), 1e-12 * dragAtRest(d, 0.3));
 }
 
 struct EddyDrag {
@@ -363,7 +425,9 @@ TEST(HeldBedSpinup, ALaminarFilmReachesItsSteadyProfileAtTheFirstSolve) {
   EXPECT_LT(filmSurfaceVelocityAfterOneSolve(0.0) / steady, 0.01);
 }
 
-class Ledger : public ::testing::TestWithParam<double> {};
+// (held-bed spin-up in s, resample period in s): a sample of 12 steps does not
+// divide the 40 steps between solves, so the fluid often solves inside one.
+class Ledger : public ::testing::TestWithParam<std::pair<double, double>> {};
 
 TEST_P(Ledger, BalancesAtEveryCouplingStep) {
   test::TempDir dir;
@@ -374,10 +438,10 @@ components:
   drag: {kind: drag_closure, type: dallavalle_richardson_zaki}
   mixing: {kind: turbulence_model, type: li_sawamoto}
   bed: {kind: stage, type: granular_bed, params: {n_small_layers: 0.0, n_large_layers: 3.0, domain_length_x: 0.03, domain_length_y: 0.03}}
-  forces: {kind: stage, type: fluid_forces, params: {drag: drag}}
+  forces: {kind: stage, type: fluid_forces, params: {drag: drag, resample_period: )" + std::to_string(GetParam().second) + R"(}}
   dem: {kind: stage, type: dem, params: {contact_law: contacts}}
   fluid: {kind: stage, type: fluid_1d, params: {turbulence: mixing, bottom: 0.0, free_surface: 0.06, n_cells: 100, fluid_time_step: 1.0e-3,
-          held_bed_spinup: )" + std::to_string(GetParam()) + R"(}}
+          held_bed_spinup: )" + std::to_string(GetParam().first) + R"(}}
 graph:
   - {from: bed.particles, to: dem.particles}
   - {from: bed.particles, to: forces.particles}
@@ -399,7 +463,8 @@ run: {time_step: 2.5e-5, end_time: 0.5}
   EXPECT_LT(run.result.summary.at("largest_momentum_imbalance").get<double>(), 1e-11);
 }
 
-INSTANTIATE_TEST_SUITE_P(Coupling, Ledger, ::testing::Values(0.0, 0.5));
+INSTANTIATE_TEST_SUITE_P(Coupling, Ledger,
+                         ::testing::Values(std::pair{0.0, 0.0}, std::pair{0.5, 0.0}, std::pair{0.0, 3.0e-4}));
 
 }  // namespace
 }  // namespace bedload

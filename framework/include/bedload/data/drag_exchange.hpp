@@ -1,9 +1,12 @@
 // The momentum exchange between the grains and the 1-D fluid (port type
-// "drag_exchange"), per fluid cell. The fluid-forces stage fills it every DEM
-// step; the fluid drains it when it solves and leaves what it removed beyond
-// the grains' momentum as a correction that the forces stage hands to the
-// grains at its next step. Together: momentum given to the grains equals
-// momentum taken from the fluid, to rounding (see the ledger).
+// "drag_exchange"), per fluid cell. The fluid-forces stage fills it at the end
+// of each of its sampling periods (every DEM step by default); the fluid drains
+// it when it solves and leaves what it removed beyond the grains' momentum as a
+// correction that the forces stage hands to the grains at its next step. What
+// the grains received in a sampling period that is not over yet is held back
+// and reaches the fluid at its next solve. Together: momentum given to the
+// grains, less what is held back, equals momentum taken from the fluid, to
+// rounding (see the ledger).
 #pragma once
 
 #include <string_view>
@@ -28,6 +31,7 @@ class BEDLOAD_API DragExchange : public PortData {
   // Ledger (N s): all x-momentum the grains received from drag, and all the fluid lost to it.
   double given_total = 0.0;
   double removed_total = 0.0;
+  double held_back = 0.0;  // x-momentum the grains received that is not in `momentum` yet (N s)
 
   void resize(std::size_t cells);
   double pendingCorrection() const;
