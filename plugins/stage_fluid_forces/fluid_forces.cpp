@@ -139,9 +139,9 @@ void FluidForces::execute(RunContext& context) {
   const double dt = context.nodeTimeStep();
   prepareColumn();
   if (sample_steps_ == 0) sampleAfresh(context);
-  applyDrag(dt);
-  deliverCorrection(dt);
-  addForces(dt);
+  const bool owed = deliverCorrection(dt);
+  applyForces(dt, owed);
+  addToLedger(dt);
   exchange_->elapsed += dt;
   sample_time_ += dt;
   if (++sample_steps_ >= stepsPerSample(dt)) handOverToFluid();
@@ -159,6 +159,7 @@ void FluidForces::prepareColumn() {
     placement_.resize(sampled_height_.size());
     for (std::size_t i = 0; i < placement_.size(); ++i)
       placement_[i] = column_->place(sampled_height_[i], particles_->radius[i]);
+    keepSampledForces();
   }
 }
 
@@ -168,7 +169,23 @@ void FluidForces::sampleAfresh(const RunContext& context) {
   if (fluctuation_) renewEddies(context);
   sampleFluid();
   drag_->dragFactors(speed_, diameter_, phi_, {fluid_->density, fluid_->kinematic_viscosity}, beta_);
+  keepSampledForces();
   held_momentum_.assign(particles_->size(), 0.0);
+}
+
+// What every step of the sample reuses: beta_p and the volume of the wet spheres
+// (0 for the dry ones), and the fluid velocity each sees.
+void FluidForces::keepSampledForces() {
+  const Particles& p = *particles_;
+  const std::size_t n = p.size();
+  wet_beta_.resize(n);
+  wet_volume_.resize(n);
+  seen_velocity_.resize(3, static_cast<Eigen::Index>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    wet_beta_[i] = isWet(i) ? beta_[i] : 0.0;
+    wet_volume_[i] = isWet(i) ? p.classes[static_cast<std::size_t>(p.class_index[i])].volume() : 0.0;
+    seen_velocity_.col(static_cast<Eigen::Index>(i)) = seenFluidVelocity(i);
+  }
 }
 
 std::int64_t FluidForces::stepsPerSample(double dt) const {
@@ -205,18 +222,26 @@ void FluidForces::sampleFluid() {
   }
 }
 
-// The drag f = beta_p (u_p e_x + u' - v_p) on each sphere, from its sample and this step's v_p,
-// and its momentum f_x dt added to what the sphere holds for the fluid. Each sphere on its own.
-void FluidForces::applyDrag(double dt) {
+// The one place the force is written: the drag f = beta_p (u_p e_x + u' - v_p) on
+// each sphere, from its sample and this step's v_p (with what the fluid owes it,
+// when `owed`), and its buoyancy; f_x dt is added to what the sphere holds for
+// the fluid. Each sphere on its own. (The drag is stored before the force adds
+// it, so that no multiply-add fuses across the two and the sum rounds the same
+// at any resample period.)
+void FluidForces::applyForces(double dt, bool owed) {
   Particles& p = *particles_;
-  const std::size_t n = p.size();
+  const auto n = static_cast<Eigen::Index>(p.size());
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto c = static_cast<Eigen::Index>(i);
-    const double beta = isWet(i) ? beta_[i] : 0.0;
-    p.fluid_drag.col(c) = beta * (seenFluidVelocity(i) - p.velocity.col(c));
+  for (Eigen::Index c = 0; c < n; ++c) {
+    const auto i = static_cast<std::size_t>(c);
+    p.fluid_drag.col(c) = wet_beta_[i] * (seen_velocity_.col(c) - p.velocity.col(c));
     held_momentum_[i] += p.fluid_drag(0, c) * dt;
   }
+  if (owed)
+    for (Eigen::Index c = 0; c < n; ++c) p.fluid_drag(0, c) += owed_drag_[static_cast<std::size_t>(c)];
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index c = 0; c < n; ++c)
+    p.external_force.col(c) += p.fluid_drag.col(c) + wet_volume_[static_cast<std::size_t>(c)] * buoyancy_per_volume_;
 }
 
 // What the spheres exchanged over the sample, into the cells they sampled (w_pk shares): the
@@ -238,20 +263,12 @@ void FluidForces::depositHeldMomentum() {
   for (auto& part : second_deposits_) part.finish(exchange_->drag_coefficient);
 }
 
-// The one place the force is written: drag and buoyancy; the ledger counts the drag part (summed in particle order).
-void FluidForces::addForces(double dt) {
-  Particles& p = *particles_;
-  const std::size_t n = p.size();
-  class_volume_.resize(p.classes.size());
-  for (std::size_t k = 0; k < p.classes.size(); ++k) class_volume_[k] = p.classes[k].volume();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto c = static_cast<Eigen::Index>(i);
-    const double wet_volume = isWet(i) ? class_volume_[static_cast<std::size_t>(p.class_index[i])] : 0.0;
-    p.external_force.col(c) += p.fluid_drag.col(c) + wet_volume * buoyancy_per_volume_;
-  }
+// The ledger: the drag's x-momentum given to the grains, and what of it the fluid has not received
+// yet (summed in particle order).
+void FluidForces::addToLedger(double dt) {
+  const Particles& p = *particles_;
   double given = exchange_->given_total, held = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
     given += p.fluid_drag(0, static_cast<Eigen::Index>(i)) * dt;
     held += held_momentum_[i];
   }
@@ -259,24 +276,27 @@ void FluidForces::addForces(double dt) {
   exchange_->held_back = held;
 }
 
-// Hands the fluid's correction of each cell to the grains that sample it, in proportion to w_pk beta_p.
-void FluidForces::deliverCorrection(double dt) {
+// Hands the fluid's correction of each cell to the grains that sample it, in proportion to w_pk beta_p:
+// the extra drag of each sphere at this step (owed_drag_); false when nothing is owed to grains.
+bool FluidForces::deliverCorrection(double dt) {
   const auto& owed = exchange_->correction;
   // Between solves nothing is owed where grains are (phi_k > 0); what is kept in
   // cells no grain reaches stays there (it would be delivered to no one).
   const auto& phi = exchange_->solid_fraction;
   bool owed_to_grains = false;
   for (std::size_t k = 0; k < owed.size(); ++k) owed_to_grains = owed_to_grains || (owed[k] != 0.0 && phi[k] > 0.0);
-  if (!owed_to_grains) return;
+  if (!owed_to_grains) return false;
   std::vector<double> weight_sum(owed.size(), 0.0), per_weight(owed.size(), 0.0);
   depositShares([&](std::size_t i) { return beta_[i]; }, weight_sum);
   for (std::size_t k = 0; k < owed.size(); ++k)
     if (weight_sum[k] > 0.0) per_weight[k] = owed[k] / weight_sum[k];
   const auto correction = column_->moments(per_weight);
+  owed_drag_.assign(particles_->size(), 0.0);
   for (std::size_t i = 0; i < particles_->size(); ++i)
-    if (isWet(i)) particles_->fluid_drag(0, static_cast<Eigen::Index>(i)) += beta_[i] * seenBy(correction, i) / dt;
+    if (isWet(i)) owed_drag_[i] = beta_[i] * seenBy(correction, i) / dt;
   for (std::size_t k = 0; k < weight_sum.size(); ++k)
     if (weight_sum[k] > 0.0) exchange_->correction[k] = 0.0;  // delivered; kept where no grain can take it
+  return true;
 }
 
 Eigen::Vector3d FluidForces::seenFluidVelocity(std::size_t i) const {

@@ -81,8 +81,9 @@ class FluidForces : public Node {
   Eigen::Vector3d seenFluidVelocity(std::size_t i) const;
   void placeSpheres();
   void sampleFluid();
-  void applyDrag(double dt);
-  void addForces(double dt);
+  void keepSampledForces();
+  void applyForces(double dt, bool owed);
+  void addToLedger(double dt);
   void depositHeldMomentum();
   template <class Body>
   void forEachInBlocks(Body&& body);
@@ -92,7 +93,7 @@ class FluidForces : public Node {
   void depositShares(Weight&& weight, std::vector<double>& out);
   std::size_t centreCell(std::size_t i) const;
   double seenBy(const ColumnIntegrals::Moments& profile, std::size_t i) const;
-  void deliverCorrection(double dt);
+  bool deliverCorrection(double dt);
   // A sphere with some volume inside the fluid domain.
   bool isWet(std::size_t i) const { return placement_[i].volume > 0.0; }
 
@@ -113,10 +114,13 @@ class FluidForces : public Node {
   double sample_time_ = 0.0;
   std::vector<double> held_momentum_;
   // Kept from step to step so that a step allocates nothing: the profiles' prefix
-  // moments, a pair of deposits per thread, the volume of each class.
+  // moments, a pair of deposits per thread.
   ColumnIntegrals::Moments velocity_moments_, solid_fraction_moments_;
   std::vector<ColumnIntegrals::Deposit> first_deposits_, second_deposits_;
-  std::vector<double> class_volume_;
+  // Kept from the sample for its steps: beta_p and V_p (0 when dry), u_p e_x + u'.
+  std::vector<double> wet_beta_, wet_volume_;
+  Eigen::Matrix3Xd seen_velocity_;
+  std::vector<double> owed_drag_;  // the fluid's correction handed to each sphere at this step
   // Each grain's eddy: u' (3 x N), when it expires, how many it has drawn.
   Eigen::Matrix3Xd eddy_velocity_;
   std::vector<double> eddy_expiry_;
