@@ -181,7 +181,7 @@ void BedloadBed::initialize(RunContext& context) {
   if (reused_) {
     log().info("reused the settled bed {}", file.string());
   } else {
-    settle();
+    settle(context);
     bed_top_ = bedTop();
     particles_->position.row(2).array() -= bed_top_;
     if (!file.empty()) save(file);
@@ -208,7 +208,7 @@ double BedloadBed::settlingGravity() const {
 double BedloadBed::settlingImpactVelocity() const { return std::sqrt(2.0 * settlingGravity() * bed_.height()); }
 
 // Rains the bed under the buoyant bed-normal gravity until it is at rest.
-void BedloadBed::settle() {
+void BedloadBed::settle(const RunContext& context) {
   DemSettings settings;
   settings.gravity = Eigen::Vector3d(0.0, 0.0, -settlingGravity());
   settings.skin = 0.3 * bed_.d_small;
@@ -221,6 +221,8 @@ void BedloadBed::settle() {
   std::int64_t step = 0;
   double time = 0.0;
   while (time < settle_time_max_ && (time < 0.2 || particles_->kineticEnergy() > threshold)) {
+    if (context.stopRequested())
+      throw StopRequested(fmt::format("while settling the bed, at {:.3g} s of its settling; nothing was cached", time));
     engine.step(dt, ++step);
     time += dt;
   }
@@ -256,10 +258,14 @@ ProcessLock BedloadBed::lockBed(const std::filesystem::path& file, const RunCont
   bool told = false;
   while (true) {
     auto taken = ProcessLock::acquire(lock_file, "the run in " + context.runDirectory().string() + " settling this bed");
-    if (auto* lock = std::get_if<ProcessLock>(&taken)) return std::move(*lock);
+    if (auto* lock = std::get_if<ProcessLock>(&taken)) {
+      if (told) log().info("took the lock of {}: the run that held it is done or gone", file.string());
+      return std::move(*lock);
+    }
     if (!told)
       log().info("waiting for {}: {}, to reuse it", file.string(), std::get<LockHolder>(taken).describe());
     told = true;
+    if (context.stopRequested()) throw StopRequested("while waiting for " + file.string());
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
 }

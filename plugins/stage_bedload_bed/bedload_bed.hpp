@@ -59,7 +59,7 @@ class BedloadBed : public Node {
  private:
   std::string cacheKey(std::uint64_t seed) const;
   double bottomDiameter() const;  // of the rough bottom's fixed spheres
-  void settle();
+  void settle(const RunContext& context);
   double settlingGravity() const;         // buoyant bed-normal gravity of the rain (m/s^2)
   double settlingImpactVelocity() const;  // sqrt(2 g' H): sizes the settling time step
   double bedTop() const;

@@ -9,6 +9,9 @@
   the same bed: one settles it, the other waits for it ("waiting for ...")
   and reuses it, and the two runs agree bit for bit (compare_runs.py), so the
   bed file was written once and read whole;
+- SIGTERM reaches a run waiting for a bed and the run settling it: each stops
+  within seconds (exit 3, "interrupted by signal 15 while waiting for ..." and
+  "... while settling the bed ..."), and the cache holds no bed and no lock;
 - a second campaign on a campaign folder in use stops at once, naming the
   first; the first is then stopped with SIGTERM;
 - an ensemble whose replica folder another process holds (this script, with
@@ -86,6 +89,28 @@ def shared_bed_settled_once(bedload, workflow, root):
     print(f"two runs, one bed: settled once, the other {line.split('] ', 1)[-1][:220]}; runs bit-identical")
 
 
+def stopped_while_settling(bedload, workflow, root):
+    beds = root / "stopped_beds"
+    settling = start(bedload, "run", workflow, *SHORT, "--set", f"bed.cache_folder={beds}", "--out", root / "settling")
+    while not list(beds.glob("*.bin.lock")):
+        if settling.poll() is not None:
+            sys.exit(f"FAIL: the settling run ended before it took the bed's lock:\n{settling.stdout.read()}")
+        time.sleep(0.01)
+    waiting = start(bedload, "run", workflow, *SHORT, "--set", f"bed.cache_folder={beds}", "--out", root / "waiting")
+    time.sleep(1.0)
+    for process, words in ((waiting, "interrupted by signal 15 while waiting for"),
+                           (settling, "interrupted by signal 15 while settling the bed")):
+        process.send_signal(signal.SIGTERM)
+        sent = time.time()
+        message = finish(process, "a run stopped before its first step", expect=3)
+        if words not in message or time.time() - sent > 20.0:
+            sys.exit(f"FAIL: the run should stop within seconds saying '{words}' "
+                     f"({time.time() - sent:.1f} s):\n{message[-2000:]}")
+    if list(beds.iterdir()):
+        sys.exit(f"FAIL: a bed stopped while settling left {sorted(beds.iterdir())} in the cache")
+    print("SIGTERM while settling a bed and while waiting for it: both stop within seconds, nothing cached")
+
+
 def second_campaign_refused(bedload, campaign, root):
     folder = root / "campaign"
     first = start(bedload, "campaign", campaign, "--out", folder, "--threads", "1")
@@ -122,6 +147,7 @@ def main():
     try:
         second_run_refused(bedload, workflow, root)
         shared_bed_settled_once(bedload, workflow, root)
+        stopped_while_settling(bedload, workflow, root)
         second_campaign_refused(bedload, campaign, root)
         replica_folder_held(bedload, workflow, root)
     finally:

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <new>
+#include <span>
 
 #include "bedload/core/logging.hpp"
 #include "bedload/io/checkpoint.hpp"
@@ -292,7 +293,9 @@ class Runner {
       : workflow_(workflow), options_(options), source_(source), branch_(!options.branch_from.empty()),
         output_(options.out_dir / "profiles.h5"),
         context_(workflow.run.time_step, workflow.run.seed, options.threads, options.out_dir, output_),
-        clocks_(workflow.schedule), log_(componentLogger("bedload.run")) {}
+        clocks_(workflow.schedule), log_(componentLogger("bedload.run")) {
+    context_.watchStopSignal(&g_stop_signal);
+  }
 
   RunResult run() {
     const double end_time = options_.until.value_or(workflow_.run.end_time);
@@ -311,6 +314,8 @@ class Runner {
                          std::to_string(context_.step()) + ", t = " + std::to_string(context_.time()) +
                          " s; checkpoint written to " + checkpointFile().string();
       }
+    } catch (const StopRequested& e) {  // before the first step: no state worth a checkpoint
+      fail(result, fmt::format("interrupted by signal {} {}; start the run again", g_stop_signal.load(), e.what()));
     } catch (const SimulationError& e) {
       fail(result, e.what());
     } catch (const std::bad_alloc&) {  // outside the nodes' calls (restoring or writing the state)
@@ -332,7 +337,9 @@ class Runner {
     result.status = RunStatus::Failed;
     result.message = fmt::format("step {}, t = {:.6g} s: {}", context_.step(), context_.time(), reason);
     steps_done_ = context_.step();
-    if (const auto full = diskFullReason(options_.out_dir))
+    if (initialized_ < workflow_.nodesInGraphOrder().size())
+      log_->error("no checkpoint of the failed state: it failed before every node was ready");
+    else if (const auto full = diskFullReason(options_.out_dir))
       log_->error("no checkpoint of the failed state: {}", *full);
     else
       saveFailedCheckpoint(result.message);
@@ -349,8 +356,10 @@ class Runner {
   }
 
   void stepThrough(std::int64_t total_steps, double end_time) {
-    for (const auto& name : workflow_.nodesInGraphOrder())
+    for (const auto& name : workflow_.nodesInGraphOrder()) {
       callNode(name, "initialize", [&] { asNode(workflow_, name)->initialize(context_); });
+      ++initialized_;
+    }
     std::int64_t step = 0;
     if (source_ != nullptr) {
       step = restoreAll(*source_);
@@ -485,8 +494,10 @@ class Runner {
   }
 
   // Every node finalises, even after a failure, so that its outputs are complete.
+  // The nodes that were initialised (a failure in an initialize leaves the later ones untouched).
   void finalizeAll(RunResult& result) {
-    for (const auto& name : workflow_.nodesInGraphOrder()) {
+    const auto names = workflow_.nodesInGraphOrder();
+    for (const auto& name : std::span(names).first(initialized_)) {
       try {
         asNode(workflow_, name)->finalize(context_);
       } catch (const std::exception& e) {
@@ -538,6 +549,7 @@ class Runner {
   OutputStore output_;
   RunContext context_;
   ScheduleClocks clocks_;
+  std::size_t initialized_ = 0;  // nodes whose initialize has returned, in graph order
   std::shared_ptr<spdlog::logger> log_;
   std::int64_t first_step_ = 0;
   std::int64_t steps_done_ = 0;

@@ -2,14 +2,23 @@
 // summary of scalar results, and the output files.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
+#include <stdexcept>
 #include <nlohmann/json.hpp>
 
 #include "bedload/core/export.hpp"
 #include "bedload/io/output_store.hpp"
 
 namespace bedload {
+
+// Thrown by a node that stops a long call (a bed settling, a wait for another
+// run) because the run was asked to stop (SIGINT/SIGTERM): nothing of that call is kept.
+class BEDLOAD_API StopRequested : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 class BEDLOAD_API RunContext {
  public:
@@ -30,6 +39,9 @@ class BEDLOAD_API RunContext {
   int threads() const { return threads_; }
   const std::filesystem::path& runDirectory() const { return run_directory_; }
   OutputStore& output() { return output_; }
+  // Whether the run was asked to stop (a signal); long calls check it and throw StopRequested.
+  bool stopRequested() const { return stop_signal_ != nullptr && stop_signal_->load() != 0; }
+  void watchStopSignal(const std::atomic<int>* signal) { stop_signal_ = signal; }
   // Scalar results for summary.json (SI units).
   nlohmann::json& summary() { return summary_; }
   const nlohmann::json& summary() const { return summary_; }
@@ -53,6 +65,7 @@ class BEDLOAD_API RunContext {
   int threads_;
   std::filesystem::path run_directory_;
   OutputStore& output_;
+  const std::atomic<int>* stop_signal_ = nullptr;
   nlohmann::json summary_ = nlohmann::json::object();
 };
 
