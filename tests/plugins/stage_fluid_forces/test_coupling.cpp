@@ -178,6 +178,17 @@ double sliceVolume(double r, double a, double b) {
   return below(b) - below(a);
 }
 
+// A mobile 6 mm sphere at (x, 0.05, z) and, with `with_fixed`, a fixed one at (x + 0.05, 0.05, z), in a 0.1 m box.
+std::shared_ptr<Particles> sixMillimetreSpheres(double x, double z, bool with_fixed) {
+  auto particles = std::make_shared<Particles>();
+  particles->box = {0.1, 0.1};
+  particles->addClass({"mobile", 6.0e-3, test::kDensity, false});
+  particles->addClass({"fixed", 6.0e-3, test::kDensity, true});
+  particles->add(0, Eigen::Vector3d(x, 0.05, z));
+  if (with_fixed) particles->add(1, Eigen::Vector3d(x + 0.05, 0.05, z));
+  return particles;
+}
+
 struct SampledDrag {
   double mobile, fixed;                     // drag on each sphere (N)
   std::vector<double> exchanged, implicit;  // per cell: x-momentum per unit time (N) and beta (kg/s) in the exchange
@@ -186,15 +197,10 @@ struct SampledDrag {
 // A mobile and a fixed 6 mm sphere at rest, both centred 0.1 mm below a cell face,
 // in a fluid whose velocity is 0.1 (k + 1) m/s in cell k of 3 mm.
 SampledDrag sampledDrag(const std::string& sampling) {
-  const double dt = 1.0e-4, d = 6.0e-3;
+  const double dt = 1.0e-4;
   test::NodeContext node_context(dt);
   RunContext& context = node_context.get();
-  auto particles = std::make_shared<Particles>();
-  particles->box = {0.1, 0.1};
-  particles->addClass({"mobile", d, test::kDensity, false});
-  particles->addClass({"fixed", d, test::kDensity, true});
-  particles->add(0, Eigen::Vector3d(0.02, 0.05, 0.0119));
-  particles->add(1, Eigen::Vector3d(0.07, 0.05, 0.0119));
+  auto particles = sixMillimetreSpheres(0.02, 0.0119, true);
   auto fluid = std::make_shared<FluidProfile>();
   fluid->grid = Grid1D::uniform(0.0, 0.03, 10);
   for (std::size_t k = 0; k < fluid->grid.cells(); ++k) fluid->velocity.push_back(0.1 * static_cast<double>(k + 1));
@@ -247,10 +253,7 @@ TEST(Resampling, BetweenSamplesTheDragTakesTheSampledFactorAndTheStepsVelocity) 
   const double dt = 1.0e-4, d = 6.0e-3;
   test::NodeContext node_context(dt);
   RunContext& context = node_context.get();
-  auto particles = std::make_shared<Particles>();
-  particles->box = {0.1, 0.1};
-  particles->addClass({"mobile", d, test::kDensity, false});
-  particles->add(0, Eigen::Vector3d(0.05, 0.05, 0.02));
+  auto particles = sixMillimetreSpheres(0.05, 0.02, false);
   auto fluid = std::make_shared<FluidProfile>();
   fluid->grid = Grid1D::uniform(0.0, 0.05, 50);
   fluid->velocity.assign(fluid->grid.cells(), 0.5);
@@ -292,12 +295,7 @@ struct EddyDrag {
 EddyDrag eddyDrag(bool fluctuating, int steps, double dt) {
   test::NodeContext node_context(dt);
   RunContext& context = node_context.get();
-  auto particles = std::make_shared<Particles>();
-  particles->box = {0.1, 0.1};
-  particles->addClass({"mobile", 6.0e-3, test::kDensity, false});
-  particles->addClass({"fixed", 6.0e-3, test::kDensity, true});
-  particles->add(0, Eigen::Vector3d(0.02, 0.05, 0.02));
-  particles->add(1, Eigen::Vector3d(0.07, 0.05, 0.02));
+  auto particles = sixMillimetreSpheres(0.02, 0.02, true);
   auto fluid = std::make_shared<FluidProfile>();
   fluid->grid = Grid1D::uniform(0.0, 0.05, 50);
   fluid->velocity.assign(fluid->grid.cells(), 0.5);
