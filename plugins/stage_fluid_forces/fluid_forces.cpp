@@ -77,10 +77,12 @@ void FluidForces::placeSpheres() {
   const Particles& p = *particles_;
   const auto n = static_cast<std::ptrdiff_t>(p.size());
   sampled_height_.resize(p.size());
-  for (std::ptrdiff_t i = 0; i < n; ++i) sampled_height_[i] = p.position(2, i);
   placement_.resize(p.size());
 #pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < n; ++i) placement_[i] = column_->place(sampled_height_[i], p.radius[i]);
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    sampled_height_[i] = p.position(2, i);
+    placement_[i] = column_->place(sampled_height_[i], p.radius[i]);
+  }
   std::vector<double>& phi = exchange_->solid_fraction;
   std::fill(phi.begin(), phi.end(), 0.0);
   depositInBlocks([](std::size_t) { return 1.0; }, phi);
@@ -169,20 +171,20 @@ void FluidForces::sampleAfresh(const RunContext& context) {
   if (fluctuation_) renewEddies(context);
   sampleFluid();
   drag_->dragFactors(speed_, diameter_, phi_, {fluid_->density, fluid_->kinematic_viscosity}, beta_);
+  for (std::size_t i = 0; i < beta_.size(); ++i)
+    if (!isWet(i)) beta_[i] = 0.0;  // no fluid, no drag
   keepSampledForces();
   held_momentum_.assign(particles_->size(), 0.0);
 }
 
-// What every step of the sample reuses: beta_p and the volume of the wet spheres
-// (0 for the dry ones), and the fluid velocity each sees.
+// What every step of the sample reuses: the volume of the wet spheres (0 for the
+// dry ones) and the fluid velocity each sees.
 void FluidForces::keepSampledForces() {
   const Particles& p = *particles_;
   const std::size_t n = p.size();
-  wet_beta_.resize(n);
   wet_volume_.resize(n);
   seen_velocity_.resize(3, static_cast<Eigen::Index>(n));
   for (std::size_t i = 0; i < n; ++i) {
-    wet_beta_[i] = isWet(i) ? beta_[i] : 0.0;
     wet_volume_[i] = isWet(i) ? p.classes[static_cast<std::size_t>(p.class_index[i])].volume() : 0.0;
     seen_velocity_.col(static_cast<Eigen::Index>(i)) = seenFluidVelocity(i);
   }
@@ -234,7 +236,7 @@ void FluidForces::applyForces(double dt, bool owed) {
 #pragma omp parallel for schedule(static)
   for (Eigen::Index c = 0; c < n; ++c) {
     const auto i = static_cast<std::size_t>(c);
-    p.fluid_drag.col(c) = wet_beta_[i] * (seen_velocity_.col(c) - p.velocity.col(c));
+    p.fluid_drag.col(c) = beta_[i] * (seen_velocity_.col(c) - p.velocity.col(c));
     held_momentum_[i] += p.fluid_drag(0, c) * dt;
   }
   if (owed)

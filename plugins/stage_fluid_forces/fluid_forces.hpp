@@ -108,7 +108,8 @@ class FluidForces : public Node {
   std::vector<ColumnIntegrals::Placement> placement_;  // of each sphere, at its last sample
   std::vector<double> sampled_height_;                  // z of each sphere at its last sample
   Eigen::Vector3d buoyancy_per_volume_ = Eigen::Vector3d::Zero();
-  std::vector<double> speed_, diameter_, phi_, beta_, fluid_velocity_;
+  std::vector<double> speed_, diameter_, phi_, fluid_velocity_;
+  std::vector<double> beta_;  // of each sphere at its sample; 0 for a dry one
   // The sample in progress: its steps and time so far, each sphere's x-momentum f_x dt summed over it.
   std::int64_t sample_steps_ = 0;
   double sample_time_ = 0.0;
@@ -117,8 +118,8 @@ class FluidForces : public Node {
   // moments, a pair of deposits per thread.
   ColumnIntegrals::Moments velocity_moments_, solid_fraction_moments_;
   std::vector<ColumnIntegrals::Deposit> first_deposits_, second_deposits_;
-  // Kept from the sample for its steps: beta_p and V_p (0 when dry), u_p e_x + u'.
-  std::vector<double> wet_beta_, wet_volume_;
+  // Kept from the sample for its steps: V_p (0 when dry), u_p e_x + u'.
+  std::vector<double> wet_volume_;
   Eigen::Matrix3Xd seen_velocity_;
   std::vector<double> owed_drag_;  // the fluid's correction handed to each sphere at this step
   // Each grain's eddy: u' (3 x N), when it expires, how many it has drawn.
