@@ -60,6 +60,10 @@ target_compile_definitions(bedload_framework PUBLIC BOOST_DLL_USE_STD_FS)
 if(BEDLOAD_NATIVE_ARCH)
   target_compile_options(bedload_framework PUBLIC -march=native)
 endif()
+# sqrt without errno (no code here reads errno): a loop that calls sqrt, such
+# as the contact kernel's (pairwise_contact_law.hpp), vectorises only then. The
+# values are the same; public, so that plugins built against the framework get it.
+target_compile_options(bedload_framework PUBLIC -fno-math-errno)
 target_link_libraries(bedload_framework
   PUBLIC Eigen3::Eigen yaml-cpp::yaml-cpp nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt Boost::headers
          OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS}

@@ -23,6 +23,7 @@ set(BEDLOAD_VERIFICATION_TESTS
   framework/dem/test_column_integrals.cpp
   framework/dem/test_dem_engine.cpp
   plugins/contact_hertz_mindlin/test_hertz_mindlin.cpp
+  plugins/contact_spring_dashpot/test_contact_kernel.cpp
   plugins/contact_spring_dashpot/test_dem_contacts.cpp
   plugins/drag_dallavalle/test_dallavalle_drag.cpp
   plugins/drag_stokes/test_stokes_drag.cpp

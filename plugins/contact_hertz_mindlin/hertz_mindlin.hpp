@@ -51,27 +51,25 @@ class HertzMindlin : public PairwiseContactLaw<HertzMindlin, HertzMindlinConstan
   using Constants = HertzMindlinConstants;
   void prepareScene(const Particles&) {}
   Constants constantsOf(const ClassPair& pair) const;
-  Eigen::Vector3d contactForce(const ContactPoint& contact, const Constants& k, double dt,
-                               ContactHistory<history_size> spring, double& elastic_energy) const;
+  Vec3 contactForce(const ContactPoint& contact, const Constants& k, double dt, ContactHistory<history_size>& spring,
+                    double& elastic_energy) const;
 
  private:
   double effective_modulus_, effective_shear_modulus_, friction_, alpha_, duration_factor_;
   double normalStiffness(double radius_i, double radius_j) const;
 };
 
-[[gnu::always_inline]] inline Eigen::Vector3d HertzMindlin::contactForce(const ContactPoint& c, const Constants& k,
-                                                                         double dt,
-                                                                         ContactHistory<history_size> spring,
-                                                                         double& elastic_energy) const {
-  const Eigen::Vector3d& n = c.normal;
+[[gnu::always_inline]] inline Vec3 HertzMindlin::contactForce(const ContactPoint& c, const Constants& k, double dt,
+                                                              ContactHistory<history_size>& spring,
+                                                              double& elastic_energy) const {
+  const Vec3& n = c.normal;
   const double root = std::sqrt(c.overlap), quarter = std::sqrt(root);
   const double normal_force =
-      std::max(0.0, k.normal_stiffness * c.overlap * root + k.damping * quarter * c.velocity.dot(n));
+      std::max(0.0, k.normal_stiffness * c.overlap * root + k.damping * quarter * dot(c.velocity, n));
   const double shear_stiffness = k.shear_stiffness * root;
-  Eigen::Vector3d s = advancedSpring(spring, c, dt);
-  capAtCoulomb(s, shear_stiffness, friction_ * normal_force);
-  spring = s;
-  elastic_energy = 0.4 * k.normal_stiffness * c.overlap * c.overlap * root + 0.5 * shear_stiffness * s.squaredNorm();
+  const Vec3 s = cappedAtCoulomb(advancedSpring(spring.vector(), c, dt), shear_stiffness, friction_ * normal_force);
+  spring.setVector(s);
+  elastic_energy = 0.4 * k.normal_stiffness * c.overlap * c.overlap * root + 0.5 * shear_stiffness * squaredNorm(s);
   return -normal_force * n - shear_stiffness * s;
 }
 

@@ -1,6 +1,5 @@
 #include "linear_spring_dashpot.hpp"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>

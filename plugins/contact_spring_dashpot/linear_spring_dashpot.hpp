@@ -64,8 +64,8 @@ class LinearSpringDashpot : public PairwiseContactLaw<LinearSpringDashpot, Sprin
   using Constants = SpringDashpotConstants;
   void prepareScene(const Particles& scene);
   Constants constantsOf(const ClassPair& pair) const;
-  Eigen::Vector3d contactForce(const ContactPoint& contact, const Constants& k, double dt,
-                               ContactHistory<history_size> spring, double& elastic_energy) const;
+  Vec3 contactForce(const ContactPoint& contact, const Constants& k, double dt, ContactHistory<history_size>& spring,
+                    double& elastic_energy) const;
 
  private:
   double damping_ratio_, friction_, tangential_ratio_;
@@ -78,21 +78,16 @@ class LinearSpringDashpot : public PairwiseContactLaw<LinearSpringDashpot, Sprin
   double bedWeightPressure(const Particles& scene) const;
 };
 
-// The force of the linear law, inlined into the kernel's loops: returned
-// through the stack, the force cost a store-forwarding stall per contact
-// (contact phase 7 % shorter inlined, alternated tools/bench runs).
-[[gnu::always_inline]] inline Eigen::Vector3d LinearSpringDashpot::contactForce(
-    const ContactPoint& c, const Constants& k, double dt, ContactHistory<history_size> spring,
-    double& elastic_energy) const {
-  using Vec3 = Eigen::Vector3d;
+// The force of the linear law, inlined into the kernel's loops (no branch: it
+// vectorises, see pairwise_contact_law.hpp).
+[[gnu::always_inline]] inline Vec3 LinearSpringDashpot::contactForce(const ContactPoint& c, const Constants& k,
+                                                                     double dt, ContactHistory<history_size>& spring,
+                                                                     double& elastic_energy) const {
   const Vec3& n = c.normal;
-  const double normal_force = std::max(0.0, k.stiffness * c.overlap + k.damping * c.velocity.dot(n));
-
-  Vec3 s = advancedSpring(spring, c, dt);
-  capAtCoulomb(s, k.shear_stiffness, friction_ * normal_force);
-  spring = s;
-
-  elastic_energy = 0.5 * (k.stiffness * c.overlap * c.overlap + k.shear_stiffness * s.squaredNorm());
+  const double normal_force = std::max(0.0, k.stiffness * c.overlap + k.damping * dot(c.velocity, n));
+  const Vec3 s = cappedAtCoulomb(advancedSpring(spring.vector(), c, dt), k.shear_stiffness, friction_ * normal_force);
+  spring.setVector(s);
+  elastic_energy = 0.5 * (k.stiffness * c.overlap * c.overlap + k.shear_stiffness * squaredNorm(s));
   return -normal_force * n - k.shear_stiffness * s;
 }
 

@@ -214,7 +214,7 @@ void NeighbourList::findPairs(const Particles& p, ContactPairs& out) const {
 }
 
 std::size_t NeighbourList::memoryBytes() const {
-  return heldBytes(pairs_.first, pairs_.second, pairs_.shift_x, pairs_.shift_y) +
+  return heldBytes(pairs_.first, pairs_.second, pairs_.shift_x, pairs_.shift_y, pairs_.loaded) +
          heldBytes(pairs_.history, pairs_.force) + heldBytes(walls_.particle, walls_.wall) +
          heldBytes(walls_.history, walls_.force) + heldBytes(grid_.start, grid_.members, grid_.cell_of) +
          heldBytes(reference_position_);
@@ -248,6 +248,7 @@ void NeighbourList::restore(const StateReader& in) {
   pairs.get("second", pairs_.second);
   pairs.get("shift_x", pairs_.shift_x);
   pairs.get("shift_y", pairs_.shift_y);
+  pairs_.loaded.assign(pairs_.first.size(), 1);  // not saved: each pair is checked once more
   restoreHistory(pairs, pairs_.history);
   pairs.get("force", pairs_.force);
   const StateReader walls = in.group("walls");

@@ -20,6 +20,7 @@ void ContactPairs::clear() {
   second.clear();
   shift_x.clear();
   shift_y.clear();
+  loaded.clear();
 }
 
 void ContactPairs::push(std::int32_t i, std::int32_t j, std::int8_t sx, std::int8_t sy) {
@@ -27,6 +28,7 @@ void ContactPairs::push(std::int32_t i, std::int32_t j, std::int8_t sx, std::int
   second.push_back(j);
   shift_x.push_back(sx);
   shift_y.push_back(sy);
+  loaded.push_back(1);
   appendZeroColumn(history, first.size());
   appendZeroColumn(force, first.size());
 }

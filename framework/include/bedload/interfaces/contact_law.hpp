@@ -43,6 +43,9 @@ struct BEDLOAD_API ContactPairs {
   std::vector<std::int8_t> shift_x, shift_y;  // periodic image of `second`, in box lengths
   Eigen::MatrixXd history;                    // the law's history, one column per pair, 0 when open
   Eigen::Matrix3Xd force;                     // force on `first` (N), 0 when open
+  // 1 when the pair may hold a force or history: touching at the last
+  // evaluation, or new to the list (the law clears a pair once, as it separates).
+  std::vector<std::uint8_t> loaded;
 
   std::size_t size() const { return first.size(); }
   void clear();
