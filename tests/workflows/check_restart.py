@@ -123,12 +123,15 @@ def stopped_by_sigterm(bedload, workflow, root):
     return stopped
 
 
-def killed_while_writing(bedload, workflow, root, kills=6):
-    """SIGKILL at random moments while a checkpoint is written every ~4 steps."""
+def killed_while_writing(bedload, workflow, root, kills=6, most_kills=24):
+    """SIGKILL at random moments while a checkpoint is written every ~4 steps:
+    `kills` times, and on until one lands during a write (at most `most_kills`;
+    on a loaded machine the writes are a smaller share of the time)."""
     killed = root / "sigkill"
     rng = random.Random(7)
     caught_writing = 0
-    for attempt in range(kills):
+    attempt = 0
+    while attempt < kills or (caught_writing == 0 and attempt < most_kills):
         start = ["--restart", killed] if attempt > 0 else ["--out", killed]
         command = [bedload, "run", str(workflow), *SHORT, "--threads", "2", *map(str, start), "--checkpoint-every", "4e-5"]
         launched = time.time()
@@ -140,10 +143,11 @@ def killed_while_writing(bedload, workflow, root, kills=6):
         process.wait()
         during_write = (killed / "checkpoint.h5.tmp").exists()
         caught_writing += during_write
-        print(f"SIGKILL {attempt + 1}: the last checkpoint (t = {checkpoint_time(killed):.5g} s) reads"
+        attempt += 1
+        print(f"SIGKILL {attempt}: the last checkpoint (t = {checkpoint_time(killed):.5g} s) reads"
               f"{'; killed during a write' if during_write else ''}")
     run(bedload, workflow, "--restart", killed)
-    print(f"SIGKILL: {caught_writing} of {kills} kills landed during a checkpoint write")
+    print(f"SIGKILL: {caught_writing} of {attempt} kills landed during a checkpoint write")
     if caught_writing == 0:
         sys.exit("FAIL: no kill landed during a checkpoint write; the test did not test that")
     return killed
