@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -13,35 +14,49 @@ namespace bedload {
 
 namespace {
 
-using Key = std::uint64_t;
+// The touching entries (non-zero history) of a list grouped by their first
+// particle: those of particle i are [start[i], start[i + 1]), each with its
+// partner (a particle or a wall) and its history column. Particle indices are
+// stable between rebuilds (particles are only ever appended), so they key a
+// pair as well as its ids would.
+struct TouchingEntries {
+  std::vector<std::int32_t> start, partner;
+  std::vector<Eigen::Index> column;
+};
 
-Key pairKey(std::int64_t a, std::int64_t b) {
-  return (static_cast<Key>(a) << 32) | static_cast<Key>(static_cast<std::uint32_t>(b));
-}
-
-// Touching entries (non-zero history) of the old list, sorted by key.
-template <class KeyOf>
-std::vector<std::pair<Key, Eigen::Index>> touchingEntries(const Eigen::MatrixXd& history, std::size_t count,
-                                                           KeyOf key_of) {
-  std::vector<std::pair<Key, Eigen::Index>> entries;
-  for (std::size_t c = 0; c < count; ++c) {
-    const auto col = static_cast<Eigen::Index>(c);
-    if (history.col(col).squaredNorm() > 0.0) entries.emplace_back(key_of(c), col);
+TouchingEntries touchingEntries(const Eigen::MatrixXd& history, const std::vector<std::int32_t>& first,
+                                const std::vector<std::int32_t>& second, std::size_t particles) {
+  TouchingEntries entries;
+  entries.start.assign(particles + 1, 0);
+  std::vector<Eigen::Index> touching;
+  for (std::size_t c = 0; c < first.size(); ++c) {
+    if (history.col(static_cast<Eigen::Index>(c)).squaredNorm() == 0.0) continue;
+    touching.push_back(static_cast<Eigen::Index>(c));
+    ++entries.start[static_cast<std::size_t>(first[c]) + 1];
   }
-  std::sort(entries.begin(), entries.end());
+  for (std::size_t i = 0; i < particles; ++i) entries.start[i + 1] += entries.start[i];
+  entries.partner.resize(touching.size());
+  entries.column.resize(touching.size());
+  std::vector<std::int32_t> fill(entries.start.begin(), entries.start.end() - 1);
+  for (const Eigen::Index c : touching) {
+    const auto slot = static_cast<std::size_t>(fill[static_cast<std::size_t>(first[static_cast<std::size_t>(c)])]++);
+    entries.partner[slot] = second[static_cast<std::size_t>(c)];
+    entries.column[slot] = c;
+  }
   return entries;
 }
 
-// Copies the history of pairs present in both lists into the new one.
-template <class KeyOf>
-void carryHistory(const std::vector<std::pair<Key, Eigen::Index>>& old_entries, const Eigen::MatrixXd& old_history,
-                  Eigen::MatrixXd& new_history, std::size_t new_count, KeyOf new_key_of) {
-  if (old_entries.empty()) return;
-  for (std::size_t c = 0; c < new_count; ++c) {
-    const Key key = new_key_of(c);
-    auto found = std::lower_bound(old_entries.begin(), old_entries.end(), std::make_pair(key, Eigen::Index{0}));
-    if (found != old_entries.end() && found->first == key)
-      new_history.col(static_cast<Eigen::Index>(c)) = old_history.col(found->second);
+// Copies the history of the touching pairs of the old list into the new one.
+void carryHistory(const TouchingEntries& old_entries, const Eigen::MatrixXd& old_history, Eigen::MatrixXd& new_history,
+                  const std::vector<std::int32_t>& first, const std::vector<std::int32_t>& second) {
+  if (old_entries.partner.empty()) return;
+  for (std::size_t c = 0; c < first.size(); ++c) {
+    const auto i = static_cast<std::size_t>(first[c]);
+    for (auto e = old_entries.start[i]; e < old_entries.start[i + 1]; ++e) {
+      if (old_entries.partner[static_cast<std::size_t>(e)] != second[c]) continue;
+      new_history.col(static_cast<Eigen::Index>(c)) = old_history.col(old_entries.column[static_cast<std::size_t>(e)]);
+      break;
+    }
   }
 }
 
@@ -74,6 +89,55 @@ struct PeriodicCell {
 PeriodicCell periodicCell(int cell, int cells) {
   const int image = cell >= 0 ? cell / cells : -((cells - 1 - cell) / cells);
   return {cell - image * cells, image};
+}
+
+// Which half of the stencil the cell at offset (dz, dy, dx) from a sphere's own
+// cell lies in: +1 forward (lexicographically after (0, 0, 0)), -1 backward, 0
+// the own cell. Offsets are unwrapped, so a cell seen at two periodic images
+// lies at two offsets; each pair of equal spheres in different cells is seen
+// forward from exactly one of them.
+int stencilSide(int dz, int dy, int dx) {
+  if (dz != 0) return dz > 0 ? 1 : -1;
+  if (dy != 0) return dy > 0 ? 1 : -1;
+  if (dx != 0) return dx > 0 ? 1 : -1;
+  return 0;
+}
+
+// Particle indices by ascending radius (ties by index), kept while the radii stay sorted by it.
+void sortByRadius(const std::vector<double>& radius, std::vector<std::int32_t>& order) {
+  const auto sorted = [&] {
+    for (std::size_t k = 1; k < order.size(); ++k)
+      if (radius[static_cast<std::size_t>(order[k - 1])] > radius[static_cast<std::size_t>(order[k])]) return false;
+    return true;
+  };
+  if (order.size() == radius.size() && sorted()) return;
+  order.resize(radius.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
+    return radius[static_cast<std::size_t>(a)] < radius[static_cast<std::size_t>(b)];
+  });
+}
+
+struct FoundPair {
+  std::int32_t first, second;
+  std::int8_t shift_x, shift_y;
+};
+
+// Appends the pairs to `out` grouped by their first sphere, in the order found
+// within a group (a stable counting sort): the contact kernels then read each
+// sphere's pairs together.
+void listByFirst(const std::vector<FoundPair>& found, std::size_t particles, ContactPairs& out) {
+  std::vector<std::int32_t> start(particles + 1, 0);
+  for (const FoundPair& pair : found) ++start[static_cast<std::size_t>(pair.first) + 1];
+  for (std::size_t i = 0; i < particles; ++i) start[i + 1] += start[i];
+  std::vector<std::int32_t> order(found.size());
+  for (std::size_t k = 0; k < found.size(); ++k)
+    order[static_cast<std::size_t>(start[static_cast<std::size_t>(found[k].first)]++)] = static_cast<std::int32_t>(k);
+  out.reserve(found.size());
+  for (const std::int32_t k : order) {
+    const FoundPair& pair = found[static_cast<std::size_t>(k)];
+    out.push(pair.first, pair.second, pair.shift_x, pair.shift_y);
+  }
 }
 
 }  // namespace
@@ -111,24 +175,19 @@ bool NeighbourList::needsRebuild(const Particles& particles) const {
 void NeighbourList::rebuild(Particles& particles) {
   particles.wrapIntoBox();
   buildCells(particles);
-  const auto& id = particles.id;
-  const auto pair_key = [&id](const ContactPairs& list) {
-    return [&id, &list](std::size_t c) { return pairKey(id[static_cast<std::size_t>(list.first[c])], id[static_cast<std::size_t>(list.second[c])]); };
-  };
-  const auto wall_key = [&id](const WallContacts& list) {
-    return [&id, &list](std::size_t c) { return pairKey(id[static_cast<std::size_t>(list.particle[c])], list.wall[c]); };
-  };
-  const auto old_pairs = touchingEntries(pairs_.history, pairs_.size(), pair_key(pairs_));
-  const auto old_walls = touchingEntries(walls_.history, walls_.size(), wall_key(walls_));
+  const std::size_t n = particles.size();
+  const auto old_pairs = touchingEntries(pairs_.history, pairs_.first, pairs_.second, n);
+  const auto old_walls = touchingEntries(walls_.history, walls_.particle, walls_.wall, n);
 
   ContactPairs pairs(history_size_);
+  pairs.reserve(pairs_.size() + pairs_.size() / 8);
   findPairs(particles, pairs);
-  carryHistory(old_pairs, pairs_.history, pairs.history, pairs.size(), pair_key(pairs));
+  carryHistory(old_pairs, pairs_.history, pairs.history, pairs.first, pairs.second);
   pairs_ = std::move(pairs);
 
   WallContacts walls(history_size_);
   findWallContacts(particles, walls);
-  carryHistory(old_walls, walls_.history, walls.history, walls.size(), wall_key(walls));
+  carryHistory(old_walls, walls_.history, walls.history, walls.particle, walls.wall);
   walls_ = std::move(walls);
 
   reference_position_ = particles.position;
@@ -167,21 +226,40 @@ void NeighbourList::buildCells(const Particles& particles) {
     ++g.start[static_cast<std::size_t>(g.cell_of[i]) + 1];
   }
   for (std::size_t c = 0; c < cells; ++c) g.start[c + 1] += g.start[c];
+  sortByRadius(particles.radius, g.by_radius);
   g.members.resize(n);
   std::vector<std::int32_t> fill(g.start.begin(), g.start.end() - 1);
-  for (std::size_t i = 0; i < n; ++i)
-    g.members[static_cast<std::size_t>(fill[static_cast<std::size_t>(g.cell_of[i])]++)] = static_cast<std::int32_t>(i);
+  for (const std::int32_t i : g.by_radius)
+    g.members[static_cast<std::size_t>(fill[static_cast<std::size_t>(g.cell_of[static_cast<std::size_t>(i)])]++)] = i;
+  g.x.resize(n);
+  g.y.resize(n);
+  g.z.resize(n);
+  g.radius.resize(n);
+  g.id.resize(n);
+  g.fixed.resize(n);
+  for (std::size_t m = 0; m < n; ++m) {
+    const auto i = static_cast<std::size_t>(g.members[m]);
+    const auto ci = static_cast<Eigen::Index>(i);
+    g.x[m] = particles.position(0, ci);
+    g.y[m] = particles.position(1, ci);
+    g.z[m] = particles.position(2, ci);
+    g.radius[m] = particles.radius[i];
+    g.id[m] = particles.id[i];
+    g.fixed[m] = particles.fixed[i];
+  }
 }
 
 void NeighbourList::findPairs(const Particles& p, ContactPairs& out) const {
+  std::vector<FoundPair> found;
+  found.reserve(out.first.capacity());
   const CellGrid& g = grid_;
   const double lx = p.box.length_x, ly = p.box.length_y;
-  const auto& x = p.position;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const auto ci = static_cast<Eigen::Index>(i);
-    const double ri = p.radius[i];
-    const bool i_fixed = p.fixed[i] != 0;
-    const int cell = g.cell_of[i];
+  for (std::size_t k = 0; k < p.size(); ++k) {  // the spheres in cell order
+    const std::int32_t i = g.members[k];
+    const double xi = g.x[k], yi = g.y[k], zi = g.z[k], ri = g.radius[k];
+    const std::int64_t id_i = g.id[k];
+    const bool i_fixed = g.fixed[k] != 0;
+    const int cell = g.cell_of[static_cast<std::size_t>(i)];
     const int cx = cell % g.nx, cy = (cell / g.nx) % g.ny, cz = cell / (g.nx * g.ny);
     const double reach_length = 2.0 * ri + skin_;
     const AxisRange ax = axisRange(cx, static_cast<int>(std::ceil(reach_length / g.hx)), g.nx, true);
@@ -192,31 +270,35 @@ void NeighbourList::findPairs(const Particles& p, ContactPairs& out) const {
         const PeriodicCell wy = periodicCell(ky, g.ny);
         for (int kx = ax.first; kx < ax.first + ax.count; ++kx) {
           const PeriodicCell wx = periodicCell(kx, g.nx);
-          const double shift_x = wx.image * lx, shift_y = wy.image * ly;
+          const int side = stencilSide(kz - cz, ky - cy, kx - cx);
+          const double bx0 = wx.image * lx - xi, by0 = wy.image * ly - yi;
           const auto c = static_cast<std::size_t>((kz * g.ny + wy.cell) * g.nx + wx.cell);
-          for (auto m = g.start[c]; m < g.start[c + 1]; ++m) {
-            const auto j = static_cast<std::size_t>(g.members[static_cast<std::size_t>(m)]);
-            const double rj = p.radius[j];
-            if (j == i || rj > ri || (rj == ri && p.id[j] < p.id[i])) continue;
-            if (i_fixed && p.fixed[j] != 0) continue;
-            const auto cj = static_cast<Eigen::Index>(j);
-            const double bx = x(0, cj) + shift_x - x(0, ci), by = x(1, cj) + shift_y - x(1, ci);
-            const double bz = x(2, cj) - x(2, ci);
+          for (auto m = static_cast<std::size_t>(g.start[c]); m < static_cast<std::size_t>(g.start[c + 1]); ++m) {
+            const double rj = g.radius[m];
+            const bool equal = rj == ri;
+            if (rj > ri || (equal && side < 0)) break;  // the cell's members ascend in radius
+            if ((equal && side == 0 && g.id[m] <= id_i) || (i_fixed && g.fixed[m] != 0)) continue;
+            const double bx = g.x[m] + bx0, by = g.y[m] + by0, bz = g.z[m] - zi;
             const double range = ri + rj + skin_;
-            if (bx * bx + by * by + bz * bz < range * range)
-              out.push(static_cast<std::int32_t>(i), static_cast<std::int32_t>(j),
-                       static_cast<std::int8_t>(wx.image), static_cast<std::int8_t>(wy.image));
+            if (bx * bx + by * by + bz * bz >= range * range) continue;
+            const std::int32_t j = g.members[m];
+            if (equal && g.id[m] < id_i)  // found from the forward half: listed from the smaller id
+              found.push_back({j, i, static_cast<std::int8_t>(-wx.image), static_cast<std::int8_t>(-wy.image)});
+            else
+              found.push_back({i, j, static_cast<std::int8_t>(wx.image), static_cast<std::int8_t>(wy.image)});
           }
         }
       }
     }
   }
+  listByFirst(found, p.size(), out);
 }
 
 std::size_t NeighbourList::memoryBytes() const {
   return heldBytes(pairs_.first, pairs_.second, pairs_.shift_x, pairs_.shift_y, pairs_.loaded) +
          heldBytes(pairs_.history, pairs_.force) + heldBytes(walls_.particle, walls_.wall) +
-         heldBytes(walls_.history, walls_.force) + heldBytes(grid_.start, grid_.members, grid_.cell_of) +
+         heldBytes(walls_.history, walls_.force) + heldBytes(grid_.start, grid_.members, grid_.cell_of, grid_.by_radius) +
+         heldBytes(grid_.x, grid_.y, grid_.z, grid_.radius, grid_.id, grid_.fixed) +
          heldBytes(reference_position_);
 }
 

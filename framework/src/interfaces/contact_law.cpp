@@ -23,6 +23,17 @@ void ContactPairs::clear() {
   loaded.clear();
 }
 
+void ContactPairs::reserve(std::size_t count) {
+  first.reserve(count);
+  second.reserve(count);
+  shift_x.reserve(count);
+  shift_y.reserve(count);
+  loaded.reserve(count);
+  const auto columns = static_cast<Eigen::Index>(count);
+  if (history.cols() < columns) history.conservativeResize(history.rows(), columns);
+  if (force.cols() < columns) force.conservativeResize(3, columns);
+}
+
 void ContactPairs::push(std::int32_t i, std::int32_t j, std::int8_t sx, std::int8_t sy) {
   first.push_back(i);
   second.push_back(j);

@@ -4,7 +4,8 @@
 //    1e5 steps (e_n = 0.98, a 2 % perturbation, loses several percent).
 //  - Neighbour search: after every rebuild and many steps of motion the touching
 //    pairs (and every pair within the Verlet range) equal the brute-force
-//    O(N^2) set, each pair listed once, for size ratios 2 and 4 and a box that is
+//    O(N^2) set, each pair listed once and as (larger, smaller) sphere (equal
+//    ones as (smaller id, larger id)), for size ratios 2 and 4 and a box that is
 //    no multiple of the cell, and in a box so narrow (4.7 d under 2 d spheres)
 //    that the large spheres' stencil (5 cells) is wider than the box (3 cells).
 //  - A settled bidisperse bed: the force on the fixed bottom equals the weight
@@ -110,6 +111,12 @@ TEST(NeighbourSearch, MatchesBruteForceAfterManyStepsOfMotion) {
       std::size_t entries = 0;
       EXPECT_EQ(listedPairs(gas, list, 0.0, &entries), near) << label << ", step " << step;
       EXPECT_EQ(entries, near.size()) << label << ", step " << step << ": a pair listed twice";
+      // The pair's orientation keys its history: (larger, smaller), equal spheres (smaller id, larger id).
+      for (std::size_t c = 0; c < list.size(); ++c) {
+        const auto i = static_cast<std::size_t>(list.first[c]), j = static_cast<std::size_t>(list.second[c]);
+        EXPECT_TRUE(gas.radius[i] > gas.radius[j] || (gas.radius[i] == gas.radius[j] && gas.id[i] < gas.id[j]))
+            << label << ", step " << step << ": pair (" << gas.id[i] << ", " << gas.id[j] << ") listed the wrong way";
+      }
       // Every pair closer than the unused half of the skin must be listed.
       for (const auto& pair : near) EXPECT_TRUE(listedPairs(gas, list, skin).count(pair)) << "missing pair";
       touching += static_cast<std::int64_t>(near.size());

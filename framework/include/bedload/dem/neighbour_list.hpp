@@ -7,14 +7,20 @@
 //
 // Cells: edge h >= 2 r_min + skin, fitted to the box (L / floor(L / h), so any
 // box length works); in z the cells span the particles' current extent, so
-// grains leaving the bed in saltation are still found. Each pair is found
-// once, by its larger sphere (ties: the smaller id), which searches
-// ceil((2 r_i + skin) / h) cells around it: exact for any size ratio, and the
-// many small spheres only search their 27 nearest cells.
+// grains leaving the bed in saltation are still found. A sphere searches the
+// ceil((2 r_i + skin) / h) cells around it (exact for any size ratio) for its
+// smaller partners, and for its equal ones only in the forward half of that
+// stencil (the cells after its own, in (z, y, x) order) and among the larger
+// ids of its own cell: each pair is found once, and the many small spheres
+// of a bidisperse bed look past the first member of 14 of their 27 nearest
+// cells: a cell's members ascend in radius, so the search of a cell stops at
+// its first larger sphere (in the backward half, its first equal one).
+// A pair is listed as (larger sphere, smaller one), equal ones as (smaller
+// id, larger id), whichever sphere found it.
 //
 // History (the contact law's, e.g. the tangential spring, of touching pairs)
-// is carried across rebuilds by the pair's stable ids; pairs that are not
-// touching start at 0.
+// is carried across rebuilds by the pair's particle indices, which never
+// change (particles are only appended); pairs that are not touching start at 0.
 #pragma once
 
 #include <cstdint>
@@ -65,7 +71,13 @@ class BEDLOAD_API NeighbourList {
     int nx = 1, ny = 1, nz = 1;
     double hx = 1.0, hy = 1.0, hz = 1.0, z0 = 0.0;
     std::vector<std::int32_t> start;    // first entry of each cell in `members`, size cells + 1
-    std::vector<std::int32_t> members;  // particle indices sorted by cell
+    std::vector<std::int32_t> members;  // particle indices sorted by cell, by ascending radius within one
+    std::vector<std::int32_t> by_radius;  // particle indices by ascending radius
+    // The members' positions, radii, ids and fixed flags in member order, so
+    // that the search reads a cell's members contiguously.
+    std::vector<double> x, y, z, radius;
+    std::vector<std::int64_t> id;
+    std::vector<std::uint8_t> fixed;
     std::vector<std::int32_t> cell_of;  // cell of each particle
   };
 
