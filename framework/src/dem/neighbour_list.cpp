@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "bedload/core/memory_bytes.hpp"
+#include "bedload/core/thread_blocks.hpp"
 
 namespace bedload {
 
@@ -50,11 +51,14 @@ TouchingEntries touchingEntries(const Eigen::MatrixXd& history, const std::vecto
 void carryHistory(const TouchingEntries& old_entries, const Eigen::MatrixXd& old_history, Eigen::MatrixXd& new_history,
                   const std::vector<std::int32_t>& first, const std::vector<std::int32_t>& second) {
   if (old_entries.partner.empty()) return;
-  for (std::size_t c = 0; c < first.size(); ++c) {
+  const auto count = static_cast<std::ptrdiff_t>(first.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t pair = 0; pair < count; ++pair) {
+    const auto c = static_cast<std::size_t>(pair);
     const auto i = static_cast<std::size_t>(first[c]);
     for (auto e = old_entries.start[i]; e < old_entries.start[i + 1]; ++e) {
       if (old_entries.partner[static_cast<std::size_t>(e)] != second[c]) continue;
-      new_history.col(static_cast<Eigen::Index>(c)) = old_history.col(old_entries.column[static_cast<std::size_t>(e)]);
+      new_history.col(pair) = old_history.col(old_entries.column[static_cast<std::size_t>(e)]);
       break;
     }
   }
@@ -116,28 +120,6 @@ void sortByRadius(const std::vector<double>& radius, std::vector<std::int32_t>& 
   std::stable_sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
     return radius[static_cast<std::size_t>(a)] < radius[static_cast<std::size_t>(b)];
   });
-}
-
-struct FoundPair {
-  std::int32_t first, second;
-  std::int8_t shift_x, shift_y;
-};
-
-// Appends the pairs to `out` grouped by their first sphere, in the order found
-// within a group (a stable counting sort): the contact kernels then read each
-// sphere's pairs together.
-void listByFirst(const std::vector<FoundPair>& found, std::size_t particles, ContactPairs& out) {
-  std::vector<std::int32_t> start(particles + 1, 0);
-  for (const FoundPair& pair : found) ++start[static_cast<std::size_t>(pair.first) + 1];
-  for (std::size_t i = 0; i < particles; ++i) start[i + 1] += start[i];
-  std::vector<std::int32_t> order(found.size());
-  for (std::size_t k = 0; k < found.size(); ++k)
-    order[static_cast<std::size_t>(start[static_cast<std::size_t>(found[k].first)]++)] = static_cast<std::int32_t>(k);
-  out.reserve(found.size());
-  for (const std::int32_t k : order) {
-    const FoundPair& pair = found[static_cast<std::size_t>(k)];
-    out.push(pair.first, pair.second, pair.shift_x, pair.shift_y);
-  }
 }
 
 }  // namespace
@@ -250,48 +232,78 @@ void NeighbourList::buildCells(const Particles& particles) {
 }
 
 void NeighbourList::findPairs(const Particles& p, ContactPairs& out) const {
-  std::vector<FoundPair> found;
-  found.reserve(out.first.capacity());
+  const auto blocks = static_cast<std::size_t>(omp_get_max_threads());
+  std::vector<std::vector<FoundPair>> found(blocks);
+#pragma omp parallel num_threads(static_cast<int>(blocks))
+  {
+    auto& block = found[static_cast<std::size_t>(omp_get_thread_num())];
+    block.reserve(out.first.capacity() / blocks + 64);
+    const ItemRange share = threadShare(p.size());
+    for (std::size_t k = share.begin; k < share.end; ++k) findPartners(p, k, block);
+  }
+  listByFirst(found, p.size(), out);
+}
+
+// The pairs of the sphere at place k of the cells' member order with its smaller
+// partners, its equal ones in the forward half of its stencil and those of larger
+// id in its own cell.
+void NeighbourList::findPartners(const Particles& p, std::size_t k, std::vector<FoundPair>& found) const {
   const CellGrid& g = grid_;
-  const double lx = p.box.length_x, ly = p.box.length_y;
-  for (std::size_t k = 0; k < p.size(); ++k) {  // the spheres in cell order
-    const std::int32_t i = g.members[k];
-    const double xi = g.x[k], yi = g.y[k], zi = g.z[k], ri = g.radius[k];
-    const std::int64_t id_i = g.id[k];
-    const bool i_fixed = g.fixed[k] != 0;
-    const int cell = g.cell_of[static_cast<std::size_t>(i)];
-    const int cx = cell % g.nx, cy = (cell / g.nx) % g.ny, cz = cell / (g.nx * g.ny);
-    const double reach_length = 2.0 * ri + skin_;
-    const AxisRange ax = axisRange(cx, static_cast<int>(std::ceil(reach_length / g.hx)), g.nx, true);
-    const AxisRange ay = axisRange(cy, static_cast<int>(std::ceil(reach_length / g.hy)), g.ny, true);
-    const AxisRange az = axisRange(cz, static_cast<int>(std::ceil(reach_length / g.hz)), g.nz, false);
-    for (int kz = az.first; kz < az.first + az.count; ++kz) {
-      for (int ky = ay.first; ky < ay.first + ay.count; ++ky) {
-        const PeriodicCell wy = periodicCell(ky, g.ny);
-        for (int kx = ax.first; kx < ax.first + ax.count; ++kx) {
-          const PeriodicCell wx = periodicCell(kx, g.nx);
-          const int side = stencilSide(kz - cz, ky - cy, kx - cx);
-          const double bx0 = wx.image * lx - xi, by0 = wy.image * ly - yi;
-          const auto c = static_cast<std::size_t>((kz * g.ny + wy.cell) * g.nx + wx.cell);
-          for (auto m = static_cast<std::size_t>(g.start[c]); m < static_cast<std::size_t>(g.start[c + 1]); ++m) {
-            const double rj = g.radius[m];
-            const bool equal = rj == ri;
-            if (rj > ri || (equal && side < 0)) break;  // the cell's members ascend in radius
-            if ((equal && side == 0 && g.id[m] <= id_i) || (i_fixed && g.fixed[m] != 0)) continue;
-            const double bx = g.x[m] + bx0, by = g.y[m] + by0, bz = g.z[m] - zi;
-            const double range = ri + rj + skin_;
-            if (bx * bx + by * by + bz * bz >= range * range) continue;
-            const std::int32_t j = g.members[m];
-            if (equal && g.id[m] < id_i)  // found from the forward half: listed from the smaller id
-              found.push_back({j, i, static_cast<std::int8_t>(-wx.image), static_cast<std::int8_t>(-wy.image)});
-            else
-              found.push_back({i, j, static_cast<std::int8_t>(wx.image), static_cast<std::int8_t>(wy.image)});
-          }
+  const std::int32_t i = g.members[k];
+  const double xi = g.x[k], yi = g.y[k], zi = g.z[k], ri = g.radius[k];
+  const std::int64_t id_i = g.id[k];
+  const bool i_fixed = g.fixed[k] != 0;
+  const int cell = g.cell_of[static_cast<std::size_t>(i)];
+  const int cx = cell % g.nx, cy = (cell / g.nx) % g.ny, cz = cell / (g.nx * g.ny);
+  const double reach_length = 2.0 * ri + skin_;
+  const AxisRange ax = axisRange(cx, static_cast<int>(std::ceil(reach_length / g.hx)), g.nx, true);
+  const AxisRange ay = axisRange(cy, static_cast<int>(std::ceil(reach_length / g.hy)), g.ny, true);
+  const AxisRange az = axisRange(cz, static_cast<int>(std::ceil(reach_length / g.hz)), g.nz, false);
+  for (int kz = az.first; kz < az.first + az.count; ++kz) {
+    for (int ky = ay.first; ky < ay.first + ay.count; ++ky) {
+      const PeriodicCell wy = periodicCell(ky, g.ny);
+      for (int kx = ax.first; kx < ax.first + ax.count; ++kx) {
+        const PeriodicCell wx = periodicCell(kx, g.nx);
+        const int side = stencilSide(kz - cz, ky - cy, kx - cx);
+        const double bx0 = wx.image * p.box.length_x - xi, by0 = wy.image * p.box.length_y - yi;
+        const auto c = static_cast<std::size_t>((kz * g.ny + wy.cell) * g.nx + wx.cell);
+        for (auto m = static_cast<std::size_t>(g.start[c]); m < static_cast<std::size_t>(g.start[c + 1]); ++m) {
+          const double rj = g.radius[m];
+          const bool equal = rj == ri;
+          if (rj > ri || (equal && side < 0)) break;  // the cell's members ascend in radius
+          if ((equal && side == 0 && g.id[m] <= id_i) || (i_fixed && g.fixed[m] != 0)) continue;
+          const double bx = g.x[m] + bx0, by = g.y[m] + by0, bz = g.z[m] - zi;
+          const double range = ri + rj + skin_;
+          if (bx * bx + by * by + bz * bz >= range * range) continue;
+          const std::int32_t j = g.members[m];
+          if (equal && g.id[m] < id_i)  // found from the forward half: listed from the smaller id
+            found.push_back({j, i, static_cast<std::int8_t>(-wx.image), static_cast<std::int8_t>(-wy.image)});
+          else
+            found.push_back({i, j, static_cast<std::int8_t>(wx.image), static_cast<std::int8_t>(wy.image)});
         }
       }
     }
   }
-  listByFirst(found, p.size(), out);
+}
+
+// Appends the pairs found by the threads' blocks (in block order) to `out`,
+// grouped by their first sphere and in the order found within a group (a
+// stable counting sort): the contact kernels then read each sphere's pairs
+// together, and the list is the same for any thread count.
+void NeighbourList::listByFirst(const std::vector<std::vector<FoundPair>>& found, std::size_t particles,
+                                ContactPairs& out) {
+  std::vector<std::int32_t> start(particles + 1, 0);
+  std::size_t count = 0;
+  for (const auto& block : found) {
+    for (const auto& pair : block) ++start[static_cast<std::size_t>(pair.first) + 1];
+    count += block.size();
+  }
+  for (std::size_t i = 0; i < particles; ++i) start[i + 1] += start[i];
+  std::vector<const FoundPair*> order(count);
+  for (const auto& block : found)
+    for (const auto& pair : block) order[static_cast<std::size_t>(start[static_cast<std::size_t>(pair.first)]++)] = &pair;
+  out.reserve(count);
+  for (const auto* pair : order) out.push(pair->first, pair->second, pair->shift_x, pair->shift_y);
 }
 
 std::size_t NeighbourList::memoryBytes() const {

@@ -11,7 +11,10 @@
 //  - A settled bidisperse bed: the force on the fixed bottom equals the weight
 //    of the grains within 1e-3, and the largest overlap stays below 1e-3 d at the
 //    rigid-grain stiffness k_n = 1e4 P_max d.
-//  - Reproducibility: two runs with the same thread count are bit-identical.
+//  - Reproducibility: two runs with the same thread count are bit-identical;
+//    the neighbour search, split between threads, lists the same pairs in the
+//    same order on 1, 2 and 3 threads (joining the threads' blocks in reverse
+//    order fails it).
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -22,6 +25,7 @@
 #include <utility>
 
 #include "bedload/beds/packing.hpp"
+#include "bedload/dem/neighbour_list.hpp"
 #include "support/dem_scenes.hpp"
 
 namespace bedload {
@@ -161,6 +165,29 @@ TEST(SettledBed, BottomCarriesTheWeightWithSmallOverlaps) {
   EXPECT_NEAR(-bottom_force, weight, 1e-3 * weight);
   EXPECT_LT(engine.contacts().max_overlap_ratio, 1e-3);
   EXPECT_GT(engine.contacts().max_overlap_ratio, 1e-5);  // the contacts do carry load
+}
+
+// The pair list (its pairs, their order and images) built on `threads` threads.
+ContactPairs listOnThreads(int threads) {
+  omp_set_num_threads(threads);
+  std::mt19937_64 generator(13);
+  Particles gas = test::randomGas(400, 2.0, 4, 0.0437, 0.05, 1.0, generator);
+  NeighbourList list(0.3 * test::kDiameter, 1);
+  list.update(gas, true);
+  omp_set_num_threads(1);
+  return list.pairs();
+}
+
+TEST(NeighbourSearch, TheListIsTheSameOnAnyThreadCount) {
+  const ContactPairs serial = listOnThreads(1);
+  ASSERT_GT(serial.size(), 200u);
+  for (const int threads : {2, 3}) {
+    const ContactPairs parallel = listOnThreads(threads);
+    EXPECT_EQ(parallel.first, serial.first) << threads << " threads";
+    EXPECT_EQ(parallel.second, serial.second) << threads << " threads";
+    EXPECT_EQ(parallel.shift_x, serial.shift_x) << threads << " threads";
+    EXPECT_EQ(parallel.shift_y, serial.shift_y) << threads << " threads";
+  }
 }
 
 Eigen::Matrix3Xd runGas(int threads) {

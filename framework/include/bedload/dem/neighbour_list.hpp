@@ -64,6 +64,12 @@ class BEDLOAD_API NeighbourList {
   void rebuild(Particles& particles);
   void buildCells(const Particles& particles);
   void findPairs(const Particles& particles, ContactPairs& out) const;
+  struct FoundPair {
+    std::int32_t first, second;
+    std::int8_t shift_x, shift_y;
+  };
+  void findPartners(const Particles& particles, std::size_t member, std::vector<FoundPair>& found) const;
+  static void listByFirst(const std::vector<std::vector<FoundPair>>& found, std::size_t particles, ContactPairs& out);
   void findWallContacts(const Particles& particles, WallContacts& out) const;
   void restoreHistory(const StateReader& list, Eigen::MatrixXd& history) const;
 
