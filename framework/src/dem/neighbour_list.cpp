@@ -162,7 +162,6 @@ void NeighbourList::rebuild(Particles& particles) {
   const auto old_walls = touchingEntries(walls_.history, walls_.particle, walls_.wall, n);
 
   ContactPairs pairs(history_size_);
-  pairs.reserve(pairs_.size() + pairs_.size() / 8);
   findPairs(particles, pairs);
   carryHistory(old_pairs, pairs_.history, pairs.history, pairs.first, pairs.second);
   pairs_ = std::move(pairs);
@@ -237,7 +236,7 @@ void NeighbourList::findPairs(const Particles& p, ContactPairs& out) const {
 #pragma omp parallel num_threads(static_cast<int>(blocks))
   {
     auto& block = found[static_cast<std::size_t>(omp_get_thread_num())];
-    block.reserve(out.first.capacity() / blocks + 64);
+    block.reserve((pairs_.size() + pairs_.size() / 8) / blocks + 64);  // about as many as the last list
     const ItemRange share = threadShare(p.size());
     for (std::size_t k = share.begin; k < share.end; ++k) findPartners(p, k, block);
   }
@@ -302,8 +301,16 @@ void NeighbourList::listByFirst(const std::vector<std::vector<FoundPair>>& found
   std::vector<const FoundPair*> order(count);
   for (const auto& block : found)
     for (const auto& pair : block) order[static_cast<std::size_t>(start[static_cast<std::size_t>(pair.first)]++)] = &pair;
-  out.reserve(count);
-  for (const auto* pair : order) out.push(pair->first, pair->second, pair->shift_x, pair->shift_y);
+  out.resizeNew(count);
+  const auto listed = static_cast<std::ptrdiff_t>(count);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t slot = 0; slot < listed; ++slot) {
+    const auto c = static_cast<std::size_t>(slot);
+    out.first[c] = order[c]->first;
+    out.second[c] = order[c]->second;
+    out.shift_x[c] = order[c]->shift_x;
+    out.shift_y[c] = order[c]->shift_y;
+  }
 }
 
 std::size_t NeighbourList::memoryBytes() const {

@@ -23,15 +23,15 @@ void ContactPairs::clear() {
   loaded.clear();
 }
 
-void ContactPairs::reserve(std::size_t count) {
-  first.reserve(count);
-  second.reserve(count);
-  shift_x.reserve(count);
-  shift_y.reserve(count);
-  loaded.reserve(count);
+void ContactPairs::resizeNew(std::size_t count) {
+  first.resize(count);
+  second.resize(count);
+  shift_x.resize(count);
+  shift_y.resize(count);
+  loaded.assign(count, 1);
   const auto columns = static_cast<Eigen::Index>(count);
-  if (history.cols() < columns) history.conservativeResize(history.rows(), columns);
-  if (force.cols() < columns) force.conservativeResize(3, columns);
+  history.setZero(history.rows(), std::max(columns, history.cols()));
+  force.setZero(3, std::max(columns, force.cols()));
 }
 
 void ContactPairs::push(std::int32_t i, std::int32_t j, std::int8_t sx, std::int8_t sy) {

@@ -49,8 +49,9 @@ struct BEDLOAD_API ContactPairs {
 
   std::size_t size() const { return first.size(); }
   void clear();
-  // Room for `count` pairs, so that pushing them reallocates nothing.
-  void reserve(std::size_t count);
+  // Exactly `count` new pairs (loaded, no history, no force) whose spheres and
+  // images the caller sets.
+  void resizeNew(std::size_t count);
   void push(std::int32_t i, std::int32_t j, std::int8_t sx, std::int8_t sy);
 };
 
