@@ -16,7 +16,9 @@
 // cells: a cell's members ascend in radius, so the search of a cell stops at
 // its first larger sphere (in the backward half, its first equal one).
 // A pair is listed as (larger sphere, smaller one), equal ones as (smaller
-// id, larger id), whichever sphere found it.
+// id, larger id), whichever sphere found it. The threads search contiguous
+// blocks of spheres in cell order; the pairs are then grouped by their first
+// sphere, in the order found, so the list is the same on any thread count.
 //
 // History (the contact law's, e.g. the tangential spring, of touching pairs)
 // is carried across rebuilds by the pair's particle indices, which never
@@ -64,7 +66,7 @@ class BEDLOAD_API NeighbourList {
   void rebuild(Particles& particles);
   void buildCells(const Particles& particles);
   void findPairs(const Particles& particles, ContactPairs& out) const;
-  struct FoundPair {
+  struct FoundPair {  // a pair as the search lists it, before the grouping by first sphere
     std::int32_t first, second;
     std::int8_t shift_x, shift_y;
   };
