@@ -34,16 +34,6 @@ void ContactPairs::resizeNew(std::size_t count) {
   force.setZero(3, std::max(columns, force.cols()));
 }
 
-void ContactPairs::push(std::int32_t i, std::int32_t j, std::int8_t sx, std::int8_t sy) {
-  first.push_back(i);
-  second.push_back(j);
-  shift_x.push_back(sx);
-  shift_y.push_back(sy);
-  loaded.push_back(1);
-  appendZeroColumn(history, first.size());
-  appendZeroColumn(force, first.size());
-}
-
 void WallContacts::clear() {
   particle.clear();
   wall.clear();

@@ -52,7 +52,6 @@ struct BEDLOAD_API ContactPairs {
   // Exactly `count` new pairs (loaded, no history, no force) whose spheres and
   // images the caller sets.
   void resizeNew(std::size_t count);
-  void push(std::int32_t i, std::int32_t j, std::int8_t sx, std::int8_t sy);
 };
 
 // Sphere-wall candidates with their history.
