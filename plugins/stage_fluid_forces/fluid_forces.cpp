@@ -143,7 +143,6 @@ void FluidForces::execute(RunContext& context) {
   if (sample_steps_ == 0) sampleAfresh(context);
   const bool owed = deliverCorrection(dt);
   applyForces(dt, owed);
-  addToLedger(dt);
   exchange_->elapsed += dt;
   sample_time_ += dt;
   if (++sample_steps_ >= stepsPerSample(dt)) handOverToFluid();
@@ -184,6 +183,7 @@ void FluidForces::keepSampledForces() {
   const std::size_t n = p.size();
   wet_volume_.resize(n);
   seen_velocity_.resize(3, static_cast<Eigen::Index>(n));
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     wet_volume_[i] = isWet(i) ? p.classes[static_cast<std::size_t>(p.class_index[i])].volume() : 0.0;
     seen_velocity_.col(static_cast<Eigen::Index>(i)) = seenFluidVelocity(i);
@@ -224,26 +224,61 @@ void FluidForces::sampleFluid() {
   }
 }
 
-// The one place the force is written: the drag f = beta_p (u_p e_x + u' - v_p) on
-// each sphere, from its sample and this step's v_p (with what the fluid owes it,
-// when `owed`), and its buoyancy; f_x dt is added to what the sphere holds for
-// the fluid. Each sphere on its own. (The drag is stored before the force adds
-// it, so that no multiply-add fuses across the two and the sum rounds the same
-// at any resample period.)
+// The one place the force is written: in one pass over the spheres (forcesOnBlock),
+// each thread on its contiguous block, what the fluid does to each sphere at this
+// step, and the ledger's sums, per block and added in block order.
 void FluidForces::applyForces(double dt, bool owed) {
-  Particles& p = *particles_;
-  const auto n = static_cast<Eigen::Index>(p.size());
-#pragma omp parallel for schedule(static)
-  for (Eigen::Index c = 0; c < n; ++c) {
-    const auto i = static_cast<std::size_t>(c);
-    p.fluid_drag.col(c) = beta_[i] * (seen_velocity_.col(c) - p.velocity.col(c));
-    held_momentum_[i] += p.fluid_drag(0, c) * dt;
+  const auto blocks = static_cast<std::size_t>(omp_get_max_threads());
+  ledger_parts_.assign(blocks, LedgerPart{});
+#pragma omp parallel num_threads(static_cast<int>(blocks))
+  {
+    const ItemRange share = threadShare(particles_->size());
+    LedgerPart& part = ledger_parts_[static_cast<std::size_t>(omp_get_thread_num())];
+    part = owed ? forcesOnBlock<true>(dt, share.begin, share.end) : forcesOnBlock<false>(dt, share.begin, share.end);
   }
-  if (owed)
-    for (Eigen::Index c = 0; c < n; ++c) p.fluid_drag(0, c) += owed_drag_[static_cast<std::size_t>(c)];
-#pragma omp parallel for schedule(static)
-  for (Eigen::Index c = 0; c < n; ++c)
-    p.external_force.col(c) += p.fluid_drag.col(c) + wet_volume_[static_cast<std::size_t>(c)] * buoyancy_per_volume_;
+  double given = exchange_->given_total, held = 0.0;
+  for (const LedgerPart& part : ledger_parts_) given += part.given, held += part.held;
+  exchange_->given_total = given;
+  exchange_->held_back = held;
+}
+
+// Spheres [begin, end) at this step: the drag f_D = beta_p (u_p e_x + u' - v_p) from
+// the sample and this step's v_p, f_D,x dt added to what the sphere holds for the
+// fluid, then (`Owed`) the fluid's correction added to f_D,x; f_D kept in
+// fluid_drag and f_D + V_p b (the buoyancy) added to the external force. Returns
+// the block's x-momentum given to the grains in the step (with the correction)
+// and the momentum its spheres hold. Plain arrays, no branch (the dry spheres
+// have beta_p = V_p = 0): GCC 12 vectorises the loop for AVX-512 (-fopt-info-vec:
+// "loop vectorized using 64 byte vectors", the x, y, z columns read as
+// interleaved groups of three).
+template <bool Owed>
+FluidForces::LedgerPart FluidForces::forcesOnBlock(double dt, std::size_t begin, std::size_t end) {
+  Particles& p = *particles_;
+  const double* const beta = beta_.data();
+  const double* const seen = seen_velocity_.data();
+  const double* const velocity = p.velocity.data();
+  const double* const volume = wet_volume_.data();
+  const double* const owed = owed_drag_.data();
+  double* const drag = p.fluid_drag.data();
+  double* const force = p.external_force.data();
+  double* const held = held_momentum_.data();
+  const double bx = buoyancy_per_volume_.x(), by = buoyancy_per_volume_.y(), bz = buoyancy_per_volume_.z();
+  double given = 0.0, held_sum = 0.0;
+#pragma omp simd reduction(+ : given, held_sum)
+  for (std::size_t i = begin; i < end; ++i) {
+    double fx = beta[i] * (seen[3 * i] - velocity[3 * i]);
+    const double fy = beta[i] * (seen[3 * i + 1] - velocity[3 * i + 1]);
+    const double fz = beta[i] * (seen[3 * i + 2] - velocity[3 * i + 2]);
+    held[i] += fx * dt;
+    held_sum += held[i];
+    if constexpr (Owed) fx += owed[i];
+    drag[3 * i] = fx, drag[3 * i + 1] = fy, drag[3 * i + 2] = fz;
+    force[3 * i] += fx + volume[i] * bx;
+    force[3 * i + 1] += fy + volume[i] * by;
+    force[3 * i + 2] += fz + volume[i] * bz;
+    given += fx * dt;
+  }
+  return {given, held_sum};
 }
 
 // What the spheres exchanged over the sample, into the cells they sampled (w_pk shares): the
@@ -265,19 +300,6 @@ void FluidForces::depositHeldMomentum() {
   for (auto& part : second_deposits_) part.finish(exchange_->drag_coefficient);
 }
 
-// The ledger: the drag's x-momentum given to the grains, and what of it the fluid has not received
-// yet (summed in particle order).
-void FluidForces::addToLedger(double dt) {
-  const Particles& p = *particles_;
-  double given = exchange_->given_total, held = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    given += p.fluid_drag(0, static_cast<Eigen::Index>(i)) * dt;
-    held += held_momentum_[i];
-  }
-  exchange_->given_total = given;
-  exchange_->held_back = held;
-}
-
 // Hands the fluid's correction of each cell to the grains that sample it, in proportion to w_pk beta_p:
 // the extra drag of each sphere at this step (owed_drag_); false when nothing is owed to grains.
 bool FluidForces::deliverCorrection(double dt) {
@@ -293,9 +315,10 @@ bool FluidForces::deliverCorrection(double dt) {
   for (std::size_t k = 0; k < owed.size(); ++k)
     if (weight_sum[k] > 0.0) per_weight[k] = owed[k] / weight_sum[k];
   const auto correction = column_->moments(per_weight);
-  owed_drag_.assign(particles_->size(), 0.0);
-  for (std::size_t i = 0; i < particles_->size(); ++i)
-    if (isWet(i)) owed_drag_[i] = beta_[i] * seenBy(correction, i) / dt;
+  const auto n = static_cast<std::ptrdiff_t>(particles_->size());
+  owed_drag_.resize(particles_->size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) owed_drag_[i] = isWet(i) ? beta_[i] * seenBy(correction, i) / dt : 0.0;
   for (std::size_t k = 0; k < weight_sum.size(); ++k)
     if (weight_sum[k] > 0.0) exchange_->correction[k] = 0.0;  // delivered; kept where no grain can take it
   return true;

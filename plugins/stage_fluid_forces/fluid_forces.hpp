@@ -37,6 +37,8 @@
 // (DragExchange::held_back) and reaches the fluid at its next solve. The
 // particle relaxation time m / beta_p (~0.1 s for 6 mm grains at 0.5 m/s) is
 // hundreds of periods of 3e-4 s, so the sample follows each grain closely.
+// The step's forces are one vectorised pass over the spheres (drag, what each
+// holds for the fluid, buoyancy, the ledger's sums), each thread on a block.
 //
 // `fluctuation` (optional, a velocity_fluctuation closure) adds a turbulent
 // velocity u' to what each mobile grain sees: f_D = beta_p (u_p e_x + u' - v_p),
@@ -82,8 +84,14 @@ class FluidForces : public Node {
   void placeSpheres();
   void sampleFluid();
   void keepSampledForces();
+  // What a block of spheres adds to the ledger in a step, on its own cache line.
+  struct alignas(64) LedgerPart {
+    double given = 0.0;  // x-momentum given to the grains (with the fluid's correction)
+    double held = 0.0;   // x-momentum the spheres hold for the fluid
+  };
   void applyForces(double dt, bool owed);
-  void addToLedger(double dt);
+  template <bool Owed>
+  LedgerPart forcesOnBlock(double dt, std::size_t begin, std::size_t end);
   void depositHeldMomentum();
   template <class Body>
   void forEachInBlocks(Body&& body);
@@ -122,6 +130,7 @@ class FluidForces : public Node {
   std::vector<double> wet_volume_;
   Eigen::Matrix3Xd seen_velocity_;
   std::vector<double> owed_drag_;  // the fluid's correction handed to each sphere at this step
+  std::vector<LedgerPart> ledger_parts_;  // one per thread
   // Each grain's eddy: u' (3 x N), when it expires, how many it has drawn.
   Eigen::Matrix3Xd eddy_velocity_;
   std::vector<double> eddy_expiry_;

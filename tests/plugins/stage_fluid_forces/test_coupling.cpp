@@ -25,6 +25,10 @@
 //    ends (closed form, 1e-12); a sphere sampled every 10 steps settles at the
 //    closed-form terminal velocity; the ledger balances with samples that the
 //    fluid's solves cut.
+//  - Fused force pass: over 1,203 spheres on 2 threads, each sphere's force
+//    equals the scalar formula beta(|u e_x - v_sample|) (u e_x - v) + buoyancy
+//    to 1e-12, the ledger's held and given momentum their sums, and the
+//    correction the fluid owes the grains is handed out whole.
 //  - Fluctuation (yade_random_walk): a mobile and a fixed sphere at rest in a
 //    uniform stream under a uniform Reynolds stress. The mobile one is dragged
 //    by beta (u e_x + u') with u' its first eddy (the run's seed, its id, draw
@@ -43,6 +47,8 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+
+#include <omp.h>
 
 #include "averager_slices/slice_averager.hpp"
 #include "bedload/beds/packing.hpp"
@@ -284,6 +290,106 @@ TEST(Resampling, BetweenSamplesTheDragTakesTheSampledFactorAndTheStepsVelocity) 
   EXPECT_EQ(exchange.held_back, 0.0);
   forces->execute(context);
   EXPECT_NEAR(particles->fluid_drag(0, 0), dragAtRest(d, 0.3), 1e-12 * dragAtRest(d, 0.3));
+}
+
+// 1,203 spheres of 6 and 3 mm (some fixed, some straddling the free surface at
+// 50 mm, some above it) at random places and velocities in a uniform 0.5 m/s
+// stream, phi imposed at 0.3, bed-normal buoyancy on a 10 % slope, sampled every
+// 4 steps; each step gives new velocities, on 2 threads. The one-pass force
+// loop must give every sphere what the scalar formula written out here gives,
+// f = beta(|u e_x - v_sample|) (u e_x - v_step) plus rho_f V |g| cos(a) e_z for a
+// wet sphere and nothing for a dry one, to 1e-12 of the force's scale, with
+// the ledger's held and given momentum equal to the sums of those forces; at a
+// step where the fluid owes the grains a correction, the spheres' extra
+// streamwise drag adds up to it (to 1e-12), none of it negative and none of it
+// held for the fluid. Fails (tried): the correction held for the fluid, the
+// second thread's block left out of the ledger, v_z in place of v_y in the drag.
+TEST(FusedForcePass, EverySphereGetsTheScalarFormulaAndTheLedgerItsSums) {
+  const double dt = 1.0e-4, top = 0.05, u = 0.5, phi = 0.3, slope = 0.1;
+  test::NodeContext node_context(dt);
+  RunContext& context = node_context.get();
+  auto particles = std::make_shared<Particles>();
+  particles->box = {0.03, 0.03};
+  particles->addClass({"large", 6.0e-3, test::kDensity, false});
+  particles->addClass({"small", 3.0e-3, test::kDensity, false});
+  particles->addClass({"bottom", 3.0e-3, test::kDensity, true});
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0), speed(-0.3, 0.3);
+  for (int i = 0; i < 1203; ++i)
+    particles->add(i % 3, Eigen::Vector3d(0.03 * unit(random), 0.03 * unit(random), 0.06 * unit(random)));
+  const auto new_velocities = [&] {
+    for (std::size_t i = 0; i < particles->size(); ++i)
+      particles->velocity.col(static_cast<Eigen::Index>(i)) = Eigen::Vector3d(speed(random), speed(random), speed(random));
+  };
+  auto fluid = std::make_shared<FluidProfile>();
+  fluid->grid = Grid1D::uniform(0.0, top, 25);
+  fluid->velocity.assign(fluid->grid.cells(), u);
+  ParamSet params = forcesParams();
+  params.set("hindrance", std::string("imposed"));
+  params.set("imposed_solid_fraction", phi);
+  params.set("buoyancy", std::string("bed_normal"));
+  params.set("slope", slope);
+  params.set("resample_period", 4.0 * dt);
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(2);
+  const auto forces = connectedForces(params, particles, fluid, context);
+  auto& exchange = const_cast<DragExchange&>(dynamic_cast<const DragExchange&>(*forces->output("exchange")));
+  context.setCall(dt, dt);
+
+  const FluidProperties water{kRhoF, kNu};
+  const double buoyancy = kRhoF * kG * std::cos(std::atan(slope));
+  std::vector<double> beta(particles->size()), volume(particles->size());
+  double held = 0.0, given = 0.0;
+  std::size_t wet = 0;
+  new_velocities();
+  for (int step = 0; step < 3; ++step) {
+    const bool owing = step == 2;
+    if (owing)
+      for (std::size_t k = 0; k < exchange.correction.size(); ++k) exchange.correction[k] = 1.0e-7 * double(k + 1);
+    double owed = 0.0;
+    for (std::size_t k = 0; k < exchange.correction.size(); ++k)
+      if (exchange.solid_fraction.size() == exchange.correction.size() && exchange.solid_fraction[k] > 0.0)
+        owed += exchange.correction[k];
+    particles->external_force.setZero();
+    forces->execute(context);
+    double extra = 0.0;
+    for (std::size_t i = 0; i < particles->size(); ++i) {
+      const auto c = static_cast<Eigen::Index>(i);
+      const Eigen::Vector3d relative = Eigen::Vector3d(u, 0.0, 0.0) - particles->velocity.col(c);
+      if (step == 0) {
+        const bool in_fluid = particles->position(2, c) - particles->radius[i] < top;
+        wet += in_fluid ? 1 : 0;
+        const double d = 2.0 * particles->radius[i];
+        beta[i] = in_fluid ? dallavalle()->dragFactor(relative.norm(), d, phi, water) : 0.0;
+        volume[i] = in_fluid ? std::numbers::pi * d * d * d / 6.0 : 0.0;
+      }
+      const Eigen::Vector3d drag = beta[i] * relative;
+      const Eigen::Vector3d expected = drag + Eigen::Vector3d(0.0, 0.0, buoyancy * volume[i]);
+      const Eigen::Vector3d got = particles->external_force.col(c);
+      const double scale = 1e-12 * expected.norm() + 1e-300;
+      EXPECT_NEAR(got.y(), expected.y(), scale) << "sphere " << i << ", step " << step;
+      EXPECT_NEAR(got.z(), expected.z(), scale) << "sphere " << i << ", step " << step;
+      EXPECT_NEAR(particles->fluid_drag(2, c), drag.z(), scale) << "sphere " << i << ", step " << step;
+      const double extra_x = got.x() - expected.x();
+      if (!owing) {
+        EXPECT_NEAR(extra_x, 0.0, scale) << "sphere " << i << ", step " << step;
+      }
+      EXPECT_GE(extra_x, -scale) << "sphere " << i << ", step " << step;
+      extra += extra_x;
+      held += drag.x() * dt;
+      given += got.x() * dt;
+    }
+    if (owing) {
+      ASSERT_GT(owed, 0.0);
+      EXPECT_NEAR(extra * dt, owed, 1e-12 * owed) << "the correction the grains were owed";
+    }
+    EXPECT_NEAR(exchange.held_back, held, 1e-12 * std::abs(held)) << "step " << step;
+    EXPECT_NEAR(exchange.given_total, given, 1e-12 * std::abs(given)) << "step " << step;
+    new_velocities();
+  }
+  EXPECT_GT(wet, 900u);
+  EXPECT_LT(wet, 1203u) << "some spheres must be dry";
+  omp_set_num_threads(threads);
 }
 
 struct EddyDrag {
