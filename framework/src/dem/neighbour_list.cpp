@@ -15,53 +15,61 @@ namespace bedload {
 
 namespace {
 
-// The touching entries (non-zero history) of a list grouped by their first
-// particle: those of particle i are [start[i], start[i + 1]), each with its
-// partner (a particle or a wall) and its history column. Particle indices are
-// stable between rebuilds (particles are only ever appended), so they key a
-// pair as well as its ids would.
-struct TouchingEntries {
-  std::vector<std::int32_t> start, partner;
-  std::vector<Eigen::Index> column;
-};
-
-TouchingEntries touchingEntries(const Eigen::MatrixXd& history, const std::vector<std::int32_t>& first,
-                                const std::vector<std::int32_t>& second, std::size_t particles) {
-  TouchingEntries entries;
-  entries.start.assign(particles + 1, 0);
-  std::vector<Eigen::Index> touching;
-  for (std::size_t c = 0; c < first.size(); ++c) {
-    if (history.col(static_cast<Eigen::Index>(c)).squaredNorm() == 0.0) continue;
-    touching.push_back(static_cast<Eigen::Index>(c));
-    ++entries.start[static_cast<std::size_t>(first[c]) + 1];
-  }
-  for (std::size_t i = 0; i < particles; ++i) entries.start[i + 1] += entries.start[i];
-  entries.partner.resize(touching.size());
-  entries.column.resize(touching.size());
-  std::vector<std::int32_t> fill(entries.start.begin(), entries.start.end() - 1);
-  for (const Eigen::Index c : touching) {
-    const auto slot = static_cast<std::size_t>(fill[static_cast<std::size_t>(first[static_cast<std::size_t>(c)])]++);
-    entries.partner[slot] = second[static_cast<std::size_t>(c)];
-    entries.column[slot] = c;
-  }
-  return entries;
+// The offsets of a list grouped by first sphere in ascending order: the entries
+// of sphere i are [start[i], start[i + 1]).
+void groupStarts(const std::vector<std::int32_t>& first, std::size_t particles, std::vector<std::int32_t>& start) {
+  start.assign(particles + 1, 0);
+  for (const std::int32_t i : first) ++start[static_cast<std::size_t>(i) + 1];
+  for (std::size_t i = 0; i < particles; ++i) start[i + 1] += start[i];
 }
 
-// Copies the history of the touching pairs of the old list into the new one.
-void carryHistory(const TouchingEntries& old_entries, const Eigen::MatrixXd& old_history, Eigen::MatrixXd& new_history,
-                  const std::vector<std::int32_t>& first, const std::vector<std::int32_t>& second) {
-  if (old_entries.partner.empty()) return;
+// Copies into the new list the history of each of its entries that the old
+// list held: the old list is grouped by first sphere (offsets `old_start`, see
+// groupStarts), and a sphere has a partner (a sphere, or a wall) once in a list
+// (one periodic image is in range). Particle indices are stable between
+// rebuilds (particles are only ever appended), so they key an entry as well as
+// ids would. The other entries keep the zero history they were listed with.
+void carryHistory(const std::vector<std::int32_t>& old_start, const std::vector<std::int32_t>& old_partner,
+                  const Eigen::MatrixXd& old_history, const std::vector<std::int32_t>& first,
+                  const std::vector<std::int32_t>& partner, Eigen::MatrixXd& history) {
+  if (history.rows() == 0) return;
   const auto count = static_cast<std::ptrdiff_t>(first.size());
 #pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t pair = 0; pair < count; ++pair) {
-    const auto c = static_cast<std::size_t>(pair);
-    const auto i = static_cast<std::size_t>(first[c]);
-    for (auto e = old_entries.start[i]; e < old_entries.start[i + 1]; ++e) {
-      if (old_entries.partner[static_cast<std::size_t>(e)] != second[c]) continue;
-      new_history.col(pair) = old_history.col(old_entries.column[static_cast<std::size_t>(e)]);
+  for (std::ptrdiff_t c = 0; c < count; ++c) {
+    const auto i = static_cast<std::size_t>(first[static_cast<std::size_t>(c)]);
+    if (i + 1 >= old_start.size()) continue;  // appended since the old list
+    for (auto e = old_start[i]; e < old_start[i + 1]; ++e) {
+      if (old_partner[static_cast<std::size_t>(e)] != partner[static_cast<std::size_t>(c)]) continue;
+      history.col(c) = old_history.col(e);
       break;
     }
   }
+}
+
+// A stable order of a restored list by first sphere; empty when it is grouped
+// already (as every list this build writes is; a checkpoint of an earlier
+// build may hold another order).
+std::vector<std::size_t> orderByFirst(const std::vector<std::int32_t>& first) {
+  if (std::is_sorted(first.begin(), first.end())) return {};
+  std::vector<std::size_t> order(first.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return first[a] < first[b]; });
+  return order;
+}
+
+template <class T>
+void permute(std::vector<T>& values, const std::vector<std::size_t>& order) {
+  std::vector<T> permuted(order.size());
+  for (std::size_t c = 0; c < order.size(); ++c) permuted[c] = values[order[c]];
+  values = std::move(permuted);
+}
+
+template <class Matrix>
+void permuteColumns(Matrix& values, const std::vector<std::size_t>& order) {
+  Matrix permuted(values.rows(), static_cast<Eigen::Index>(order.size()));
+  for (std::size_t c = 0; c < order.size(); ++c)
+    permuted.col(static_cast<Eigen::Index>(c)) = values.col(static_cast<Eigen::Index>(order[c]));
+  values = std::move(permuted);
 }
 
 int cellIndex(double coordinate, double origin, double edge, int count) {
@@ -154,21 +162,25 @@ bool NeighbourList::needsRebuild(const Particles& particles) const {
   return moved_far;
 }
 
+// The new list is built in the spare one (next_pairs_) and the two are swapped:
+// the lists, and the search's scratch, keep their memory from rebuild to rebuild.
 void NeighbourList::rebuild(Particles& particles) {
   particles.wrapIntoBox();
   buildCells(particles);
   const std::size_t n = particles.size();
-  const auto old_pairs = touchingEntries(pairs_.history, pairs_.first, pairs_.second, n);
-  const auto old_walls = touchingEntries(walls_.history, walls_.particle, walls_.wall, n);
-
-  ContactPairs pairs(history_size_);
-  findPairs(particles, pairs);
-  carryHistory(old_pairs, pairs_.history, pairs.history, pairs.first, pairs.second);
-  pairs_ = std::move(pairs);
+  if (pairs_start_.size() != n + 1) groupStarts(pairs_.first, n, pairs_start_);  // restored, or particles added
+  findPairs(particles, next_pairs_, next_start_);
+  carryHistory(pairs_start_, pairs_.second, pairs_.history, next_pairs_.first, next_pairs_.second, next_pairs_.history);
+  std::swap(pairs_, next_pairs_);
+  std::swap(pairs_start_, next_start_);
 
   WallContacts walls(history_size_);
   findWallContacts(particles, walls);
-  carryHistory(old_walls, walls_.history, walls.history, walls.particle, walls.wall);
+  if (walls_.size() > 0 && walls.size() > 0) {
+    std::vector<std::int32_t> old_start;
+    groupStarts(walls_.particle, n, old_start);
+    carryHistory(old_start, walls_.wall, walls_.history, walls.particle, walls.wall, walls.history);
+  }
   walls_ = std::move(walls);
 
   reference_position_ = particles.position;
@@ -230,17 +242,17 @@ void NeighbourList::buildCells(const Particles& particles) {
   }
 }
 
-void NeighbourList::findPairs(const Particles& p, ContactPairs& out) const {
+void NeighbourList::findPairs(const Particles& p, ContactPairs& out, std::vector<std::int32_t>& start) {
   const auto blocks = static_cast<std::size_t>(omp_get_max_threads());
-  std::vector<std::vector<FoundPair>> found(blocks);
+  found_.resize(blocks);
 #pragma omp parallel num_threads(static_cast<int>(blocks))
   {
-    auto& block = found[static_cast<std::size_t>(omp_get_thread_num())];
-    block.reserve((pairs_.size() + pairs_.size() / 8) / blocks + 64);  // about as many as the last list
+    auto& block = found_[static_cast<std::size_t>(omp_get_thread_num())];
+    block.clear();
     const ItemRange share = threadShare(p.size());
     for (std::size_t k = share.begin; k < share.end; ++k) findPartners(p, k, block);
   }
-  listByFirst(found, p.size(), out);
+  listByFirst(p.size(), out, start);
 }
 
 // The pairs of the sphere at place k of the cells' member order with its smaller
@@ -285,37 +297,39 @@ void NeighbourList::findPartners(const Particles& p, std::size_t k, std::vector<
   }
 }
 
-// Appends the pairs found by the threads' blocks (in block order) to `out`,
-// grouped by their first sphere and in the order found within a group (a
-// stable counting sort): the contact kernels then read each sphere's pairs
-// together, and the list is the same for any thread count.
-void NeighbourList::listByFirst(const std::vector<std::vector<FoundPair>>& found, std::size_t particles,
-                                ContactPairs& out) {
-  std::vector<std::int32_t> start(particles + 1, 0);
+// Lists the pairs found by the threads' blocks (in block order) in `out`,
+// grouped by their first sphere in ascending order (offsets in `start`, see
+// groupStarts) and in the order found within a group (a stable counting sort):
+// the contact kernels then read each sphere's pairs together, the history is
+// carried by sphere, and the list is the same for any thread count.
+void NeighbourList::listByFirst(std::size_t particles, ContactPairs& out, std::vector<std::int32_t>& start) {
+  start.assign(particles + 1, 0);
   std::size_t count = 0;
-  for (const auto& block : found) {
+  for (const auto& block : found_) {
     for (const auto& pair : block) ++start[static_cast<std::size_t>(pair.first) + 1];
     count += block.size();
   }
   for (std::size_t i = 0; i < particles; ++i) start[i + 1] += start[i];
-  std::vector<const FoundPair*> order(count);
-  for (const auto& block : found)
-    for (const auto& pair : block) order[static_cast<std::size_t>(start[static_cast<std::size_t>(pair.first)]++)] = &pair;
-  out.resizeNew(count);
+  cursor_.assign(start.begin(), start.end() - 1);
+  order_.resize(count);
+  for (const auto& block : found_)
+    for (const auto& pair : block) order_[static_cast<std::size_t>(cursor_[static_cast<std::size_t>(pair.first)]++)] = &pair;
+  out.resizeUnset(count);
   const auto listed = static_cast<std::ptrdiff_t>(count);
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t slot = 0; slot < listed; ++slot) {
-    const auto c = static_cast<std::size_t>(slot);
-    out.first[c] = order[c]->first;
-    out.second[c] = order[c]->second;
-    out.shift_x[c] = order[c]->shift_x;
-    out.shift_y[c] = order[c]->shift_y;
+    const FoundPair& pair = *order_[static_cast<std::size_t>(slot)];
+    out.setNew(static_cast<std::size_t>(slot), pair.first, pair.second, pair.shift_x, pair.shift_y);
   }
 }
 
 std::size_t NeighbourList::memoryBytes() const {
-  return heldBytes(pairs_.first, pairs_.second, pairs_.shift_x, pairs_.shift_y, pairs_.loaded) +
-         heldBytes(pairs_.history, pairs_.force) + heldBytes(walls_.particle, walls_.wall) +
+  std::size_t found_bytes = heldBytes(found_, order_, cursor_, pairs_start_, next_start_);
+  for (const auto& block : found_) found_bytes += heldBytes(block);
+  return found_bytes + heldBytes(pairs_.first, pairs_.second, pairs_.shift_x, pairs_.shift_y, pairs_.loaded) +
+         heldBytes(pairs_.history, pairs_.force) +
+         heldBytes(next_pairs_.first, next_pairs_.second, next_pairs_.shift_x, next_pairs_.shift_y, next_pairs_.loaded) +
+         heldBytes(next_pairs_.history, next_pairs_.force) + heldBytes(walls_.particle, walls_.wall) +
          heldBytes(walls_.history, walls_.force) + heldBytes(grid_.start, grid_.members, grid_.cell_of, grid_.by_radius) +
          heldBytes(grid_.x, grid_.y, grid_.z, grid_.radius, grid_.id, grid_.fixed) +
          heldBytes(reference_position_);
@@ -357,10 +371,26 @@ void NeighbourList::restore(const StateReader& in) {
   walls.get("wall", walls_.wall);
   restoreHistory(walls, walls_.history);
   walls.get("force", walls_.force);
+  groupByFirst();
   in.get("reference_position", reference_position_);
   // A list built with another skin (a branch that changes it) is rebuilt at the next update.
   if (!in.has("skin") || in.getDouble("skin") != skin_) reference_position_.resize(3, 0);
   rebuilds_ = in.getInt("rebuilds");
+}
+
+// Lists restored in another order than by first sphere (see orderByFirst) are
+// put in that order, which the carry of the history at the next rebuild needs.
+void NeighbourList::groupByFirst() {
+  if (const auto order = orderByFirst(pairs_.first); !order.empty()) {
+    permute(pairs_.first, order), permute(pairs_.second, order);
+    permute(pairs_.shift_x, order), permute(pairs_.shift_y, order), permute(pairs_.loaded, order);
+    permuteColumns(pairs_.history, order), permuteColumns(pairs_.force, order);
+  }
+  if (const auto order = orderByFirst(walls_.particle); !order.empty()) {
+    permute(walls_.particle, order), permute(walls_.wall, order);
+    permuteColumns(walls_.history, order), permuteColumns(walls_.force, order);
+  }
+  pairs_start_.clear();  // recomputed at the next rebuild
 }
 
 // Checkpoints before laws chose their history size kept the tangential spring as "tangential".
@@ -370,10 +400,11 @@ void NeighbourList::restoreHistory(const StateReader& list, Eigen::MatrixXd& his
 }
 
 void NeighbourList::findWallContacts(const Particles& p, WallContacts& out) const {
-  for (std::size_t w = 0; w < p.walls.size(); ++w) {
-    const Wall& wall = p.walls[w];
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      if (p.fixed[i] != 0) continue;
+  if (p.walls.empty()) return;
+  for (std::size_t i = 0; i < p.size(); ++i) {  // grouped by sphere, for the carry of the history
+    if (p.fixed[i] != 0) continue;
+    for (std::size_t w = 0; w < p.walls.size(); ++w) {
+      const Wall& wall = p.walls[w];
       const double distance = (p.position.col(static_cast<Eigen::Index>(i)) - wall.point).dot(wall.normal);
       if (distance < p.radius[i] + skin_) out.push(static_cast<std::int32_t>(i), static_cast<std::int32_t>(w));
     }

@@ -23,15 +23,16 @@ void ContactPairs::clear() {
   loaded.clear();
 }
 
-void ContactPairs::resizeNew(std::size_t count) {
+void ContactPairs::resizeUnset(std::size_t count) {
   first.resize(count);
   second.resize(count);
   shift_x.resize(count);
   shift_y.resize(count);
-  loaded.assign(count, 1);
+  loaded.resize(count);
+  // The matrices keep spare columns: they are reallocated only to grow, with an eighth to spare.
   const auto columns = static_cast<Eigen::Index>(count);
-  history.setZero(history.rows(), std::max(columns, history.cols()));
-  force.setZero(3, std::max(columns, force.cols()));
+  if (history.cols() < columns) history.resize(history.rows(), columns + columns / 8);
+  if (force.cols() < columns) force.resize(3, columns + columns / 8);
 }
 
 void WallContacts::clear() {

@@ -22,7 +22,9 @@
 //
 // History (the contact law's, e.g. the tangential spring, of touching pairs)
 // is carried across rebuilds by the pair's particle indices, which never
-// change (particles are only appended); pairs that are not touching start at 0.
+// change (particles are only appended): each new pair looks for its partner
+// among the old list's pairs of its first sphere (the lists are grouped by
+// first sphere, the wall contacts by sphere too); new pairs start at 0.
 #pragma once
 
 #include <cstdint>
@@ -39,7 +41,7 @@ class BEDLOAD_API NeighbourList {
  public:
   // `history_size`: doubles of contact-law history per pair (ContactLaw::historySize()).
   NeighbourList(double skin, int history_size)
-      : skin_(skin), history_size_(history_size), pairs_(history_size), walls_(history_size) {}
+      : skin_(skin), history_size_(history_size), pairs_(history_size), walls_(history_size), next_pairs_(history_size) {}
 
   // Throws std::invalid_argument when the box is too small for the minimum image.
   void checkScene(const Particles& particles) const;
@@ -65,13 +67,14 @@ class BEDLOAD_API NeighbourList {
   bool needsRebuild(const Particles& particles) const;
   void rebuild(Particles& particles);
   void buildCells(const Particles& particles);
-  void findPairs(const Particles& particles, ContactPairs& out) const;
+  void findPairs(const Particles& particles, ContactPairs& out, std::vector<std::int32_t>& start);
   struct FoundPair {  // a pair as the search lists it, before the grouping by first sphere
     std::int32_t first, second;
     std::int8_t shift_x, shift_y;
   };
   void findPartners(const Particles& particles, std::size_t member, std::vector<FoundPair>& found) const;
-  static void listByFirst(const std::vector<std::vector<FoundPair>>& found, std::size_t particles, ContactPairs& out);
+  void listByFirst(std::size_t particles, ContactPairs& out, std::vector<std::int32_t>& start);
+  void groupByFirst();
   void findWallContacts(const Particles& particles, WallContacts& out) const;
   void restoreHistory(const StateReader& list, Eigen::MatrixXd& history) const;
 
@@ -93,7 +96,17 @@ class BEDLOAD_API NeighbourList {
   int history_size_;
   CellGrid grid_;
   ContactPairs pairs_;
+  std::vector<std::int32_t> pairs_start_;  // pairs_ grouped by first sphere: its offsets (see groupStarts)
   WallContacts walls_;
+  // Kept from rebuild to rebuild, so that a rebuild allocates (and first
+  // touches) no new memory: the spare list the next one is built in, with its
+  // offsets, and the search's scratch (the pairs each thread found, their
+  // grouped order and the fill cursor of each sphere).
+  ContactPairs next_pairs_;
+  std::vector<std::int32_t> next_start_;
+  std::vector<std::vector<FoundPair>> found_;
+  std::vector<const FoundPair*> order_;
+  std::vector<std::int32_t> cursor_;
   Eigen::Matrix3Xd reference_position_;
   std::int64_t rebuilds_ = 0;
 };

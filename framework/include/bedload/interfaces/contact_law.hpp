@@ -49,9 +49,15 @@ struct BEDLOAD_API ContactPairs {
 
   std::size_t size() const { return first.size(); }
   void clear();
-  // Exactly `count` new pairs (loaded, no history, no force) whose spheres and
-  // images the caller sets.
-  void resizeNew(std::size_t count);
+  // Exactly `count` pairs, each to be set by setNew (their fields are left as
+  // they were: a list reused from rebuild to rebuild touches no new memory).
+  void resizeUnset(std::size_t count);
+  // Pair c as new to the list: its spheres and image, loaded, no history, no force.
+  void setNew(std::size_t c, std::int32_t i, std::int32_t j, std::int8_t image_x, std::int8_t image_y) {
+    first[c] = i, second[c] = j, shift_x[c] = image_x, shift_y[c] = image_y, loaded[c] = 1;
+    history.col(static_cast<Eigen::Index>(c)).setZero();
+    force.col(static_cast<Eigen::Index>(c)).setZero();
+  }
 };
 
 // Sphere-wall candidates with their history.
