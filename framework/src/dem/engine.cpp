@@ -20,6 +20,7 @@ namespace bedload {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr double kTouchingPairWork = 5.0;  // see the header
 double seconds(Clock::duration duration) { return std::chrono::duration<double>(duration).count(); }
 
 // body(first, count) on one contiguous block of particles per thread, so that
@@ -104,6 +105,7 @@ void DemEngine::initialize() {
   half_velocity_ = particles_.velocity;
   half_angular_velocity_ = particles_.angular_velocity;
   thread_forces_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+  cutPairBlocks();
   evaluateForces();
 }
 
@@ -112,7 +114,7 @@ void DemEngine::step(double dt, std::int64_t step_index) {
   checkFinite(step_index, "at the start of the step (set by another stage or restored)", true);
   advance(dt);
   const auto search_start = Clock::now();
-  neighbours_.update(particles_);
+  if (neighbours_.update(particles_)) cutPairBlocks();
   const auto search_end = Clock::now();
   evaluateContacts(dt);
   const auto forces_end = Clock::now();
@@ -159,13 +161,38 @@ void DemEngine::evaluateContacts(double dt) {
     out.force.setZero(3, n);
     out.torque.setZero(3, n);
     out.statistics = {};
-    const ItemRange pair_share = threadShare(pairs.size()), wall_share = threadShare(walls.size());
-    law_->addPairForces(state, pairs, pair_share.begin, pair_share.end, out);
+    const ItemRange wall_share = threadShare(walls.size());
+    // A team smaller than asked for takes the blocks of the missing threads too.
+    for (auto block = static_cast<std::size_t>(omp_get_thread_num()); block + 1 < pair_cuts_.size();
+         block += static_cast<std::size_t>(omp_get_num_threads()))
+      law_->addPairForces(state, pairs, pair_cuts_[block], pair_cuts_[block + 1], out);
     law_->addWallForces(state, walls, wall_share.begin, wall_share.end, out);
   }
   statistics_ = {};
   for (const auto& block : thread_forces_)
     if (block.force.cols() == n) statistics_.merge(block.statistics);
+}
+
+// The threads' blocks of the pair list, of equal work (see the header): a
+// serial pass over the list's history at each rebuild.
+void DemEngine::cutPairBlocks() {
+  const ContactPairs& pairs = neighbours_.pairs();
+  const std::size_t blocks = thread_forces_.size(), count = pairs.size();
+  const auto work = [&](std::size_t c) {
+    const bool touching = pairs.history.rows() > 0 && pairs.history.col(static_cast<Eigen::Index>(c)).squaredNorm() > 0.0;
+    return touching ? 1.0 + kTouchingPairWork : 1.0;
+  };
+  double total = 0.0;
+  for (std::size_t c = 0; c < count; ++c) total += work(c);
+  pair_cuts_.assign(blocks + 1, count);
+  pair_cuts_[0] = 0;
+  double done = 0.0;
+  std::size_t block = 1;
+  for (std::size_t c = 0; c < count && block < blocks; ++c) {
+    done += work(c);
+    while (block < blocks && done >= total * static_cast<double>(block) / static_cast<double>(blocks))
+      pair_cuts_[block++] = c + 1;
+  }
 }
 
 // F = m g + F_ext + sum of the thread buffers, in thread order (deterministic), on columns [b, b + m).
@@ -273,6 +300,7 @@ void DemEngine::save(const StateWriter& out) const {
   statistics.put("max_overlap_particle", static_cast<std::int64_t>(statistics_.max_overlap_particle));
   statistics.put("max_overlap", statistics_.max_overlap);
   statistics.put("elastic_energy", statistics_.elastic_energy);
+  out.put("pair_cuts", pair_cuts_);
 }
 
 void DemEngine::restore(const StateReader& in) {
@@ -280,6 +308,11 @@ void DemEngine::restore(const StateReader& in) {
   particles_.external_force.setZero();
   particles_.external_torque.setZero();
   neighbours_.restore(in.group("neighbours"));
+  // The blocks were cut from the history at the last rebuild, which the steps since have changed.
+  if (in.has("pair_cuts")) in.get("pair_cuts", pair_cuts_);
+  if (pair_cuts_.size() != thread_forces_.size() + 1 || pair_cuts_.back() != neighbours_.pairs().size() ||
+      !in.has("pair_cuts"))
+    cutPairBlocks();  // another thread count, or a checkpoint of an earlier build
   const StateReader statistics = in.group("statistics");
   statistics_.touching = static_cast<std::size_t>(statistics.getInt("touching"));
   statistics_.max_overlap_ratio = statistics.getDouble("max_overlap_ratio");

@@ -209,15 +209,16 @@ void NeighbourList::buildCells(const Particles& particles) {
   const std::size_t n = particles.size();
   const std::size_t cells = static_cast<std::size_t>(g.nx) * static_cast<std::size_t>(g.ny) * static_cast<std::size_t>(g.nz);
   g.cell_of.resize(n);
-  g.start.assign(cells + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto c = static_cast<Eigen::Index>(i);
-    const int cx = cellIndex(particles.position(0, c), 0.0, g.hx, g.nx);
-    const int cy = cellIndex(particles.position(1, c), 0.0, g.hy, g.ny);
-    const int cz = cellIndex(particles.position(2, c), g.z0, g.hz, g.nz);
-    g.cell_of[i] = (cz * g.ny + cy) * g.nx + cx;
-    ++g.start[static_cast<std::size_t>(g.cell_of[i]) + 1];
+  const auto count = static_cast<Eigen::Index>(n);
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index i = 0; i < count; ++i) {
+    const int cx = cellIndex(particles.position(0, i), 0.0, g.hx, g.nx);
+    const int cy = cellIndex(particles.position(1, i), 0.0, g.hy, g.ny);
+    const int cz = cellIndex(particles.position(2, i), g.z0, g.hz, g.nz);
+    g.cell_of[static_cast<std::size_t>(i)] = (cz * g.ny + cy) * g.nx + cx;
   }
+  g.start.assign(cells + 1, 0);
+  for (const std::int32_t cell : g.cell_of) ++g.start[static_cast<std::size_t>(cell) + 1];
   for (std::size_t c = 0; c < cells; ++c) g.start[c + 1] += g.start[c];
   sortByRadius(particles.radius, g.by_radius);
   g.members.resize(n);
@@ -230,7 +231,9 @@ void NeighbourList::buildCells(const Particles& particles) {
   g.radius.resize(n);
   g.id.resize(n);
   g.fixed.resize(n);
-  for (std::size_t m = 0; m < n; ++m) {
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index member = 0; member < count; ++member) {
+    const auto m = static_cast<std::size_t>(member);
     const auto i = static_cast<std::size_t>(g.members[m]);
     const auto ci = static_cast<Eigen::Index>(i);
     g.x[m] = particles.position(0, ci);

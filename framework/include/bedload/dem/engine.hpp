@@ -15,7 +15,13 @@
 //
 // Contacts are evaluated in parallel: each thread takes a contiguous block of
 // the pair list and adds into its own force buffer; the buffers are summed in
-// thread order, so a run is bit-identical for a given thread count.
+// thread order, so a run is bit-identical for a given thread count. The blocks
+// are cut at each rebuild of the list so that each holds an equal share of the
+// work, a listed pair counting 1 and a touching one (non-zero history, as
+// carried by the rebuild) kTouchingPairWork more: the kernel's cost per
+// touching contact over its cost per listed pair (pairwise_contact_law.hpp).
+// Cut by pair count, the thread with the bed's bottom had a third more to do
+// on the bidisperse bed.
 //
 // The run stops (SimulationError), naming the step, the particle, its
 // position and the quantity, on: a non-finite state (checked also before the
@@ -79,14 +85,16 @@ class BEDLOAD_API DemEngine {
   std::size_t memoryBytes() const;
   // Energy of the mobile grains in gravity, relative to z = 0 (J).
   double gravitationalEnergy() const;
-  // Checkpoint of what the particles do not hold: the neighbour list and the
-  // last contact statistics (after `initialize`, restoring replaces both).
+  // Checkpoint of what the particles do not hold: the neighbour list, the
+  // last contact statistics and the threads' blocks of the pair list (after
+  // `initialize`, restoring replaces them).
   void save(const StateWriter& out) const;
   void restore(const StateReader& in);
 
  private:
   void advance(double dt);
   void evaluateContacts(double dt);
+  void cutPairBlocks();
   void sumForces(Eigen::Index first, Eigen::Index count);
   void evaluateForces();
   bool finishStep(double dt);
@@ -116,6 +124,8 @@ class BEDLOAD_API DemEngine {
   NeighbourList neighbours_;
   Eigen::Matrix3Xd half_velocity_, half_angular_velocity_;
   std::vector<ContactAccumulator> thread_forces_;
+  // Thread t evaluates pairs [pair_cuts_[t], pair_cuts_[t + 1]); cut again after each rebuild and restore.
+  std::vector<std::size_t> pair_cuts_;
   ContactStatistics statistics_;
   DemPhaseTimes phase_times_;
 };
