@@ -148,33 +148,35 @@ void DemEngine::advance(double dt) {
   });
 }
 
+// Each block of the pair and wall lists into its own buffer (one block per
+// thread; a team smaller than asked for takes the blocks of the missing
+// threads too). A buffer is zeroed only on the columns its block's contacts
+// write (a block of the bidisperse bed's list touches 58 % of the spheres).
 void DemEngine::evaluateContacts(double dt) {
   Particles& p = particles_;
   const ContactKinematics state{p, p.velocity, p.angular_velocity, half_velocity_, half_angular_velocity_, dt};
   ContactPairs& pairs = neighbours_.pairs();
   WallContacts& walls = neighbours_.wallContacts();
   const auto n = static_cast<Eigen::Index>(p.size());
-  const int blocks = static_cast<int>(thread_forces_.size());
-#pragma omp parallel num_threads(blocks)
-  {
-    ContactAccumulator& out = thread_forces_[static_cast<std::size_t>(omp_get_thread_num())];
-    out.force.setZero(3, n);
-    out.torque.setZero(3, n);
+  const std::size_t blocks = thread_forces_.size();
+#pragma omp parallel num_threads(static_cast<int>(blocks))
+  for (auto b = static_cast<std::size_t>(omp_get_thread_num()); b < blocks;
+       b += static_cast<std::size_t>(omp_get_num_threads())) {
+    ContactAccumulator& out = thread_forces_[b];
+    if (out.force.cols() != n) out.force.resize(3, n), out.torque.resize(3, n);
+    const auto first = static_cast<Eigen::Index>(touched_[b].begin), count = static_cast<Eigen::Index>(touched_[b].size());
+    out.force.middleCols(first, count).setZero();
+    out.torque.middleCols(first, count).setZero();
     out.statistics = {};
-    const ItemRange wall_share = threadShare(walls.size());
-    // A team smaller than asked for takes the blocks of the missing threads too.
-    for (auto block = static_cast<std::size_t>(omp_get_thread_num()); block + 1 < pair_cuts_.size();
-         block += static_cast<std::size_t>(omp_get_num_threads()))
-      law_->addPairForces(state, pairs, pair_cuts_[block], pair_cuts_[block + 1], out);
-    law_->addWallForces(state, walls, wall_share.begin, wall_share.end, out);
+    law_->addPairForces(state, pairs, pair_cuts_[b], pair_cuts_[b + 1], out);
+    law_->addWallForces(state, walls, wall_cuts_[b], wall_cuts_[b + 1], out);
   }
   statistics_ = {};
-  for (const auto& block : thread_forces_)
-    if (block.force.cols() == n) statistics_.merge(block.statistics);
+  for (const auto& out : thread_forces_) statistics_.merge(out.statistics);
 }
 
-// The threads' blocks of the pair list, of equal work (see the header): a
-// serial pass over the list's history at each rebuild.
+// The blocks of the pair list, of equal work (see the header): a serial pass
+// over the list's history at each rebuild.
 void DemEngine::cutPairBlocks() {
   const ContactPairs& pairs = neighbours_.pairs();
   const std::size_t blocks = thread_forces_.size(), count = pairs.size();
@@ -193,24 +195,47 @@ void DemEngine::cutPairBlocks() {
     while (block < blocks && done >= total * static_cast<double>(block) / static_cast<double>(blocks))
       pair_cuts_[block++] = c + 1;
   }
+  describeBlocks();
 }
 
-// F = m g + F_ext + sum of the thread buffers, in thread order (deterministic), on columns [b, b + m).
+// From the pair cuts: each block's share of the wall list (equal counts) and
+// the columns its contacts write (from its smallest to its largest sphere).
+void DemEngine::describeBlocks() {
+  const ContactPairs& pairs = neighbours_.pairs();
+  const WallContacts& walls = neighbours_.wallContacts();
+  const std::size_t blocks = thread_forces_.size();
+  wall_cuts_.resize(blocks + 1);
+  for (std::size_t b = 0; b <= blocks; ++b) wall_cuts_[b] = walls.size() * b / blocks;
+  touched_.assign(blocks, ItemRange{});
+  for (std::size_t b = 0; b < blocks; ++b) {
+    std::size_t lowest = particles_.size(), highest = 0;
+    const auto include = [&](std::int32_t i) {
+      lowest = std::min(lowest, static_cast<std::size_t>(i));
+      highest = std::max(highest, static_cast<std::size_t>(i) + 1);
+    };
+    for (std::size_t c = pair_cuts_[b]; c < pair_cuts_[b + 1]; ++c) include(pairs.first[c]), include(pairs.second[c]);
+    for (std::size_t w = wall_cuts_[b]; w < wall_cuts_[b + 1]; ++w) include(walls.particle[w]);
+    if (lowest < highest) touched_[b] = {lowest, highest};
+  }
+}
+
+// F = m g + F_ext + sum of the blocks' buffers, in block order (deterministic), on columns [b, b + m).
 // The external loads are an accumulating port: force stages add to them before
 // each step, and the engine, their owner, clears them here, once used.
 void DemEngine::sumForces(Eigen::Index b, Eigen::Index m) {
   Particles& p = particles_;
-  const Eigen::Index n = p.position.cols();
   const Eigen::Map<const Eigen::RowVectorXd> mass(p.mass.data() + b, m);
   p.force.middleCols(b, m) = p.external_force.middleCols(b, m);
   p.force.middleCols(b, m).noalias() += settings_.gravity * mass;  // the outer product, without a temporary
   p.torque.middleCols(b, m) = p.external_torque.middleCols(b, m);
   p.external_force.middleCols(b, m).setZero();
   p.external_torque.middleCols(b, m).setZero();
-  for (const auto& block : thread_forces_) {
-    if (block.force.cols() != n) continue;  // a thread that did not run
-    p.force.middleCols(b, m) += block.force.middleCols(b, m);
-    p.torque.middleCols(b, m) += block.torque.middleCols(b, m);
+  for (std::size_t k = 0; k < thread_forces_.size(); ++k) {
+    const Eigen::Index first = std::max(b, static_cast<Eigen::Index>(touched_[k].begin));
+    const Eigen::Index last = std::min(b + m, static_cast<Eigen::Index>(touched_[k].end));
+    if (first >= last) continue;
+    p.force.middleCols(first, last - first) += thread_forces_[k].force.middleCols(first, last - first);
+    p.torque.middleCols(first, last - first) += thread_forces_[k].torque.middleCols(first, last - first);
   }
 }
 
@@ -313,6 +338,8 @@ void DemEngine::restore(const StateReader& in) {
   if (pair_cuts_.size() != thread_forces_.size() + 1 || pair_cuts_.back() != neighbours_.pairs().size() ||
       !in.has("pair_cuts"))
     cutPairBlocks();  // another thread count, or a checkpoint of an earlier build
+  else
+    describeBlocks();
   const StateReader statistics = in.group("statistics");
   statistics_.touching = static_cast<std::size_t>(statistics.getInt("touching"));
   statistics_.max_overlap_ratio = statistics.getDouble("max_overlap_ratio");

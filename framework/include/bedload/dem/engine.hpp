@@ -15,7 +15,7 @@
 //
 // Contacts are evaluated in parallel: each thread takes a contiguous block of
 // the pair list and adds into its own force buffer; the buffers are summed in
-// thread order, so a run is bit-identical for a given thread count. The blocks
+// block order, so a run is bit-identical for a given thread count. The blocks
 // are cut at each rebuild of the list so that each holds an equal share of the
 // work, a listed pair counting 1 and a touching one (non-zero history, as
 // carried by the rebuild) kTouchingPairWork more: the kernel's cost per
@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "bedload/core/export.hpp"
+#include "bedload/core/thread_blocks.hpp"
 #include "bedload/data/particles.hpp"
 #include "bedload/dem/neighbour_list.hpp"
 #include "bedload/interfaces/contact_law.hpp"
@@ -95,6 +96,7 @@ class BEDLOAD_API DemEngine {
   void advance(double dt);
   void evaluateContacts(double dt);
   void cutPairBlocks();
+  void describeBlocks();
   void sumForces(Eigen::Index first, Eigen::Index count);
   void evaluateForces();
   bool finishStep(double dt);
@@ -124,8 +126,11 @@ class BEDLOAD_API DemEngine {
   NeighbourList neighbours_;
   Eigen::Matrix3Xd half_velocity_, half_angular_velocity_;
   std::vector<ContactAccumulator> thread_forces_;
-  // Thread t evaluates pairs [pair_cuts_[t], pair_cuts_[t + 1]); cut again after each rebuild and restore.
-  std::vector<std::size_t> pair_cuts_;
+  // Block t (thread t) evaluates pairs [pair_cuts_[t], pair_cuts_[t + 1]) and
+  // walls [wall_cuts_[t], wall_cuts_[t + 1]), which write the columns
+  // touched_[t] of its buffer; cut after each rebuild (and restored).
+  std::vector<std::size_t> pair_cuts_, wall_cuts_;
+  std::vector<ItemRange> touched_;
   ContactStatistics statistics_;
   DemPhaseTimes phase_times_;
 };
