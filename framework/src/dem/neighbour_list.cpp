@@ -15,12 +15,14 @@ namespace bedload {
 
 namespace {
 
-// The offsets of a list grouped by first sphere in ascending order: the entries
-// of sphere i are [start[i], start[i + 1]).
-void groupStarts(const std::vector<std::int32_t>& first, std::size_t particles, std::vector<std::int32_t>& start) {
-  start.assign(particles + 1, 0);
-  for (const std::int32_t i : first) ++start[static_cast<std::size_t>(i) + 1];
-  for (std::size_t i = 0; i < particles; ++i) start[i + 1] += start[i];
+// The offsets of entries grouped by key in ascending order (keys in [0, keys)):
+// the entries of key k are [start[k], start[k + 1]). For a list grouped by
+// first sphere, the pairs of each sphere; for the particles by cell, the
+// members of each cell.
+void groupStarts(const std::vector<std::int32_t>& key, std::size_t keys, std::vector<std::int32_t>& start) {
+  start.assign(keys + 1, 0);
+  for (const std::int32_t k : key) ++start[static_cast<std::size_t>(k) + 1];
+  for (std::size_t k = 0; k < keys; ++k) start[k + 1] += start[k];
 }
 
 // Copies into the new list the history of each of its entries that the old
@@ -217,9 +219,7 @@ void NeighbourList::buildCells(const Particles& particles) {
     const int cz = cellIndex(particles.position(2, i), g.z0, g.hz, g.nz);
     g.cell_of[static_cast<std::size_t>(i)] = (cz * g.ny + cy) * g.nx + cx;
   }
-  g.start.assign(cells + 1, 0);
-  for (const std::int32_t cell : g.cell_of) ++g.start[static_cast<std::size_t>(cell) + 1];
-  for (std::size_t c = 0; c < cells; ++c) g.start[c + 1] += g.start[c];
+  groupStarts(g.cell_of, cells, g.start);
   sortByRadius(particles.radius, g.by_radius);
   g.members.resize(n);
   std::vector<std::int32_t> fill(g.start.begin(), g.start.end() - 1);
