@@ -15,14 +15,6 @@ void appendZeroColumn(Matrix& matrix, std::size_t count) {
 
 }  // namespace
 
-void ContactPairs::clear() {
-  first.clear();
-  second.clear();
-  shift_x.clear();
-  shift_y.clear();
-  loaded.clear();
-}
-
 void ContactPairs::resizeUnset(std::size_t count) {
   first.resize(count);
   second.resize(count);
@@ -33,11 +25,6 @@ void ContactPairs::resizeUnset(std::size_t count) {
   const auto columns = static_cast<Eigen::Index>(count);
   if (history.cols() < columns) history.resize(history.rows(), columns + columns / 8);
   if (force.cols() < columns) force.resize(3, columns + columns / 8);
-}
-
-void WallContacts::clear() {
-  particle.clear();
-  wall.clear();
 }
 
 void WallContacts::push(std::int32_t i, std::int32_t w) {

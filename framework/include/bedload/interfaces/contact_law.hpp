@@ -48,7 +48,6 @@ struct BEDLOAD_API ContactPairs {
   std::vector<std::uint8_t> loaded;
 
   std::size_t size() const { return first.size(); }
-  void clear();
   // Exactly `count` pairs, each to be set by setNew (their fields are left as
   // they were: a list reused from rebuild to rebuild touches no new memory).
   void resizeUnset(std::size_t count);
@@ -68,7 +67,6 @@ struct BEDLOAD_API WallContacts {
   Eigen::Matrix3Xd force;  // force on the particle (N)
 
   std::size_t size() const { return particle.size(); }
-  void clear();
   void push(std::int32_t i, std::int32_t w);
 };
 
