@@ -334,12 +334,12 @@ void DemEngine::restore(const StateReader& in) {
   particles_.external_torque.setZero();
   neighbours_.restore(in.group("neighbours"));
   // The blocks were cut from the history at the last rebuild, which the steps since have changed.
-  if (in.has("pair_cuts")) in.get("pair_cuts", pair_cuts_);
-  if (pair_cuts_.size() != thread_forces_.size() + 1 || pair_cuts_.back() != neighbours_.pairs().size() ||
-      !in.has("pair_cuts"))
-    cutPairBlocks();  // another thread count, or a checkpoint of an earlier build
-  else
+  const bool saved_cuts = in.has("pair_cuts");
+  if (saved_cuts) in.get("pair_cuts", pair_cuts_);
+  if (saved_cuts && pair_cuts_.size() == thread_forces_.size() + 1 && pair_cuts_.back() == neighbours_.pairs().size())
     describeBlocks();
+  else
+    cutPairBlocks();  // another thread count, or a checkpoint of an earlier build
   const StateReader statistics = in.group("statistics");
   statistics_.touching = static_cast<std::size_t>(statistics.getInt("touching"));
   statistics_.max_overlap_ratio = statistics.getDouble("max_overlap_ratio");

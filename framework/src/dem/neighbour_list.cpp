@@ -19,10 +19,18 @@ namespace {
 // the entries of key k are [start[k], start[k + 1]). For a list grouped by
 // first sphere, the pairs of each sphere; for the particles by cell, the
 // members of each cell.
-void groupStarts(const std::vector<std::int32_t>& key, std::size_t keys, std::vector<std::int32_t>& start) {
+// each_key(count) calls count(k) with the key of every entry.
+template <class EachKey>
+void groupStarts(std::size_t keys, std::vector<std::int32_t>& start, EachKey&& each_key) {
   start.assign(keys + 1, 0);
-  for (const std::int32_t k : key) ++start[static_cast<std::size_t>(k) + 1];
+  each_key([&](std::int32_t k) { ++start[static_cast<std::size_t>(k) + 1]; });
   for (std::size_t k = 0; k < keys; ++k) start[k + 1] += start[k];
+}
+
+void groupStarts(const std::vector<std::int32_t>& key, std::size_t keys, std::vector<std::int32_t>& start) {
+  groupStarts(keys, start, [&](auto&& count) {
+    for (const std::int32_t k : key) count(k);
+  });
 }
 
 // Copies into the new list the history of each of its entries that the old
@@ -306,13 +314,11 @@ void NeighbourList::findPartners(const Particles& p, std::size_t k, std::vector<
 // the contact kernels then read each sphere's pairs together, the history is
 // carried by sphere, and the list is the same for any thread count.
 void NeighbourList::listByFirst(std::size_t particles, ContactPairs& out, std::vector<std::int32_t>& start) {
-  start.assign(particles + 1, 0);
-  std::size_t count = 0;
-  for (const auto& block : found_) {
-    for (const auto& pair : block) ++start[static_cast<std::size_t>(pair.first) + 1];
-    count += block.size();
-  }
-  for (std::size_t i = 0; i < particles; ++i) start[i + 1] += start[i];
+  groupStarts(particles, start, [&](auto&& count) {
+    for (const auto& block : found_)
+      for (const auto& pair : block) count(pair.first);
+  });
+  const auto count = static_cast<std::size_t>(start.back());
   cursor_.assign(start.begin(), start.end() - 1);
   order_.resize(count);
   for (const auto& block : found_)
@@ -327,12 +333,12 @@ void NeighbourList::listByFirst(std::size_t particles, ContactPairs& out, std::v
 }
 
 std::size_t NeighbourList::memoryBytes() const {
+  const auto list_bytes = [](const ContactPairs& list) {
+    return heldBytes(list.first, list.second, list.shift_x, list.shift_y, list.loaded, list.history, list.force);
+  };
   std::size_t found_bytes = heldBytes(found_, order_, cursor_, pairs_start_, next_start_);
   for (const auto& block : found_) found_bytes += heldBytes(block);
-  return found_bytes + heldBytes(pairs_.first, pairs_.second, pairs_.shift_x, pairs_.shift_y, pairs_.loaded) +
-         heldBytes(pairs_.history, pairs_.force) +
-         heldBytes(next_pairs_.first, next_pairs_.second, next_pairs_.shift_x, next_pairs_.shift_y, next_pairs_.loaded) +
-         heldBytes(next_pairs_.history, next_pairs_.force) + heldBytes(walls_.particle, walls_.wall) +
+  return found_bytes + list_bytes(pairs_) + list_bytes(next_pairs_) + heldBytes(walls_.particle, walls_.wall) +
          heldBytes(walls_.history, walls_.force) + heldBytes(grid_.start, grid_.members, grid_.cell_of, grid_.by_radius) +
          heldBytes(grid_.x, grid_.y, grid_.z, grid_.radius, grid_.id, grid_.fixed) +
          heldBytes(reference_position_);
