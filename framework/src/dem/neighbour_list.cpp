@@ -258,7 +258,7 @@ void NeighbourList::findPairs(const Particles& p, ContactPairs& out, std::vector
   found_.resize(blocks);
 #pragma omp parallel num_threads(static_cast<int>(blocks))
   {
-    auto& block = found_[static_cast<std::size_t>(omp_get_thread_num())];
+    auto& block = found_[static_cast<std::size_t>(omp_get_thread_num())].pairs;
     block.clear();
     const ItemRange share = threadShare(p.size());
     for (std::size_t k = share.begin; k < share.end; ++k) findPartners(p, k, block);
@@ -316,13 +316,13 @@ void NeighbourList::findPartners(const Particles& p, std::size_t k, std::vector<
 void NeighbourList::listByFirst(std::size_t particles, ContactPairs& out, std::vector<std::int32_t>& start) {
   groupStarts(particles, start, [&](auto&& count) {
     for (const auto& block : found_)
-      for (const auto& pair : block) count(pair.first);
+      for (const auto& pair : block.pairs) count(pair.first);
   });
   const auto count = static_cast<std::size_t>(start.back());
   cursor_.assign(start.begin(), start.end() - 1);
   order_.resize(count);
   for (const auto& block : found_)
-    for (const auto& pair : block) order_[static_cast<std::size_t>(cursor_[static_cast<std::size_t>(pair.first)]++)] = &pair;
+    for (const auto& pair : block.pairs) order_[static_cast<std::size_t>(cursor_[static_cast<std::size_t>(pair.first)]++)] = &pair;
   out.resizeUnset(count);
   const auto listed = static_cast<std::ptrdiff_t>(count);
 #pragma omp parallel for schedule(static)
@@ -337,7 +337,7 @@ std::size_t NeighbourList::memoryBytes() const {
     return heldBytes(list.first, list.second, list.shift_x, list.shift_y, list.loaded, list.history, list.force);
   };
   std::size_t found_bytes = heldBytes(found_, order_, cursor_, pairs_start_, next_start_);
-  for (const auto& block : found_) found_bytes += heldBytes(block);
+  for (const auto& block : found_) found_bytes += heldBytes(block.pairs);
   return found_bytes + list_bytes(pairs_) + list_bytes(next_pairs_) + heldBytes(walls_.particle, walls_.wall) +
          heldBytes(walls_.history, walls_.force) + heldBytes(grid_.start, grid_.members, grid_.cell_of, grid_.by_radius) +
          heldBytes(grid_.x, grid_.y, grid_.z, grid_.radius, grid_.id, grid_.fixed) +

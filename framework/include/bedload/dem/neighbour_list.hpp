@@ -72,6 +72,11 @@ class BEDLOAD_API NeighbourList {
     std::int32_t first, second;
     std::int8_t shift_x, shift_y;
   };
+  // The pairs one thread found, on cache lines of their own: every push_back
+  // writes the vector's end, which two threads' vectors side by side would share.
+  struct alignas(64) FoundBlock {
+    std::vector<FoundPair> pairs;
+  };
   void findPartners(const Particles& particles, std::size_t member, std::vector<FoundPair>& found) const;
   void listByFirst(std::size_t particles, ContactPairs& out, std::vector<std::int32_t>& start);
   void groupByFirst();
@@ -104,7 +109,7 @@ class BEDLOAD_API NeighbourList {
   // grouped order and the fill cursor of each sphere).
   ContactPairs next_pairs_;
   std::vector<std::int32_t> next_start_;
-  std::vector<std::vector<FoundPair>> found_;
+  std::vector<FoundBlock> found_;
   std::vector<const FoundPair*> order_;
   std::vector<std::int32_t> cursor_;
   Eigen::Matrix3Xd reference_position_;
