@@ -22,6 +22,7 @@ set(BEDLOAD_VERIFICATION_TESTS
   framework/data/test_grid_1d.cpp
   framework/dem/test_column_integrals.cpp
   framework/dem/test_dem_engine.cpp
+  plugins/averager_slices/test_thread_sums.cpp
   plugins/contact_hertz_mindlin/test_hertz_mindlin.cpp
   plugins/contact_spring_dashpot/test_contact_kernel.cpp
   plugins/contact_spring_dashpot/test_dem_contacts.cpp

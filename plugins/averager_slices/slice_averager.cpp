@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "bedload/core/thread_blocks.hpp"
 #include "bedload/io/state_archive.hpp"
 #include "bedload/dem/slice_volumes.hpp"
 #include "bedload/runtime/run_context.hpp"
@@ -32,26 +33,47 @@ Grid1D slicesFrom(const ParamSet& params) {
                         static_cast<std::size_t>(std::ceil((params.getDouble("z_top") - bottom) / thickness)));
 }
 
+// The sum over items [0, count) of what body(i, add) adds to `size` values
+// (add(index, value)): each thread sums its contiguous block of items into a
+// vector of its own, and the blocks' vectors are added in block order, so a
+// given thread count gives the same values run to run (one thread: the serial
+// loop's, to the bit).
+template <class Body>
+std::vector<double> sumOverBlocks(std::size_t count, std::size_t size, Body&& body) {
+  std::vector<std::vector<double>> block_sums(static_cast<std::size_t>(omp_get_max_threads()));
+#pragma omp parallel num_threads(static_cast<int>(block_sums.size()))
+  {
+    std::vector<double> sums(size, 0.0);
+    const ItemRange share = threadShare(count);
+    const auto add = [&](std::size_t index, double value) { sums[index] += value; };
+    for (std::size_t i = share.begin; i < share.end; ++i) body(i, add);
+    block_sums[static_cast<std::size_t>(omp_get_thread_num())] = std::move(sums);
+  }
+  std::vector<double> total(size, 0.0);
+  for (const auto& sums : block_sums)
+    for (std::size_t k = 0; k < sums.size(); ++k) total[k] += sums[k];
+  return total;
+}
+
 // Per slice: the volume of spheres inside it and their volume-weighted velocity sum.
 struct SliceSums {
-  std::vector<double> volume;
-  std::vector<Eigen::Vector3d> momentum;  // sum V_p^k v_p
+  std::vector<double> volume_and_momentum;  // per slice k at 4 k: sum V_p^k, then sum V_p^k v_p
 };
 
 SliceSums sliceSums(const Particles& p, const Grid1D& grid) {
-  SliceSums sums{std::vector<double>(grid.cells(), 0.0), std::vector<Eigen::Vector3d>(grid.cells(), Eigen::Vector3d::Zero())};
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  return {sumOverBlocks(p.size(), 4 * grid.cells(), [&](std::size_t i, auto&& add) {
     const auto c = static_cast<Eigen::Index>(i);
     forEachCellOfSphere(grid, p.position(2, c), p.radius[i], [&](std::size_t k, double volume) {
-      sums.volume[k] += volume;
-      sums.momentum[k] += volume * p.velocity.col(c);
+      add(4 * k, volume);
+      for (std::size_t a = 0; a < 3; ++a) add(4 * k + 1 + a, volume * p.velocity(static_cast<Eigen::Index>(a), c));
     });
-  }
-  return sums;
+  })};
 }
 
 Eigen::Vector3d meanVelocity(const SliceSums& sums, std::size_t k) {
-  return sums.volume[k] > 0.0 ? Eigen::Vector3d(sums.momentum[k] / sums.volume[k]) : Eigen::Vector3d::Zero();
+  const double* slice = sums.volume_and_momentum.data() + 4 * k;
+  return slice[0] > 0.0 ? Eigen::Vector3d(slice[1] / slice[0], slice[2] / slice[0], slice[3] / slice[0])
+                        : Eigen::Vector3d::Zero();
 }
 
 // Integral over [a, b] of the share of a sphere (centre z0, radius r) lying above the plane z.
@@ -121,6 +143,24 @@ void SliceAverager::initialize(RunContext&) {
   for (std::size_t k = 0; k < grid.cells(); ++k) inverse_volume_[k] = 1.0 / (particles_->box.area() * grid.height(k));
 }
 
+// body(i, add) for items [0, count), add(column, k, value) adding to cell k of
+// a column of profiles(); on the threads (see sumOverBlocks).
+template <class Body>
+void SliceAverager::sumOverItems(std::size_t count, Body&& body) {
+  Profiles& out = *profiles_;
+  const std::size_t cells = out.grid.cells();
+  const std::vector<double> sums = sumOverBlocks(count, cells * out.columns().size(), [&](std::size_t i, auto&& add) {
+    body(i, [&](std::size_t column, std::size_t k, double value) { add(column * cells + k, value); });
+  });
+  for (std::size_t c = 0; c < out.columns().size(); ++c)
+    for (std::size_t k = 0; k < cells; ++k) out.values(c)[k] += sums[c * cells + k];
+}
+
+template <class Body>
+void SliceAverager::sumOverParticles(Body&& body) {
+  sumOverItems(particles_->size(), std::forward<Body>(body));
+}
+
 void SliceAverager::execute(RunContext& context) {
   for (std::size_t c = 0; c < profiles_->columns().size(); ++c) std::fill(profiles_->values(c).begin(), profiles_->values(c).end(), 0.0);
   sample();
@@ -174,22 +214,22 @@ void VolumeSlices::initialize(RunContext& context) {
 
 void VolumeSlices::sample() {
   const Particles& p = particles();
-  Profiles& out = profiles();
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  sumOverParticles([&](std::size_t i, auto&& add) {
     const auto c = static_cast<Eigen::Index>(i);
     const std::size_t class_column = class_phi_[static_cast<std::size_t>(p.class_index[i])];
     const std::size_t transport_column = class_transport_[static_cast<std::size_t>(p.class_index[i])];
     const double particle_volume = p.classes[static_cast<std::size_t>(p.class_index[i])].volume();
-    forEachCellOfSphere(out.grid, p.position(2, c), p.radius[i], [&](std::size_t k, double volume) {
+    forEachCellOfSphere(profiles().grid, p.position(2, c), p.radius[i], [&](std::size_t k, double volume) {
       const double fraction = volume * inverseVolume(k);
-      out.values(phi_)[k] += fraction;
-      if (class_column != kNoColumn) out.values(class_column)[k] += fraction;
-      if (transport_column != kNoColumn) out.values(transport_column)[k] += fraction * p.velocity(0, c);
-      out.values(flux_x_)[k] += fraction * p.velocity(0, c);
-      out.values(flux_z_)[k] += fraction * p.velocity(2, c);
-      out.values(drag_x_)[k] += volume / particle_volume * p.fluid_drag(0, c) * inverseVolume(k);
+      add(phi_, k, fraction);
+      if (class_column != kNoColumn) add(class_column, k, fraction);
+      if (transport_column != kNoColumn) add(transport_column, k, fraction * p.velocity(0, c));
+      add(flux_x_, k, fraction * p.velocity(0, c));
+      add(flux_z_, k, fraction * p.velocity(2, c));
+      add(drag_x_, k, volume / particle_volume * p.fluid_drag(0, c) * inverseVolume(k));
     });
-  }
+  });
+  Profiles& out = profiles();
   out.values(vx_) = ratio(out.values(flux_x_), out.values(phi_));
   out.values(vz_) = ratio(out.values(flux_z_), out.values(phi_));
 }
@@ -261,51 +301,50 @@ void GranularStress::sample() {
 // Kinetic stress of the mobile grains, and the volume fractions the rheology needs (all grains).
 void GranularStress::addKinetic() {
   const Particles& p = particles();
-  Profiles& out = profiles();
-  const SliceSums sums = sliceSums(p, out.grid);
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  const SliceSums sums = sliceSums(p, profiles().grid);
+  sumOverParticles([&](std::size_t i, auto&& add) {
     const auto c = static_cast<Eigen::Index>(i);
     const ParticleClass& particle_class = p.classes[static_cast<std::size_t>(p.class_index[i])];
     const bool mobile = p.fixed[i] == 0;
-    forEachCellOfSphere(out.grid, p.position(2, c), p.radius[i], [&](std::size_t k, double volume) {
+    forEachCellOfSphere(profiles().grid, p.position(2, c), p.radius[i], [&](std::size_t k, double volume) {
       const double fraction = volume * inverseVolume(k);
-      out.values(phi_)[k] += fraction;
-      out.values(phi_vx_)[k] += fraction * p.velocity(0, c);
-      out.values(phi_d_)[k] += fraction * particle_class.diameter;
-      out.values(phi_density_)[k] += fraction * particle_class.density;
+      add(phi_, k, fraction);
+      add(phi_vx_, k, fraction * p.velocity(0, c));
+      add(phi_d_, k, fraction * particle_class.diameter);
+      add(phi_density_, k, fraction * particle_class.density);
       if (!mobile) return;
       const Eigen::Vector3d fluctuation = p.velocity.col(c) - meanVelocity(sums, k);
       const double weight = particle_class.density * fraction;
-      out.values(pressure_kinetic_)[k] += weight * fluctuation.z() * fluctuation.z();
-      out.values(tau_kinetic_)[k] -= weight * fluctuation.x() * fluctuation.z();
+      add(pressure_kinetic_, k, weight * fluctuation.z() * fluctuation.z());
+      add(tau_kinetic_, k, -weight * fluctuation.x() * fluctuation.z());
     });
-  }
+  });
 }
 
 void GranularStress::addContacts() {
   const Particles& p = particles();
   const ContactPairs& pairs = *contacts_->pairs;
-  Profiles& out = profiles();
+  const Grid1D& grid = profiles().grid;
   const double inverse_area = 1.0 / p.box.area();
-  for (std::size_t c = 0; c < pairs.size(); ++c) {
+  sumOverItems(pairs.size(), [&](std::size_t c, auto&& add_to) {
     const auto col = static_cast<Eigen::Index>(c);
     const Eigen::Vector3d force = pairs.force.col(col);
-    if (force.squaredNorm() == 0.0) continue;
+    if (force.squaredNorm() == 0.0) return;
     const auto i = static_cast<std::size_t>(pairs.first[c]), j = static_cast<std::size_t>(pairs.second[c]);
     const double z_i = p.position(2, static_cast<Eigen::Index>(i)), z_j = p.position(2, static_cast<Eigen::Index>(j));
     // The force is carried across a plane at z in proportion to w(z): the branch's crossing
     // sign(b_z) [z between the centres], or the difference of volume shares above z.
     const auto add = [&](std::size_t k, double weight) {
-      out.values(pressure_contact_)[k] -= weight * force.z() * inverse_area;
-      out.values(tau_contact_)[k] += weight * force.x() * inverse_area;
+      add_to(pressure_contact_, k, -weight * force.z() * inverse_area);
+      add_to(tau_contact_, k, weight * force.x() * inverse_area);
     };
     if (volume_spreading_)
-      forEachSliceOfVolumeShare(out.grid, z_i, p.radius[i], z_j, p.radius[j], add);
+      forEachSliceOfVolumeShare(grid, z_i, p.radius[i], z_j, p.radius[j], add);
     else
-      forEachCellOfSegment(out.grid, z_i, z_j, [&](std::size_t k, double fraction) {
-        add(k, fraction * (z_j - z_i) / out.grid.height(k));
+      forEachCellOfSegment(grid, z_i, z_j, [&](std::size_t k, double fraction) {
+        add(k, fraction * (z_j - z_i) / grid.height(k));
       });
-  }
+  });
 }
 
 // d<v_x>/dz of the averaged velocity <phi v_x> / <phi>: central differences, one-sided at the ends.

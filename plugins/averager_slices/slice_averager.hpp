@@ -70,6 +70,13 @@ class SliceAverager : public Node {
   const Particles& particles() const { return *particles_; }
   // 1 / (L_x L_y h_k), the inverse volume of slice k.
   double inverseVolume(std::size_t k) const { return inverse_volume_[k]; }
+  // Adds to profiles() what body(i, add) adds for items i in [0, count) (or
+  // every particle), add(column, k, value) adding to cell k of a column: on
+  // the threads, each into its own sums, added in block order.
+  template <class Body>
+  void sumOverItems(std::size_t count, Body&& body);
+  template <class Body>
+  void sumOverParticles(Body&& body);
 
  private:
   std::shared_ptr<Profiles> profiles_;
