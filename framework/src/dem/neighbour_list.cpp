@@ -312,23 +312,36 @@ void NeighbourList::findPartners(const Particles& p, std::size_t k, std::vector<
 // grouped by their first sphere in ascending order (offsets in `start`, see
 // groupStarts) and in the order found within a group (a stable counting sort):
 // the contact kernels then read each sphere's pairs together, the history is
-// carried by sphere, and the list is the same for any thread count.
+// carried by sphere, and the list is the same for any thread count. On the
+// threads: each block counts its pairs by first sphere, the serial pass over
+// the spheres gives each block the first slot of its pairs of each sphere
+// (after those of the blocks before it), and each block writes its own.
 void NeighbourList::listByFirst(std::size_t particles, ContactPairs& out, std::vector<std::int32_t>& start) {
-  groupStarts(particles, start, [&](auto&& count) {
-    for (const auto& block : found_)
-      for (const auto& pair : block.pairs) count(pair.first);
-  });
-  const auto count = static_cast<std::size_t>(start.back());
-  cursor_.assign(start.begin(), start.end() - 1);
-  order_.resize(count);
-  for (const auto& block : found_)
-    for (const auto& pair : block.pairs) order_[static_cast<std::size_t>(cursor_[static_cast<std::size_t>(pair.first)]++)] = &pair;
-  out.resizeUnset(count);
-  const auto listed = static_cast<std::ptrdiff_t>(count);
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t slot = 0; slot < listed; ++slot) {
-    const FoundPair& pair = *order_[static_cast<std::size_t>(slot)];
-    out.setNew(static_cast<std::size_t>(slot), pair.first, pair.second, pair.shift_x, pair.shift_y);
+  const auto blocks = static_cast<std::ptrdiff_t>(found_.size());
+#pragma omp parallel for schedule(static, 1) num_threads(static_cast<int>(blocks))
+  for (std::ptrdiff_t b = 0; b < blocks; ++b) {
+    FoundBlock& block = found_[static_cast<std::size_t>(b)];
+    block.slots.assign(particles, 0);
+    for (const FoundPair& pair : block.pairs) ++block.slots[static_cast<std::size_t>(pair.first)];
+  }
+  start.resize(particles + 1);
+  start[0] = 0;
+  for (std::size_t k = 0; k < particles; ++k) {
+    std::int32_t slot = start[k];
+    for (FoundBlock& block : found_) {
+      const std::int32_t count = block.slots[k];
+      block.slots[k] = slot;
+      slot += count;
+    }
+    start[k + 1] = slot;
+  }
+  out.resizeUnset(static_cast<std::size_t>(start.back()));
+#pragma omp parallel for schedule(static, 1) num_threads(static_cast<int>(blocks))
+  for (std::ptrdiff_t b = 0; b < blocks; ++b) {
+    FoundBlock& block = found_[static_cast<std::size_t>(b)];
+    for (const FoundPair& pair : block.pairs)
+      out.setNew(static_cast<std::size_t>(block.slots[static_cast<std::size_t>(pair.first)]++), pair.first, pair.second,
+                 pair.shift_x, pair.shift_y);
   }
 }
 
@@ -336,8 +349,8 @@ std::size_t NeighbourList::memoryBytes() const {
   const auto list_bytes = [](const ContactPairs& list) {
     return heldBytes(list.first, list.second, list.shift_x, list.shift_y, list.loaded, list.history, list.force);
   };
-  std::size_t found_bytes = heldBytes(found_, order_, cursor_, pairs_start_, next_start_);
-  for (const auto& block : found_) found_bytes += heldBytes(block.pairs);
+  std::size_t found_bytes = heldBytes(found_, pairs_start_, next_start_);
+  for (const auto& block : found_) found_bytes += heldBytes(block.pairs, block.slots);
   return found_bytes + list_bytes(pairs_) + list_bytes(next_pairs_) + heldBytes(walls_.particle, walls_.wall) +
          heldBytes(walls_.history, walls_.force) + heldBytes(grid_.start, grid_.members, grid_.cell_of, grid_.by_radius) +
          heldBytes(grid_.x, grid_.y, grid_.z, grid_.radius, grid_.id, grid_.fixed) +

@@ -76,6 +76,7 @@ class BEDLOAD_API NeighbourList {
   // writes the vector's end, which two threads' vectors side by side would share.
   struct alignas(64) FoundBlock {
     std::vector<FoundPair> pairs;
+    std::vector<std::int32_t> slots;  // listByFirst's: per sphere, its count, then the slot of its next pair
   };
   void findPartners(const Particles& particles, std::size_t member, std::vector<FoundPair>& found) const;
   void listByFirst(std::size_t particles, ContactPairs& out, std::vector<std::int32_t>& start);
@@ -105,13 +106,11 @@ class BEDLOAD_API NeighbourList {
   WallContacts walls_;
   // Kept from rebuild to rebuild, so that a rebuild allocates (and first
   // touches) no new memory: the spare list the next one is built in, with its
-  // offsets, and the search's scratch (the pairs each thread found, their
-  // grouped order and the fill cursor of each sphere).
+  // offsets, and the search's scratch (the pairs each thread found, with the
+  // slots they go to).
   ContactPairs next_pairs_;
   std::vector<std::int32_t> next_start_;
   std::vector<FoundBlock> found_;
-  std::vector<const FoundPair*> order_;
-  std::vector<std::int32_t> cursor_;
   Eigen::Matrix3Xd reference_position_;
   std::int64_t rebuilds_ = 0;
 };
