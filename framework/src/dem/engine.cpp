@@ -45,25 +45,32 @@ void forEachBlock(Eigen::Index n, Body&& body) {
   });
 }
 
-// Columns [first, first + count): out = base + scale * vectors / (mass or inertia).
+// Columns [first, first + count): out = base + scale * vectors / (mass or
+// inertia), as a plain loop over the interleaved x, y, z (GCC vectorises it;
+// Eigen's rowwise product of the 3 x N blocks it did not).
 void kick(Eigen::Matrix3Xd& out, const Eigen::Matrix3Xd& base, double scale, const Eigen::Matrix3Xd& vectors,
           const std::vector<double>& inverse, Eigen::Index first, Eigen::Index count) {
-  const Eigen::Map<const Eigen::RowVectorXd> row(inverse.data() + first, count);
-  out.middleCols(first, count) =
-      base.middleCols(first, count) + scale * (vectors.middleCols(first, count).array().rowwise() * row.array()).matrix();
+  double* const o = out.data() + 3 * first;
+  const double* const b = base.data() + 3 * first;
+  const double* const v = vectors.data() + 3 * first;
+  const double* const w = inverse.data() + first;
+#pragma omp simd
+  for (Eigen::Index i = 0; i < count; ++i)
+    for (Eigen::Index a = 0; a < 3; ++a) o[3 * i + a] = b[3 * i + a] + scale * (v[3 * i + a] * w[i]);
 }
 
 // Whether columns [first, first + count) of every array are finite, in one
-// vectorised sum: x * 0 is 0 for a finite x and NaN for an infinite or NaN one.
+// vectorised pass: x * 0 is 0 for a finite x and NaN for an infinite or NaN
+// one, and the comparisons are or-ed (no chain of dependent additions).
 bool finiteColumns(std::span<const Eigen::Matrix3Xd* const> arrays, Eigen::Index first, Eigen::Index count) {
-  double probe = 0.0;
+  int broken = 0;
   for (const Eigen::Matrix3Xd* array : arrays) {
     const double* values = array->data() + 3 * first;
     const Eigen::Index size = 3 * count;
-#pragma omp simd reduction(+ : probe)
-    for (Eigen::Index k = 0; k < size; ++k) probe += values[k] * 0.0;
+#pragma omp simd reduction(| : broken)
+    for (Eigen::Index k = 0; k < size; ++k) broken |= values[k] * 0.0 != 0.0 ? 1 : 0;
   }
-  return probe == 0.0;
+  return broken == 0;
 }
 
 std::string describe(const Eigen::Vector3d& v) {
