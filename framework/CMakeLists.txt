@@ -47,7 +47,6 @@ add_library(bedload_framework SHARED
   src/builtin/series_writer.cpp
   src/interfaces/drag_closure.cpp
   src/interfaces/contact_law.cpp
-  src/interfaces/turbulence_model.cpp
   src/interfaces/velocity_fluctuation.cpp)
 add_dependencies(bedload_framework bedload_git_revision)
 add_library(bedload::framework ALIAS bedload_framework)

@@ -161,19 +161,29 @@ TimeStepLimit Fluid1D::timeStepLimit() const {
   return {std::numeric_limits<double>::infinity(), fluid_time_step_, "fluid_1d: fluid_time_step"};
 }
 
-void Fluid1D::updateTurbulence(const std::vector<double>& u) {
-  const Grid1D& grid = profile_->grid;
-  const std::size_t cells = grid.cells();
+// The solid fraction at the faces and the mixing length there, once per
+// fluid step: both depend on the solid fraction alone, which the step's
+// iterations do not change.
+void Fluid1D::prepareTurbulence() {
+  const std::size_t cells = profile_->grid.cells();
   const auto& phi = profile_->solid_fraction;
   face_solid_fraction_[0] = phi[0];
   face_solid_fraction_[cells] = phi[cells - 1];
+  for (std::size_t f = 1; f < cells; ++f) face_solid_fraction_[f] = 0.5 * (phi[f - 1] + phi[f]);
+  mixing_length_.resize(cells + 1);
+  turbulence_->mixingLength(profile_->grid, face_solid_fraction_, mixing_length_);
+}
+
+// du/dz and nu_t = l_m^2 |du/dz| at the faces for the velocity u.
+void Fluid1D::updateTurbulence(const std::vector<double>& u) {
+  const Grid1D& grid = profile_->grid;
+  const std::size_t cells = grid.cells();
   shear_rate_[0] = u[0] / faceSpacing(grid, 0);
   shear_rate_[cells] = 0.0;  // free surface: no stress
-  for (std::size_t f = 1; f < cells; ++f) {
-    face_solid_fraction_[f] = 0.5 * (phi[f - 1] + phi[f]);
-    shear_rate_[f] = (u[f] - u[f - 1]) / faceSpacing(grid, f);
-  }
-  turbulence_->eddyViscosity(grid, face_solid_fraction_, shear_rate_, profile_->eddy_viscosity);
+  for (std::size_t f = 1; f < cells; ++f) shear_rate_[f] = (u[f] - u[f - 1]) / faceSpacing(grid, f);
+  auto& eddy_viscosity = profile_->eddy_viscosity;
+  for (std::size_t f = 0; f <= cells; ++f)
+    eddy_viscosity[f] = mixing_length_[f] * mixing_length_[f] * std::abs(shear_rate_[f]);
 }
 
 // Newton's method on the nonlinear flux F(g) = rho (1 - phi) (nu + l^2 |g|) g, g = du/dz:
@@ -187,6 +197,7 @@ int Fluid1D::advance(double dt) {
   std::vector<double> slope_conductance(cells + 1, 0.0), offset(cells + 1, 0.0);
   std::vector<double> lower(cells, 0.0), diagonal(cells), upper(cells, 0.0);
   std::vector<double> iterate = p.velocity, solution(cells);
+  prepareTurbulence();
   for (int iteration = 1; iteration <= max_iterations_; ++iteration) {
     updateTurbulence(iterate);
     for (std::size_t f = 0; f < cells; ++f) {  // the top face (f = cells) carries no stress

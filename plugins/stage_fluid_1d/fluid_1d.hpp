@@ -82,6 +82,7 @@ class Fluid1D : public Node {
  private:
   void buildGrid(double bottom, double free_surface);
   double reynoldsShields(const std::vector<double>& reynolds_stress) const;
+  void prepareTurbulence();
   void updateTurbulence(const std::vector<double>& velocity);
   void beginCouplingPeriod();
   void endFluidStep(double dt);
@@ -110,6 +111,7 @@ class Fluid1D : public Node {
   bool domain_given_;  // bottom and free_surface set (else from the scene)
   std::vector<double> shear_rate_;  // du/dz at the faces
   std::vector<double> face_solid_fraction_;
+  std::vector<double> mixing_length_;  // at the faces, from face_solid_fraction_ (prepareTurbulence)
   ProfileAverage average_;  // of velocity, solid fraction, eddy viscosity, Reynolds and total shear stress
   int last_iterations_ = 0;
 };

@@ -1,7 +1,8 @@
 // Turbulence model interface (kind `turbulence_model`): a mixing length on the
 // faces of the fluid grid, from which the 1-D fluid stage takes the eddy viscosity
 //     nu_t = l_m^2 |du/dz|.
-// One call per solver iteration for the whole grid (no virtual call per face).
+// One call for the whole grid (no virtual call per face) per fluid step, not
+// per iteration of its solve: the solid fraction is fixed within a step.
 #pragma once
 
 #include <span>
@@ -19,9 +20,6 @@ class BEDLOAD_API TurbulenceModel : public Closure {
   // l_m at each face of `grid`, given the solid fraction at the faces (0 in clear water).
   virtual void mixingLength(const Grid1D& grid, std::span<const double> solid_fraction,
                             std::span<double> mixing_length) const = 0;
-  // nu_t = l_m^2 |du/dz| at the faces, from du/dz at the faces.
-  void eddyViscosity(const Grid1D& grid, std::span<const double> solid_fraction, std::span<const double> shear_rate,
-                     std::span<double> eddy_viscosity) const;
 };
 
 }  // namespace bedload
