@@ -22,17 +22,21 @@ void checkDomain(const ParamSet& params, std::vector<ParamIssue>& issues) {
     issues.push_back({"free_surface", "the free surface must be above the bottom of the fluid domain"});
 }
 
-// Solves the tridiagonal system (lower, diagonal, upper) x = rhs in place (Thomas).
+// Solves the tridiagonal system (lower, diagonal, upper) x = rhs in place
+// (Thomas). The elimination keeps the reciprocal of each pivot, so that the
+// back substitution, a chain of dependent rows, multiplies instead of divides.
 void solveTridiagonal(const std::vector<double>& lower, std::vector<double> diagonal, const std::vector<double>& upper,
                       std::vector<double>& rhs) {
   const std::size_t n = diagonal.size();
+  std::vector<double>& inverse_pivot = diagonal;  // overwritten row by row once used
+  inverse_pivot[0] = 1.0 / diagonal[0];
   for (std::size_t k = 1; k < n; ++k) {
-    const double factor = lower[k] / diagonal[k - 1];
-    diagonal[k] -= factor * upper[k - 1];
+    const double factor = lower[k] * inverse_pivot[k - 1];
+    inverse_pivot[k] = 1.0 / (diagonal[k] - factor * upper[k - 1]);
     rhs[k] -= factor * rhs[k - 1];
   }
-  rhs[n - 1] /= diagonal[n - 1];
-  for (std::size_t k = n - 1; k-- > 0;) rhs[k] = (rhs[k] - upper[k] * rhs[k + 1]) / diagonal[k];
+  rhs[n - 1] *= inverse_pivot[n - 1];
+  for (std::size_t k = n - 1; k-- > 0;) rhs[k] = (rhs[k] - upper[k] * rhs[k + 1]) * inverse_pivot[k];
 }
 
 // n_cells over [bottom, top], each cell `ratio` times the one below, the top one `stretching` times the bottom one.
