@@ -324,6 +324,21 @@ void NeighbourList::listByFirst(std::size_t particles, ContactPairs& out, std::v
     block.slots.assign(particles, 0);
     for (const FoundPair& pair : block.pairs) ++block.slots[static_cast<std::size_t>(pair.first)];
   }
+  slotsFromCounts(particles, start);
+  out.resizeUnset(static_cast<std::size_t>(start.back()));
+#pragma omp parallel for schedule(static, 1) num_threads(static_cast<int>(blocks))
+  for (std::ptrdiff_t b = 0; b < blocks; ++b) {
+    FoundBlock& block = found_[static_cast<std::size_t>(b)];
+    for (const FoundPair& pair : block.pairs)
+      out.setNew(static_cast<std::size_t>(block.slots[static_cast<std::size_t>(pair.first)]++), pair.first, pair.second,
+                 pair.shift_x, pair.shift_y);
+  }
+}
+
+// Each block's pair counts per first sphere become the slots of its first
+// pair of each sphere, after the pairs of that sphere of the blocks before it;
+// `start` gets the offsets of the spheres' groups.
+void NeighbourList::slotsFromCounts(std::size_t particles, std::vector<std::int32_t>& start) {
   start.resize(particles + 1);
   start[0] = 0;
   for (std::size_t k = 0; k < particles; ++k) {
@@ -334,14 +349,6 @@ void NeighbourList::listByFirst(std::size_t particles, ContactPairs& out, std::v
       slot += count;
     }
     start[k + 1] = slot;
-  }
-  out.resizeUnset(static_cast<std::size_t>(start.back()));
-#pragma omp parallel for schedule(static, 1) num_threads(static_cast<int>(blocks))
-  for (std::ptrdiff_t b = 0; b < blocks; ++b) {
-    FoundBlock& block = found_[static_cast<std::size_t>(b)];
-    for (const FoundPair& pair : block.pairs)
-      out.setNew(static_cast<std::size_t>(block.slots[static_cast<std::size_t>(pair.first)]++), pair.first, pair.second,
-                 pair.shift_x, pair.shift_y);
   }
 }
 

@@ -80,6 +80,7 @@ class BEDLOAD_API NeighbourList {
   };
   void findPartners(const Particles& particles, std::size_t member, std::vector<FoundPair>& found) const;
   void listByFirst(std::size_t particles, ContactPairs& out, std::vector<std::int32_t>& start);
+  void slotsFromCounts(std::size_t particles, std::vector<std::int32_t>& start);
   void groupByFirst();
   void findWallContacts(const Particles& particles, WallContacts& out) const;
   void restoreHistory(const StateReader& list, Eigen::MatrixXd& history) const;
