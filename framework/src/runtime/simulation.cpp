@@ -197,13 +197,14 @@ nlohmann::json restartRecord(nlohmann::json resolved) {
 }
 
 // The workflow record a branch must match: a restart's, less the time step,
-// the parameters that set it, the Verlet skin, the fluid forces' sampling period
-// and the start of the averages.
+// the parameters that set it, the Verlet skin, the fluid forces' sampling
+// period, the fluid's own step and the start of the averages (numerical
+// settings that leave the state's layout as it is).
 nlohmann::json branchRecord(nlohmann::json resolved) {
   resolved = restartRecord(std::move(resolved));
   for (const char* key : {"time_step", "time_step_auto"}) resolved["run"].erase(key);
   for (auto& [name, component] : resolved["components"].items())
-    for (const char* key : {"time_step_fraction", "skin_ratio", "resample_period", "average_start"})
+    for (const char* key : {"time_step_fraction", "skin_ratio", "resample_period", "fluid_time_step", "average_start"})
       component["params"].erase(key);
   return resolved;
 }
@@ -580,8 +581,8 @@ std::string branchProblem(const Workflow& workflow, const CheckpointFile& checkp
   const std::string problem = stateProblem(workflow, checkpoint, branchRecord,
                                            "a branch may change only the time step (run.time_step, "
                                            "time_step_fraction), the Verlet skin (skin_ratio), the fluid forces' "
-                                           "sampling period (resample_period), the end time and the averaging "
-                                           "start (average_start)");
+                                           "sampling period (resample_period), the fluid's step (fluid_time_step), "
+                                           "the end time and the averaging start (average_start)");
   if (!problem.empty()) return problem;
   // The checkpoint's last step ran at time - dt: averages starting later than that have no sample.
   const double started = earliestAverageStart(checkpoint.header().workflow);
