@@ -9,7 +9,8 @@ from a checkpoint's state at the end of the spin-up.
 - at half the time step it runs on the new step from the checkpoint's time:
   dt halved, twice the steps after the branch, the series' times increasing
   and reaching the uninterrupted run's last row;
-- with half the Verlet skin (dem.skin_ratio) it runs, and rebuilds its
+- with half the Verlet skin (dem.skin_ratio) and half the fluid's step
+  (fluid.fluid_time_step) it runs, on that fluid step, and rebuilds its
   neighbour list more often than the branch at the checkpoint's skin;
 - refused (exit 2, a message, nothing run): a changed physical parameter, the
   checkpoint's own folder, a checkpoint taken after the averages started.
@@ -75,14 +76,20 @@ def half_step_branch(bedload, workflow, root, whole, spun_up):
 
 def half_skin_branch(bedload, workflow, root, spun_up):
     same, branch = root / "branch_same_step", root / "branch_half_skin"
-    ratio = json.loads((spun_up / "resolved_workflow.json").read_text())["components"]["dem"]["params"]["skin_ratio"]
-    run(bedload, workflow, "--branch-from", spun_up, "--out", branch, "--set", f"dem.skin_ratio={ratio / 2}")
+    components = json.loads((spun_up / "resolved_workflow.json").read_text())["components"]
+    ratio, fluid_step = components["dem"]["params"]["skin_ratio"], components["fluid"]["params"]["fluid_time_step"]
+    run(bedload, workflow, "--branch-from", spun_up, "--out", branch, "--set", f"dem.skin_ratio={ratio / 2}",
+        "--set", f"fluid.fluid_time_step={fluid_step / 2}")
+    branch_step = json.loads((branch / "resolved_workflow.json").read_text())["components"]["fluid"]["params"]
+    if branch_step["fluid_time_step"] != fluid_step / 2:
+        sys.exit(f"FAIL: the branch's fluid step is {branch_step['fluid_time_step']}, not {fluid_step / 2}")
     start = summary(spun_up)["neighbour_rebuilds"]
     rebuilds_same, rebuilds_half = (summary(folder)["neighbour_rebuilds"] - start for folder in (same, branch))
     if summary(branch)["status"] != "completed" or not rebuilds_half > rebuilds_same:
         sys.exit(f"FAIL: the half-skin branch ({summary(branch)['status']}) rebuilt {rebuilds_half} times after the "
                  f"branch, the same-skin branch {rebuilds_same}")
-    print(f"branch at half the skin: {rebuilds_half} rebuilds after the branch (same skin: {rebuilds_same})")
+    print(f"branch at half the skin and the fluid step {fluid_step / 2:g} s: {rebuilds_half} rebuilds after the "
+          f"branch (same skin: {rebuilds_same})")
 
 
 def refusals(bedload, workflow, root, whole, spun_up):
