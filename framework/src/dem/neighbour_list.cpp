@@ -19,18 +19,10 @@ namespace {
 // the entries of key k are [start[k], start[k + 1]). For a list grouped by
 // first sphere, the pairs of each sphere; for the particles by cell, the
 // members of each cell.
-// each_key(count) calls count(k) with the key of every entry.
-template <class EachKey>
-void groupStarts(std::size_t keys, std::vector<std::int32_t>& start, EachKey&& each_key) {
-  start.assign(keys + 1, 0);
-  each_key([&](std::int32_t k) { ++start[static_cast<std::size_t>(k) + 1]; });
-  for (std::size_t k = 0; k < keys; ++k) start[k + 1] += start[k];
-}
-
 void groupStarts(const std::vector<std::int32_t>& key, std::size_t keys, std::vector<std::int32_t>& start) {
-  groupStarts(keys, start, [&](auto&& count) {
-    for (const std::int32_t k : key) count(k);
-  });
+  start.assign(keys + 1, 0);
+  for (const std::int32_t k : key) ++start[static_cast<std::size_t>(k) + 1];
+  for (std::size_t k = 0; k < keys; ++k) start[k + 1] += start[k];
 }
 
 // Copies into the new list the history of each of its entries that the old
