@@ -7,7 +7,8 @@
 # at the start of the flow), end_time (s, simulated time of the run from the
 # checkpoint's state), average_start (s, measured the same way), bottom and
 # free_surface (m, the fluid's domain), normal_stiffness (k_n of two large
-# grains, N/m), own_time_step, d_large (m), out (result JSON). yade_scene.py
+# grains, N/m), own_time_step, d_large (m), out (result JSON), optionally phi_max
+# and velocity_fluctuation (YADE's random walk of eddies on). yade_scene.py
 # says what the YADE scene matches.
 #
 # Every sample_interval (0.1 s) of simulated time, the transport rate of the
@@ -42,6 +43,10 @@ SCENE, MATCH, RECORD = None, None, {"t": [], "qs_star": [], "phi": [], "phi_vx":
 
 def solve_fluid():
     SCENE.solve_fluid()
+
+
+def fluctuate():
+    SCENE.fluctuate()
 
 
 def transport_scale():

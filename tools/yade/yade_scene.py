@@ -112,7 +112,9 @@ class Scene:
 
     def __init__(self, match, extra_engines=()):
         """match: checkpoint, bottom and free_surface (m, the fluid's domain), normal_stiffness (k_n of two large
-        grains, N/m), own_time_step, optionally phi_max (of the mixing length; the engine's default is 0.64). extra_engines: engines run before the integrator (after the fluid solve)."""
+        grains, N/m), own_time_step, optionally phi_max (of the mixing length; the engine's default is 0.64) and
+        velocity_fluctuation (true: the engine's random walk of eddies, off by default). extra_engines: engines run
+        before the integrator (after the fluid solve)."""
         checkpoint = read_checkpoint(match["checkpoint"])
         workflow = checkpoint["workflow"]
         contacts, fluid, bed = (params_of(workflow, name) for name in ("linear_spring_dashpot", "fluid_1d",
@@ -150,6 +152,7 @@ class Scene:
                             [Law2_ScGeom_ViscElPhys_Basic()]),
             self.hydro,
             PyRunner(command="solve_fluid()", virtPeriod=self.coupling_period),
+            *([PyRunner(command="fluctuate()", iterPeriod=1)] if match.get("velocity_fluctuation") else []),
             *extra_engines,
             NewtonIntegrator(damping=0.0, gravity=gravity),
         ]
@@ -163,12 +166,22 @@ class Scene:
         self.hydro.vxFluid = [0.0, *profile, profile[-1]]
         self.hydro.ReynoldStresses = [0.0] * (self.n_cells + 1)
         self.hydro.turbulentFluctuation()
+        if match.get("velocity_fluctuation"):
+            self.hydro.fluctTime = [0.0] * len(O.bodies)  # every grain draws an eddy at the first fluctuate()
+            self.hydro.bedElevation = -self.bottom  # eddies above our z = 0, as bedload's yade_fluctuation
         self.hydro.averageProfile()
         self.measured_kn = None
 
     def solve_fluid(self):
         self.hydro.averageProfile()
         self.hydro.fluidResolution(self.coupling_period, self.fluid_time_step)
+
+    def fluctuate(self):
+        """The engine's random walk of eddies (turbulentFluctuationZDep), looked at every step as bedload's
+        yade_random_walk: a grain whose eddy has lived its turnover time draws a new one, u' ~ u* N(0, 1) with
+        u* = sqrt(R_xz / rho_f) of its cell."""
+        self.hydro.dtFluct = O.dt
+        self.hydro.turbulentFluctuationZDep()
 
     def match_stiffness(self):
         """One step, then k_n of a large pair read back and the Young modulus corrected to our k_n."""
