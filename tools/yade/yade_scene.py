@@ -117,6 +117,7 @@ class Scene:
         before the integrator (after the fluid solve)."""
         checkpoint = read_checkpoint(match["checkpoint"])
         workflow = checkpoint["workflow"]
+        fluctuating = bool(match.get("velocity_fluctuation"))
         contacts, fluid, bed = (params_of(workflow, name) for name in ("linear_spring_dashpot", "fluid_1d",
                                                                         "bedload_bed"))
         self.checkpoint, self.fluid = checkpoint, fluid
@@ -152,7 +153,7 @@ class Scene:
                             [Law2_ScGeom_ViscElPhys_Basic()]),
             self.hydro,
             PyRunner(command="solve_fluid()", virtPeriod=self.coupling_period),
-            *([PyRunner(command="fluctuate()", iterPeriod=1)] if match.get("velocity_fluctuation") else []),
+            *([PyRunner(command="fluctuate()", iterPeriod=1)] if fluctuating else []),
             *extra_engines,
             NewtonIntegrator(damping=0.0, gravity=gravity),
         ]
@@ -166,7 +167,7 @@ class Scene:
         self.hydro.vxFluid = [0.0, *profile, profile[-1]]
         self.hydro.ReynoldStresses = [0.0] * (self.n_cells + 1)
         self.hydro.turbulentFluctuation()
-        if match.get("velocity_fluctuation"):
+        if fluctuating:
             self.hydro.fluctTime = [0.0] * len(O.bodies)  # every grain draws an eddy at the first fluctuate()
             self.hydro.bedElevation = -self.bottom  # eddies above our z = 0, as bedload's yade_fluctuation
         self.hydro.averageProfile()
