@@ -165,9 +165,9 @@ TimeStepLimit Fluid1D::timeStepLimit() const {
   return {std::numeric_limits<double>::infinity(), fluid_time_step_, "fluid_1d: fluid_time_step"};
 }
 
-// The solid fraction at the faces and the mixing length there, once per
-// fluid step: both depend on the solid fraction alone, which the step's
-// iterations do not change.
+// The solid fraction at the faces and the mixing length there (from the
+// cells' solid fraction), once per fluid step: both depend on the solid
+// fraction alone, which the step's iterations do not change.
 void Fluid1D::prepareTurbulence() {
   const std::size_t cells = profile_->grid.cells();
   const auto& phi = profile_->solid_fraction;
@@ -175,7 +175,7 @@ void Fluid1D::prepareTurbulence() {
   face_solid_fraction_[cells] = phi[cells - 1];
   for (std::size_t f = 1; f < cells; ++f) face_solid_fraction_[f] = 0.5 * (phi[f - 1] + phi[f]);
   mixing_length_.resize(cells + 1);
-  turbulence_->mixingLength(profile_->grid, face_solid_fraction_, mixing_length_);
+  turbulence_->mixingLength(profile_->grid, phi, mixing_length_);
 }
 
 // du/dz and nu_t = l_m^2 |du/dz| at the faces for the velocity u.
@@ -324,7 +324,7 @@ void Fluid1D::execute(RunContext& context) {
   series_->appendRow({time, profile_->velocity.back(), bedShearStress(), static_cast<double>(last_iterations_)});
   if (time + 1e-12 >= average_start_)
     average_.add({&profile_->velocity, &profile_->solid_fraction, &profile_->eddy_viscosity, &profile_->reynolds_stress,
-                  &profile_->shear_stress});
+                  &profile_->shear_stress, &mixing_length_});
 }
 
 void Fluid1D::finalize(RunContext& context) {
@@ -353,6 +353,7 @@ void Fluid1D::finalize(RunContext& context) {
   output.writeDoubles(group_ + "/nu_t", facesToCentres(average_.mean(2)), "m^2/s");
   output.writeDoubles(group_ + "/reynolds_stress", facesToCentres(average_.mean(3)), "Pa");
   output.writeDoubles(group_ + "/fluid_shear_stress", facesToCentres(average_.mean(4)), "Pa");
+  output.writeDoubles(group_ + "/mixing_length", facesToCentres(average_.mean(5)), "m");
   output.flush();
 }
 

@@ -36,7 +36,7 @@
 // `stretching` times the bottom one (fine near the bed).
 // Outputs: `fluid` (the profile), `series` (t, surface velocity, bed shear
 // stress, iterations of the last step); time averages from `average_start` written to
-// `group`: z, u_fluid, nu_t, reynolds_stress, fluid_shear_stress (viscous +
+// `group`: z, u_fluid, nu_t, mixing_length, reynolds_stress, fluid_shear_stress (viscous +
 // turbulent; faces averaged to the centres) and phi_fluid (the phi it saw).
 // Summary: bed_shear_stress, driving_stress rho g sin(a) int (1 - phi) dz, surface_velocity;
 // coupled: drag_momentum_to_grains, drag_momentum_from_fluid and the largest
@@ -111,8 +111,8 @@ class Fluid1D : public Node {
   bool domain_given_;  // bottom and free_surface set (else from the scene)
   std::vector<double> shear_rate_;  // du/dz at the faces
   std::vector<double> face_solid_fraction_;
-  std::vector<double> mixing_length_;  // at the faces, from face_solid_fraction_ (prepareTurbulence)
-  ProfileAverage average_;  // of velocity, solid fraction, eddy viscosity, Reynolds and total shear stress
+  std::vector<double> mixing_length_;  // at the faces, from the cells' solid fraction (prepareTurbulence)
+  ProfileAverage average_;  // of velocity, solid fraction, eddy viscosity, Reynolds and total shear stress, l_m
   int last_iterations_ = 0;
 };
 

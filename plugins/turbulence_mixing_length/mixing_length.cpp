@@ -10,8 +10,8 @@ ParamDecl LiSawamoto::validParams() {
   decl.addDouble("phi_max", "solid fraction of the packed bed").unit("1").defaultValue(0.61).greaterThan(0.0)
       .lessThan(0.75);
   decl.addChoice("origin", {"fluid_bottom", "top_of_packing"},
-                 "where the integral starts: the bottom of the fluid (phi clipped to phi_max), or the highest face "
-                 "where phi reaches phi_max, with l_m = 0 below (YADE's HydroForceEngine)")
+                 "where the integral starts: the bottom of the fluid (phi clipped to phi_max), or the top of the "
+                 "highest cell where phi reaches phi_max, with l_m = 0 below (YADE's HydroForceEngine)")
       .defaultValue(std::string("fluid_bottom"));
   return decl;
 }
@@ -20,22 +20,20 @@ LiSawamoto::LiSawamoto(const ParamSet& params)
     : kappa_(params.getDouble("kappa")), phi_max_(params.getDouble("phi_max")),
       from_top_of_packing_(params.getString("origin") == "top_of_packing") {}
 
-std::size_t LiSawamoto::firstOpenFace(std::span<const double> phi) const {
-  if (!from_top_of_packing_) return 1;
-  for (std::size_t f = phi.size(); f-- > 0;)
-    if (phi[f] >= phi_max_) return f + 1;
-  return 1;
+std::size_t LiSawamoto::firstOpenCell(std::span<const double> phi) const {
+  if (!from_top_of_packing_) return 0;
+  for (std::size_t k = phi.size(); k-- > 0;)
+    if (phi[k] >= phi_max_) return k + 1;
+  return 0;
 }
 
 void LiSawamoto::mixingLength(const Grid1D& grid, std::span<const double> phi, std::span<double> length) const {
-  const auto& z = grid.faces();
-  const auto openness = [this](double value) { return (phi_max_ - std::min(value, phi_max_)) / phi_max_; };
-  const std::size_t first_open = firstOpenFace(phi);
-  std::fill(length.begin(), length.begin() + static_cast<std::ptrdiff_t>(first_open), 0.0);
+  const std::size_t first_open = firstOpenCell(phi);
+  std::fill(length.begin(), length.begin() + static_cast<std::ptrdiff_t>(first_open) + 1, 0.0);
   double integral = 0.0;
-  for (std::size_t f = first_open; f < z.size(); ++f) {
-    integral += 0.5 * (openness(phi[f - 1]) + openness(phi[f])) * (z[f] - z[f - 1]);
-    length[f] = kappa_ * integral;
+  for (std::size_t k = first_open; k < phi.size(); ++k) {
+    integral += (phi_max_ - std::min(phi[k], phi_max_)) / phi_max_ * grid.height(k);
+    length[k + 1] = kappa_ * integral;
   }
 }
 

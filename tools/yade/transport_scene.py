@@ -17,7 +17,8 @@
 # (the volume integral of phi <v_x>, as bedload's transport_rate), and from
 # average_start on the engine's profiles (phiPart, vPart, vxFluid, the cell
 # averages of the spheres and the fluid; <v_x> averaged in time with phi as
-# weight, as bedload's) and the Shields number from the
+# weight, as bedload's), the engine's mixing length at the cell centres (from its
+# eddy viscosity, l_m = sqrt(nu_t / |du/dz|) at the nodes) and the Shields number from the
 # largest Reynolds stress, max_z R_xz / ((rho_p - rho_f) g cos(a) d_l), as
 # bedload's theta_reynolds. Written: the Q_s* series, its mean over the
 # average with the standard error of 1 s block means, the mean profiles on
@@ -38,7 +39,8 @@ from yade_scene import Scene  # noqa: E402
 
 SAMPLE_INTERVAL = 0.1
 BLOCK_SECONDS = 1.0
-SCENE, MATCH, RECORD = None, None, {"t": [], "qs_star": [], "phi": [], "phi_vx": [], "u_fluid": [], "theta": []}
+SCENE, MATCH, RECORD = None, None, {"t": [], "qs_star": [], "phi": [], "phi_vx": [], "u_fluid": [], "mixing_length": [],
+                                    "theta": []}
 
 
 def solve_fluid():
@@ -72,9 +74,23 @@ def sample():
     RECORD["phi_vx"].append([f * velocity[0] for f, velocity in zip(phi, SCENE.hydro.vPart)])
     fluid_nodes = list(SCENE.hydro.vxFluid)  # 0 at the bottom, then the cells
     RECORD["u_fluid"].append(fluid_nodes[1:cells + 1])
+    RECORD["mixing_length"].append(mixing_length_at_centres(fluid_nodes))
     fluid = SCENE.fluid
     weight = (SCENE.particle_density - fluid["fluid_density"]) * fluid["gravity"] * math.cos(SCENE.slope)
     RECORD["theta"].append(max(SCENE.hydro.ReynoldStresses) / (weight * MATCH["d_large"]))
+
+
+def mixing_length_at_centres(fluid_nodes):
+    """The engine's l_m at node j (the face under cell j), sqrt(nu_t / |du/dz|) with du/dz between the velocity
+    nodes j and j + 1 (half a cell at the bottom), as its fluidResolution; 0 where du/dz = 0. Averaged to the cells'
+    centres as bedload's profiles."""
+    cells, dz = SCENE.n_cells, SCENE.dz
+    viscosity = list(SCENE.hydro.turbulentViscosity)
+    nodes = []
+    for j in range(cells + 1):
+        shear = (fluid_nodes[j + 1] - fluid_nodes[j]) / (0.5 * dz if j == 0 else dz)
+        nodes.append(math.sqrt(viscosity[j] / abs(shear)) if shear != 0.0 else 0.0)
+    return [0.5 * (nodes[k] + nodes[k + 1]) for k in range(cells)]
 
 
 def block_error(t, values, start):
@@ -97,7 +113,8 @@ def result(wall_seconds, steps):
             "theta_reynolds": float(np.mean(RECORD["theta"])),
             "series": {"t": t, "qs_star": qs},
             "profiles": {"z": z, "phi": phi.tolist(), "vx": vx.tolist(),
-                         "u_fluid": np.mean(RECORD["u_fluid"], axis=0).tolist()},
+                         "u_fluid": np.mean(RECORD["u_fluid"], axis=0).tolist(),
+                         "mixing_length": np.mean(RECORD["mixing_length"], axis=0).tolist()},
             "average_start": MATCH["average_start"], "end_time": MATCH["end_time"],
             "wall_seconds": wall_seconds, "steps": steps, "dt": (O.time - START_TIME) / max(steps, 1),
             "n_particles": len(SCENE.mobile_ids), **SCENE.stiffness_report(),

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <numbers>
 
 #include "stage_fluid_1d/fluid_1d.hpp"
@@ -151,57 +152,77 @@ plugins::LiSawamoto liSawamoto(const std::string& origin) {
   return plugins::LiSawamoto(params);
 }
 
+// The solid fraction of each cell, phi(z) at its centre.
+std::vector<double> cellSolidFraction(const Grid1D& grid, const std::function<double(double)>& phi_at) {
+  std::vector<double> phi(grid.cells());
+  for (std::size_t k = 0; k < phi.size(); ++k) phi[k] = phi_at(0.5 * (grid.faces()[k] + grid.faces()[k + 1]));
+  return phi;
+}
+
+// kappa times the open length (phi_max - phi) / phi_max integrated from 4 mm, for phi packed (0.61)
+// below 4 mm, falling linearly to 0 at 6 mm, clear water above.
+double openAboveTheBed(double z) {
+  return 0.41 * (z <= 0.004 ? 0.0 : z >= 0.006 ? 0.001 + (z - 0.006) : std::pow(z - 0.004, 2) / (2.0 * 0.002));
+}
+
+double bedUnderLinearTransition(double z) { return z <= 0.004 ? 0.61 : z >= 0.006 ? 0.0 : 0.61 * (0.006 - z) / 0.002; }
+
+// The cells' phi is the midpoint of a linear profile, and the midpoint rule is exact for it.
 TEST(MixingLength, LiSawamotoIntegratesTheOpenFraction) {
-  const plugins::LiSawamoto model = liSawamoto("fluid_bottom");
   const Grid1D grid = Grid1D::uniform(0.0, 0.01, 100);
-  // Packed (phi_max) below z = 4 mm, then phi falling linearly to 0 at 6 mm, clear water above.
-  std::vector<double> phi(grid.faces().size()), length(grid.faces().size());
-  for (std::size_t f = 0; f < phi.size(); ++f) {
-    const double z = grid.faces()[f];
-    phi[f] = z <= 0.004 ? 0.61 : z >= 0.006 ? 0.0 : 0.61 * (0.006 - z) / 0.002;
-  }
-  model.mixingLength(grid, phi, length);
-  for (std::size_t f = 0; f < phi.size(); ++f) {
-    const double z = grid.faces()[f];
-    const double open = z <= 0.004 ? 0.0 : z >= 0.006 ? 0.001 + (z - 0.006) : std::pow(z - 0.004, 2) / (2.0 * 0.002);
-    EXPECT_NEAR(length[f], 0.41 * open, 1e-12) << "z = " << z;
-  }
+  const std::vector<double> phi = cellSolidFraction(grid, bedUnderLinearTransition);
+  std::vector<double> length(grid.faces().size());
+  liSawamoto("fluid_bottom").mixingLength(grid, phi, length);
+  for (std::size_t f = 0; f < length.size(); ++f)
+    EXPECT_NEAR(length[f], openAboveTheBed(grid.faces()[f]), 1e-12) << "z = " << grid.faces()[f];
 }
 
 // A bed packed (phi_max) up to 2 mm, a loose pocket (phi 0.3) from 2 to 3 mm, packed again up to 4 mm,
 // then phi falling linearly to 0 at 6 mm. Integrated from the fluid's bottom the pocket adds
-// kappa * 0.0009 * (0.61 - 0.3) / 0.61; from the top of the packing it adds nothing. A model that
-// ignored `origin` misses by 1.9e-4 m; one that started a face late, by 1e-6 m.
+// kappa * 0.001 * (0.61 - 0.3) / 0.61; from the top of the packing it adds nothing. A model that
+// ignored `origin` misses by 2.1e-4 m; one that started a cell late, by 1e-6 m.
 TEST(MixingLength, LiSawamotoFromTheTopOfThePacking) {
   const Grid1D grid = Grid1D::uniform(0.0, 0.01, 100);
-  std::vector<double> phi(grid.faces().size());
-  for (std::size_t f = 0; f < phi.size(); ++f) {
-    const double z = grid.faces()[f];
-    const bool pocket = z > 0.0020 + 1e-12 && z < 0.0030 - 1e-12;
-    phi[f] = pocket ? 0.3 : z <= 0.004 ? 0.61 : z >= 0.006 ? 0.0 : 0.61 * (0.006 - z) / 0.002;
-  }
+  const std::vector<double> phi = cellSolidFraction(grid, [](double z) {
+    return z > 0.002 && z < 0.003 ? 0.3 : bedUnderLinearTransition(z);
+  });
   const auto lengths = [&](const std::string& origin) {
-    std::vector<double> length(phi.size());
+    std::vector<double> length(grid.faces().size());
     liSawamoto(origin).mixingLength(grid, phi, length);
     return length;
   };
   const auto from_bottom = lengths("fluid_bottom"), from_packing = lengths("top_of_packing");
-  // The pocket's faces at 2.1 ... 2.9 mm hold phi 0.3, and the trapezoids at its edges take half of
-  // their interval: 0.9 mm open by (0.61 - 0.3) / 0.61.
-  const double pocket = 0.0009 * (0.61 - 0.3) / 0.61;
-  for (std::size_t f = 0; f < phi.size(); ++f) {
+  const double pocket = 0.41 * 0.001 * (0.61 - 0.3) / 0.61;
+  for (std::size_t f = 0; f < from_bottom.size(); ++f) {
     const double z = grid.faces()[f];
-    const double above = z <= 0.004 ? 0.0 : z >= 0.006 ? 0.001 + (z - 0.006) : std::pow(z - 0.004, 2) / (2.0 * 0.002);
-    EXPECT_NEAR(from_packing[f], 0.41 * above, 1e-12) << "z = " << z;
-    if (z >= 0.0030 - 1e-12) {
-      EXPECT_NEAR(from_bottom[f], 0.41 * (pocket + above), 1e-12) << "z = " << z;
+    EXPECT_NEAR(from_packing[f], openAboveTheBed(z), 1e-12) << "z = " << z;
+    if (z >= 0.003 - 1e-12) {
+      EXPECT_NEAR(from_bottom[f], pocket + openAboveTheBed(z), 1e-12) << "z = " << z;
     }
+  }
+}
+
+// A layered bed: one cell at phi_max (a layer of centres) between looser cells (0.55). That cell
+// alone is the top of the packing, as in YADE's HydroForceEngine; averaged to the faces
+// (0.58) it would not count, and the length would start 0.6 mm lower, at the packed base (2 mm).
+TEST(MixingLength, OnePackedCellIsTheTopOfThePacking) {
+  const Grid1D grid = Grid1D::uniform(0.0, 0.01, 100);
+  std::vector<double> phi(grid.cells(), 0.0);
+  for (std::size_t k = 0; k < 30; ++k) phi[k] = k < 20 ? 0.61 : 0.55;
+  phi[25] = 0.61;  // 2.5 - 2.6 mm
+  std::vector<double> length(grid.faces().size());
+  liSawamoto("top_of_packing").mixingLength(grid, phi, length);
+  const double loose = (0.61 - 0.55) / 0.61;
+  for (std::size_t f = 0; f < length.size(); ++f) {
+    const double z = grid.faces()[f];
+    const double open = z <= 0.0026 ? 0.0 : z <= 0.003 ? loose * (z - 0.0026) : loose * 0.0004 + (z - 0.003);
+    EXPECT_NEAR(length[f], 0.41 * open, 1e-12) << "z = " << z;
   }
 }
 
 TEST(MixingLength, PrandtlWithNikuradseRoughness) {
   const Grid1D grid = Grid1D::uniform(0.01, 0.05, 8);
-  std::vector<double> phi(grid.faces().size(), 0.0), length(grid.faces().size());
+  std::vector<double> phi(grid.cells(), 0.0), length(grid.faces().size());
   prandtl(0.4, 6.0e-3)->mixingLength(grid, phi, length);
   for (std::size_t f = 0; f < length.size(); ++f)
     EXPECT_NEAR(length[f], 0.4 * (grid.faces()[f] - 0.01 + 2.0e-4), 1e-15);

@@ -17,8 +17,8 @@ class BEDLOAD_API TurbulenceModel : public Closure {
  public:
   static constexpr Kind kind = Kind::TurbulenceModel;
 
-  // l_m at each face of `grid`, given the solid fraction at the faces (0 in clear water).
-  virtual void mixingLength(const Grid1D& grid, std::span<const double> solid_fraction,
+  // l_m at each face of `grid`, given the solid fraction of its cells (0 in clear water).
+  virtual void mixingLength(const Grid1D& grid, std::span<const double> cell_solid_fraction,
                             std::span<double> mixing_length) const = 0;
 };
 
