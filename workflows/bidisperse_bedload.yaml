@@ -37,8 +37,9 @@ parameters:
   seed: {default: 1, unit: "1", doc: random seed of the bed}
   drag_constant: {default: 0.4, unit: "1", doc: "a of the drag closure, C_D = (a + b / Re_p) (1 - phi)^-3.1 (the paper's 0.4; YADE's code has 0.44)"}
   fluid_sampling: {default: sphere_average, doc: "fluid seen by a grain: sphere_average (over its volume) or centre_cell (YADE's)"}
+  sphere_slices: {default: exact, doc: "a sphere's volume share in each fluid cell: exact, or mirrored_in_cell (mirrored about its cell's centre, as YADE 2023.02a)"}
   mixing_phi_max: {default: 0.61, unit: "1", doc: "phi_max of the Li & Sawamoto mixing length (the paper's 0.61; YADE's HydroForceEngine default 0.64)"}
-  mixing_origin: {default: top_of_packing, doc: "start of the mixing-length integral: top_of_packing (the highest point where phi reaches phi_max, as YADE's HydroForceEngine, the paper's code), or fluid_bottom"}
+  mixing_origin: {default: top_of_packing, doc: "start of the mixing-length integral: top_of_packing (the top of the highest cell where phi reaches phi_max, as YADE's HydroForceEngine, the paper's code), or fluid_bottom"}
   contact_law: {default: contacts, doc: "the grains' contact law, a component: contacts (the paper's linear spring-dashpot) or hertz_contacts (Hertz-Mindlin)"}
   impact_velocity: {default: 1.0, unit: m/s, doc: "fastest normal impact the time step is sized for (Hertz-Mindlin's contact time falls as v^-1/5; the linear law ignores it)"}
   coupling_period: {default: 1.0e-2, unit: s, doc: "simulated time between fluid solves (the paper's 1e-2 s)"}
@@ -89,8 +90,8 @@ components:
   forces:
     kind: stage
     type: fluid_forces
-    params: {drag: drag, sampling: "${fluid_sampling}", fluctuation: "${velocity_fluctuation}",
-             resample_period: "${resample_period}"}
+    params: {drag: drag, sampling: "${fluid_sampling}", sphere_slices: "${sphere_slices}",
+             fluctuation: "${velocity_fluctuation}", resample_period: "${resample_period}"}
   dem:
     kind: stage
     type: dem

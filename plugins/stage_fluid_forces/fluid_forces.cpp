@@ -30,6 +30,10 @@ ParamDecl FluidForces::validParams() {
                  "fluid velocity and solid fraction seen by a sphere: averaged over its volume, or those of the cell "
                  "holding its centre (YADE's)")
       .defaultValue(std::string("sphere_average"));
+  decl.addChoice("sphere_slices", {"exact", "mirrored_in_cell"},
+                 "the share of a sphere's volume in each cell (solid fraction, sphere averages): exact, or mirrored "
+                 "about the centre of the cell holding its centre, as YADE 2023.02a's averageProfile")
+      .defaultValue(std::string("exact"));
   decl.addDouble("resample_period",
                  "simulated time between fresh samples of each sphere (its place on the grid, u_p, phi_p, beta_p, its "
                  "eddy); in between, each step drags it by beta_p (u_p e_x + u' - v_p) with that step's v_p; 0: every step")
@@ -55,6 +59,7 @@ FluidForces::FluidForces(const ParamSet& params)
       full_buoyancy_(params.getString("buoyancy") == "full"),
       imposed_hindrance_(params.getString("hindrance") == "imposed"),
       centre_sampling_(params.getString("sampling") == "centre_cell"),
+      mirrored_slices_(params.getString("sphere_slices") == "mirrored_in_cell"),
       imposed_solid_fraction_(params.getDouble("imposed_solid_fraction")),
       gravity_(params.getDouble("gravity")),
       slope_(params.getDouble("slope")),
@@ -81,7 +86,7 @@ void FluidForces::placeSpheres() {
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     sampled_height_[i] = p.position(2, i);
-    placement_[i] = column_->place(sampled_height_[i], p.radius[i]);
+    placement_[i] = placeSphere(i);
   }
   std::vector<double>& phi = exchange_->solid_fraction;
   std::fill(phi.begin(), phi.end(), 0.0);
@@ -131,6 +136,18 @@ void FluidForces::depositShares(Weight&& weight, std::vector<double>& out) {
 
 std::size_t FluidForces::centreCell(std::size_t i) const { return column_->cellAt(sampled_height_[i]); }
 
+// Sphere i's slices on the grid, from its sampled height; `mirrored_in_cell`: the slices of a sphere
+// whose centre is mirrored about the centre of its cell, z -> 2 z_k - z (YADE 2023.02a's averageProfile
+// takes the cell bounds relative to the centre with the wrong sign), in the same cell. A centre
+// outside the domain is not mirrored.
+ColumnIntegrals::Placement FluidForces::placeSphere(std::size_t i) const {
+  const double z = sampled_height_[i];
+  const auto& faces = fluid_->grid.faces();
+  if (!mirrored_slices_ || z < faces.front() || z >= faces.back()) return column_->place(z, particles_->radius[i]);
+  const std::size_t cell = column_->cellAt(z);
+  return column_->place(faces[cell] + faces[cell + 1] - z, particles_->radius[i]);
+}
+
 // What wet sphere i sees of a per-cell profile q: sum_k q_k w_pk, or (centre_cell) q of its centre's cell.
 double FluidForces::seenBy(const ColumnIntegrals::Moments& profile, std::size_t i) const {
   if (centre_sampling_) return profile.value[centreCell(i)];
@@ -158,8 +175,7 @@ void FluidForces::prepareColumn() {
   }
   if (sample_steps_ > 0 && placement_.size() != sampled_height_.size()) {
     placement_.resize(sampled_height_.size());
-    for (std::size_t i = 0; i < placement_.size(); ++i)
-      placement_[i] = column_->place(sampled_height_[i], particles_->radius[i]);
+    for (std::size_t i = 0; i < placement_.size(); ++i) placement_[i] = placeSphere(i);
     keepSampledForces();
   }
 }

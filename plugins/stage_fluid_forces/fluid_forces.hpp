@@ -25,6 +25,10 @@
 // the fluid in a bed with no eddy viscosity diverged.) Fixed spheres exert
 // drag on the fluid like the others (they do not move): the fluid seeping
 // through the rough bottom needs it, and YADE's engine counts them too.
+// `sphere_slices: mirrored_in_cell` reproduces YADE 2023.02a's solid fraction:
+// its averageProfile puts into each cell the slice of the sphere mirrored
+// about the centre of the cell holding its centre (a sphere at z in cell k
+// counts as one at 2 z_k - z), a jitter of up to one cell per sphere.
 //
 // `resample_period` (s; 0: every step) sets how often each sphere is sampled
 // afresh: its place on the grid, u_p, phi_p, beta_p (and its eddy). In between,
@@ -100,6 +104,7 @@ class FluidForces : public Node {
   template <class Weight>
   void depositShares(Weight&& weight, std::vector<double>& out);
   std::size_t centreCell(std::size_t i) const;
+  ColumnIntegrals::Placement placeSphere(std::size_t i) const;
   double seenBy(const ColumnIntegrals::Moments& profile, std::size_t i) const;
   bool deliverCorrection(double dt);
   // A sphere with some volume inside the fluid domain.
@@ -110,7 +115,7 @@ class FluidForces : public Node {
   std::shared_ptr<DragExchange> exchange_;
   Particles* particles_ = nullptr;
   const FluidProfile* fluid_ = nullptr;
-  bool full_buoyancy_, imposed_hindrance_, centre_sampling_;
+  bool full_buoyancy_, imposed_hindrance_, centre_sampling_, mirrored_slices_;
   double imposed_solid_fraction_, gravity_, slope_, resample_period_;
   std::optional<ColumnIntegrals> column_;  // of the fluid's grid
   std::vector<ColumnIntegrals::Placement> placement_;  // of each sphere, at its last sample

@@ -102,6 +102,7 @@ ParamSet forcesParams() {
   params.set("hindrance", std::string("local"));
   params.set("imposed_solid_fraction", 0.0);
   params.set("sampling", std::string("sphere_average"));
+  params.set("sphere_slices", std::string("exact"));
   params.set("gravity", kG);
   params.set("slope", 0.0);
   params.set("resample_period", 0.0);
@@ -246,6 +247,40 @@ TEST(Sampling, SphereAverageAndCentreCellGiveTheirClosedForms) {
   for (std::size_t k = 0; k < centred.exchanged.size(); ++k) {
     EXPECT_NEAR(centred.exchanged[k], k == 3 ? 2.0 * centred.mobile : 0.0, 1e-12 * centred.mobile) << "cell " << k;
     EXPECT_NEAR(centred.implicit[k], k == 3 ? 2.0 * beta : 0.0, 1e-12 * beta) << "cell " << k;
+  }
+}
+
+// The solid fraction of one 6 mm sphere centred at z = 10.2 mm, on cells of 1 mm in a 0.1 m box.
+std::vector<double> solidFractionOfOneSphere(const std::string& slices) {
+  const double dt = 1.0e-4;
+  test::NodeContext node_context(dt);
+  RunContext& context = node_context.get();
+  auto particles = sixMillimetreSpheres(0.05, 0.0102, false);
+  auto fluid = std::make_shared<FluidProfile>();
+  fluid->grid = Grid1D::uniform(0.0, 0.03, 30);
+  fluid->velocity.assign(fluid->grid.cells(), 0.0);
+  ParamSet params = forcesParams();
+  params.set("sampling", std::string("centre_cell"));
+  params.set("sphere_slices", slices);
+  const auto forces = connectedForces(params, particles, fluid, context);
+  context.setCall(dt, dt);
+  forces->execute(context);
+  return dynamic_cast<const DragExchange&>(*forces->output("exchange")).solid_fraction;
+}
+
+// `mirrored_in_cell` against YADE 2023.02a's HydroForceEngine.averageProfile on the same sphere and
+// grid (its phiPart, printed to 6 decimals): the slices of a sphere at 10.8 mm, the centre mirrored
+// about that of its cell (10.5 mm). The exact slices differ from YADE's by up to 5e-4.
+TEST(Sampling, MirroredSlicesGiveYadesSolidFraction) {
+  const std::vector<double> yade = {3.7e-05, 0.001139, 0.00227, 0.002773, 0.002647, 0.001893, 0.00055};  // cells 7-13
+  const std::vector<double> mirrored = solidFractionOfOneSphere("mirrored_in_cell");
+  const std::vector<double> exact = solidFractionOfOneSphere("exact");
+  const double cell_volume = 0.1 * 0.1 * 1.0e-3, r = 3.0e-3;
+  for (std::size_t k = 0; k < mirrored.size(); ++k) {
+    const double bottom = 1.0e-3 * static_cast<double>(k);
+    EXPECT_NEAR(exact[k], sliceVolume(r, bottom - 0.0102, bottom + 1.0e-3 - 0.0102) / cell_volume, 1e-12);
+    const double expected = k >= 7 && k <= 13 ? yade[k - 7] : 0.0;
+    EXPECT_NEAR(mirrored[k], expected, 5.0e-7) << "cell " << k;
   }
 }
 
