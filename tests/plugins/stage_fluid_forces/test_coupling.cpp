@@ -196,6 +196,21 @@ std::shared_ptr<Particles> sixMillimetreSpheres(double x, double z, bool with_fi
   return particles;
 }
 
+// One step of 1e-4 s of fluid_forces with `params` on `particles` in `fluid`.
+struct OneForcesStep {
+  static constexpr double dt = 1.0e-4;
+  test::NodeContext node_context{dt};
+  std::unique_ptr<plugins::FluidForces> forces;
+
+  OneForcesStep(const ParamSet& params, std::shared_ptr<Particles> particles, std::shared_ptr<FluidProfile> fluid) {
+    RunContext& context = node_context.get();
+    forces = connectedForces(params, std::move(particles), std::move(fluid), context);
+    context.setCall(dt, dt);
+    forces->execute(context);
+  }
+  const DragExchange& exchange() const { return dynamic_cast<const DragExchange&>(*forces->output("exchange")); }
+};
+
 struct SampledDrag {
   double mobile, fixed;                     // drag on each sphere (N)
   std::vector<double> exchanged, implicit;  // per cell: x-momentum per unit time (N) and beta (kg/s) in the exchange
@@ -204,9 +219,6 @@ struct SampledDrag {
 // A mobile and a fixed 6 mm sphere at rest, both centred 0.1 mm below a cell face,
 // in a fluid whose velocity is 0.1 (k + 1) m/s in cell k of 3 mm.
 SampledDrag sampledDrag(const std::string& sampling) {
-  const double dt = 1.0e-4;
-  test::NodeContext node_context(dt);
-  RunContext& context = node_context.get();
   auto particles = sixMillimetreSpheres(0.02, 0.0119, true);
   auto fluid = std::make_shared<FluidProfile>();
   fluid->grid = Grid1D::uniform(0.0, 0.03, 10);
@@ -214,13 +226,10 @@ SampledDrag sampledDrag(const std::string& sampling) {
   ParamSet params = forcesParams();
   params.set("hindrance", std::string("imposed"));  // phi_p = 0: the drag depends on the fluid velocity only
   params.set("sampling", sampling);
-  const auto forces = connectedForces(params, particles, fluid, context);
-  context.setCall(dt, dt);
-  forces->execute(context);
-  const auto& exchange = dynamic_cast<const DragExchange&>(*forces->output("exchange"));
+  const OneForcesStep step(params, particles, fluid);
   SampledDrag drag{particles->fluid_drag(0, 0), particles->fluid_drag(0, 1), {}, {}};
-  for (const double momentum : exchange.momentum) drag.exchanged.push_back(momentum / dt);
-  for (const double beta : exchange.drag_coefficient) drag.implicit.push_back(beta / dt);
+  for (const double momentum : step.exchange().momentum) drag.exchanged.push_back(momentum / step.dt);
+  for (const double beta : step.exchange().drag_coefficient) drag.implicit.push_back(beta / step.dt);
   return drag;
 }
 
@@ -252,20 +261,13 @@ TEST(Sampling, SphereAverageAndCentreCellGiveTheirClosedForms) {
 
 // The solid fraction of one 6 mm sphere centred at z = 10.2 mm, on cells of 1 mm in a 0.1 m box.
 std::vector<double> solidFractionOfOneSphere(const std::string& slices) {
-  const double dt = 1.0e-4;
-  test::NodeContext node_context(dt);
-  RunContext& context = node_context.get();
-  auto particles = sixMillimetreSpheres(0.05, 0.0102, false);
   auto fluid = std::make_shared<FluidProfile>();
   fluid->grid = Grid1D::uniform(0.0, 0.03, 30);
   fluid->velocity.assign(fluid->grid.cells(), 0.0);
   ParamSet params = forcesParams();
   params.set("sampling", std::string("centre_cell"));
   params.set("sphere_slices", slices);
-  const auto forces = connectedForces(params, particles, fluid, context);
-  context.setCall(dt, dt);
-  forces->execute(context);
-  return dynamic_cast<const DragExchange&>(*forces->output("exchange")).solid_fraction;
+  return OneForcesStep(params, sixMillimetreSpheres(0.05, 0.0102, false), fluid).exchange().solid_fraction;
 }
 
 // `mirrored_in_cell` against YADE 2023.02a's HydroForceEngine.averageProfile on the same sphere and
