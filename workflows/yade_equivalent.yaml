@@ -4,8 +4,10 @@
 # HydroForceEngine scripts, the code of the paper's runs, where ours differ
 # (docs/yade.md measures each): YADE's drag constant
 # a = 0.44 (the paper's text says 0.4), the fluid velocity and solid fraction
-# of the cell holding a grain's centre (ours: averaged over its volume), and
-# the engine's default phi_max = 0.64 in the mixing length (the paper: 0.61).
+# of the cell holding a grain's centre (ours: averaged over its volume), the
+# solid fraction of its averageProfile (each sphere's slices mirrored about the
+# centre of its cell; ours: exact), and the engine's default phi_max = 0.64 in
+# the mixing length (the paper: 0.61).
 # The mixing length starts at the top of the packing in both (the parent's
 # mixing_origin).
 # tools/compare_yade runs it against YADE on the same beds:
@@ -14,8 +16,9 @@
 format: bedload-workflow/1
 extends: monodisperse_reference.yaml
 name: yade_equivalent
-description: the monodisperse reference with YADE's drag constant, centre-cell sampling and phi_max 0.64
+description: the monodisperse reference with YADE's drag constant, centre-cell sampling, mirrored sphere slices and phi_max 0.64
 parameters:
   drag_constant: {default: 0.44, unit: "1", doc: "a of the drag closure (YADE's HydroForceEngine: 0.44)"}
   fluid_sampling: {default: centre_cell, doc: "fluid seen by a grain: the cell of its centre, as YADE"}
+  sphere_slices: {default: mirrored_in_cell, doc: "a sphere's volume share in each cell: mirrored about its cell's centre, as YADE 2023.02a's averageProfile"}
   mixing_phi_max: {default: 0.64, unit: "1", doc: "phiMax of YADE's HydroForceEngine (its default)"}
