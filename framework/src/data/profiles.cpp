@@ -22,10 +22,8 @@ void ProfileAverage::add(const Profiles& sample) {
 }
 
 void ProfileAverage::add(const std::vector<const std::vector<double>*>& columns) {
-  if (samples_ == 0) {  // the first sample sets the columns (a restored empty average may have none)
-    sums_.clear();
+  if (sums_.empty())
     for (const auto* column : columns) sums_.emplace_back(column->size(), 0.0);
-  }
   for (std::size_t c = 0; c < columns.size(); ++c)
     for (std::size_t k = 0; k < columns[c]->size(); ++k) sums_[c][k] += (*columns[c])[k];
   ++samples_;
