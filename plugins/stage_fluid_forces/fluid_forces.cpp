@@ -144,7 +144,7 @@ ColumnIntegrals::Placement FluidForces::placeSphere(std::size_t i) const {
   const double z = sampled_height_[i];
   const auto& faces = fluid_->grid.faces();
   if (!mirrored_slices_ || z < faces.front() || z >= faces.back()) return column_->place(z, particles_->radius[i]);
-  const std::size_t cell = column_->cellAt(z);
+  const std::size_t cell = centreCell(i);
   return column_->place(faces[cell] + faces[cell + 1] - z, particles_->radius[i]);
 }
 
