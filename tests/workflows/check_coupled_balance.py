@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""A short two-way coupled run on a small bed (workflows/coupled_bed.yaml at
-theta = 0.2: free surface 4.5 cm, 10 s, averaged from 3 s) must balance, in
+"""Two short two-way coupled runs on a small bed (workflows/coupled_bed.yaml at
+theta = 0.2: free surface 4.5 cm, 10 s, averaged from 3 s; beds of seeds 1 and 2
+side by side, one thread each), whose mean profiles must balance, in
 every slice above the fixed bottom (z >= 2 d_b, the bottom's spheres of diameter d_b
 having centres within [0, d_b)) to the surface,
     fluid shear + grain shear = integral_z^h (rho_f (1 - phi) + rho_p phi) g sin(a) dz'
@@ -14,12 +15,15 @@ kinetic plus contact stress is continuous across slice edges). The contact part 
 the volume shares of the spheres (`contact_spreading: volume`, the partition
 consistent with volume-weighted loads). The paper's branch spreading fails all
 four checks here (measured: total shear -7.9 %, P^p -13.7 %, tau^p +12 %,
-slice step 1.9 %, within a grain of the bed surface). The P^p and tau^p
-tolerances cover the spread between realisations (the run is chaotic: any
-rounding change gives another one): over four (1 and 2 threads, two
-equivalent drag summations) P^p departed by 0.3 to 3.1 % and tau^p by under 3 to
-6.1 %, always above 1 (tau^p is biased high by 1 to 6 %: not understood yet).
-On the bottom of fixed 6 mm spheres (the grains' own size, since the rough-bottom
+slice step 1.9 %, within a grain of the bed surface). The checks take the
+mean of two realisations: near threshold one bed's 7 s average is a lottery
+(the run is chaotic: any rounding change gives another realisation, and some
+beds hardly move). Over nine single realisations (seeds 1-4, 1 and 2 threads,
+two builds that differ at the rounding level) the total shear departed by up
+to 3.4 % and P^p by up to 4.7 %, so a single run passed the tolerances by
+luck; the means of seeds 1 and 2 of the two builds depart by 2.0 and 1.0 %
+(total shear), 1.0 and 0.8 % (P^p), 2.1 and 4.2 % (tau^p, biased high: not
+understood yet). On the bottom of fixed 6 mm spheres (the grains' own size, since the rough-bottom
 change) the realisation departs by 8.1 %: 2.9 % at z = 12 mm rising to 8.1 % near
 the bed top, where the load above is 5-10 % of the whole (P^p within 2.9 %);
 hence 9 %. The load with full buoyancy in place of the bed-normal one departs by
@@ -27,7 +31,7 @@ hence 9 %. The load with full buoyancy in place of the bed-normal one departs by
 The momentum ledger must balance
 to 1e-11 at every coupling step. Perturbations that fail: full buoyancy in
 place of the bed-normal one, dropping the kinetic stress, the fluid's driving
-weight off by 4 %.
+weight off by 4 % (on the mean of the two realisations: total shear +3.8 %).
 
 usage: check_coupled_balance.py BEDLOAD WORKFLOW"""
 import json
@@ -48,21 +52,40 @@ def above_of(per_slice):
     return np.cumsum(per_slice[::-1])[::-1] - 0.5 * per_slice
 
 
+PROFILES = ("phi_fluid", "fluid_shear_stress", "tau_p", "pressure_p", "drag_x", "phi")
+SEEDS = (1, 2)  # realisations run side by side, one thread each; the checks use their mean profiles
+
+
+def run_realisations(bedload, workflow, folder):
+    """Runs SEEDS at once; the resolved workflow, z, the profiles averaged over
+    the realisations and the largest ledger imbalance of any."""
+    runs = []
+    for seed in SEEDS:
+        out = Path(folder) / f"seed{seed}"
+        arguments = [bedload, "run", workflow, "--threads", "1", "--out", str(out), "--set", f"seed={seed}"]
+        for setting in SETTINGS:
+            arguments += ["--set", setting]
+        runs.append((out, subprocess.Popen(arguments, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)))
+    profiles, imbalance = [], 0.0
+    for out, process in runs:
+        _, errors = process.communicate()
+        if process.returncode != 0:
+            raise SystemExit(f"{out.name}: bedload run failed (exit {process.returncode}):\n{errors[-2000:]}")
+        imbalance = max(imbalance, json.loads((out / "summary.json").read_text())["largest_momentum_imbalance"])
+        with h5py.File(out / "profiles.h5", "r") as f:
+            resolved = json.loads(f["/meta/workflow"][()])
+            z = f["/profiles/z"][:]
+            profiles.append({name: f["/profiles/" + name][:] for name in PROFILES})
+    mean = {name: np.mean([run[name] for run in profiles], axis=0) for name in PROFILES}
+    return resolved, z, mean, imbalance
+
+
 def main():
     bedload, workflow = sys.argv[1], sys.argv[2]
     with tempfile.TemporaryDirectory() as folder:
-        out = Path(folder) / "run"
-        arguments = [bedload, "run", workflow, "--threads", "2", "--out", str(out)]
-        for setting in SETTINGS:
-            arguments += ["--set", setting]
-        subprocess.run(arguments, check=True, capture_output=True)
-        summary = json.loads((out / "summary.json").read_text())
-        with h5py.File(out / "profiles.h5", "r") as f:
-            resolved = json.loads(f["/meta/workflow"][()])
-            z, phi = f["/profiles/z"][:], f["/profiles/phi_fluid"][:]
-            fluid_shear, grain_shear = f["/profiles/fluid_shear_stress"][:], f["/profiles/tau_p"][:]
-            pressure, drag = f["/profiles/pressure_p"][:], f["/profiles/drag_x"][:]
-            grains = f["/profiles/phi"][:]
+        resolved, z, mean, imbalance = run_realisations(bedload, workflow, folder)
+    phi, fluid_shear, grain_shear = mean["phi_fluid"], mean["fluid_shear_stress"], mean["tau_p"]
+    pressure, drag, grains = mean["pressure_p"], mean["drag_x"], mean["phi"]
     params = resolved["components"]["fluid"]["params"]
     rho_f = params["fluid_density"]
     rho_p = resolved["components"]["bed"]["params"]["density"]
@@ -90,7 +113,7 @@ def main():
     edges = in_bed[:-1] & in_bed[1:]
     jump = np.max(np.abs(steps - expected)[edges]) / pressure[in_bed].max()
     print(f"largest departure of a slice-to-slice step of P^p from the weight between: {100 * jump:.3f} % of P_bottom")
-    print(f"ledger: largest relative imbalance {summary['largest_momentum_imbalance']:.3g}")
+    print(f"ledger: largest relative imbalance {imbalance:.3g}")
     problems = []
     if np.any(np.abs(ratio - 1.0) > 0.03):
         worst = np.argmax(np.abs(ratio - 1.0))
@@ -100,7 +123,7 @@ def main():
             problems.append(f"{name} departs from the integrated load by {100 * np.max(np.abs(values - 1.0)):.1f} %")
     if jump > 0.01:
         problems.append(f"P^p jumps across a slice edge by {100 * jump:.2f} % of P_bottom beyond the weight")
-    if not summary["largest_momentum_imbalance"] < 1e-11:
+    if not imbalance < 1e-11:
         problems.append("the drag momentum ledger does not balance")
     if problems:
         raise SystemExit("\n".join(problems))
