@@ -22,21 +22,40 @@ void checkDomain(const ParamSet& params, std::vector<ParamIssue>& issues) {
     issues.push_back({"free_surface", "the free surface must be above the bottom of the fluid domain"});
 }
 
-// Solves the tridiagonal system (lower, diagonal, upper) x = rhs in place
-// (Thomas). The elimination keeps the reciprocal of each pivot, so that the
-// back substitution, a chain of dependent rows, multiplies instead of divides.
-void solveTridiagonal(const std::vector<double>& lower, std::vector<double> diagonal, const std::vector<double>& upper,
-                      std::vector<double>& rhs) {
-  const std::size_t n = diagonal.size();
-  std::vector<double>& inverse_pivot = diagonal;  // overwritten row by row once used
-  inverse_pivot[0] = 1.0 / diagonal[0];
-  for (std::size_t k = 1; k < n; ++k) {
-    const double factor = lower[k] * inverse_pivot[k - 1];
-    inverse_pivot[k] = 1.0 / (diagonal[k] - factor * upper[k - 1]);
-    rhs[k] -= factor * rhs[k - 1];
+// Solves the symmetric tridiagonal system of an implicit step in place,
+//     diagonal_k x_k - c_k x_{k-1} - c_{k+1} x_{k+1} = rhs_k   (k = 0 .. n - 1),
+// c = conductance at the faces (face k between cells k - 1 and k; faces 0 and
+// n couple no cell). Twisted elimination: the rows are eliminated from the top
+// and from the bottom at once, the two sweeps meeting at the middle row, so
+// the chain of dependent divisions of Thomas' algorithm runs as two
+// interleaved halves, with the same operations per row; the back substitution
+// spreads up and down from the middle row, again as two interleaved chains.
+// Each pivot is replaced by its reciprocal once final, so the substitution
+// multiplies. `diagonal` is overwritten.
+void solveSymmetricTridiagonal(const std::vector<double>& conductance, std::vector<double>& diagonal,
+                               std::vector<double>& rhs) {
+  const std::size_t n = diagonal.size(), middle = n / 2;
+  std::vector<double>& pivot = diagonal;
+  const auto eliminate = [&](std::size_t row, std::size_t from, double coupling) {  // `from` is settled
+    const double factor = coupling * pivot[from];
+    pivot[row] -= factor * coupling;
+    rhs[row] += factor * rhs[from];
+  };
+  const auto settle = [&](std::size_t row) { pivot[row] = 1.0 / pivot[row]; };
+  if (middle > 0) settle(0);
+  if (n - 1 > middle) settle(n - 1);
+  const std::size_t sweep = std::max(middle, n - 1 - middle);  // rows 1 .. middle - 1 and n - 2 .. middle + 1
+  for (std::size_t s = 1; s < sweep; ++s) {
+    if (s < middle) eliminate(s, s - 1, conductance[s]), settle(s);
+    if (const std::size_t row = n - 1 - s; row > middle) eliminate(row, row + 1, conductance[row + 1]), settle(row);
   }
-  rhs[n - 1] *= inverse_pivot[n - 1];
-  for (std::size_t k = n - 1; k-- > 0;) rhs[k] = (rhs[k] - upper[k] * rhs[k + 1]) * inverse_pivot[k];
+  if (middle > 0) eliminate(middle, middle - 1, conductance[middle]);
+  if (middle + 1 < n) eliminate(middle, middle + 1, conductance[middle + 1]);
+  rhs[middle] /= pivot[middle];
+  for (std::size_t s = 1; s <= sweep; ++s) {
+    if (s <= middle) rhs[middle - s] = (rhs[middle - s] + conductance[middle - s + 1] * rhs[middle - s + 1]) * pivot[middle - s];
+    if (const std::size_t row = middle + s; row < n) rhs[row] = (rhs[row] + conductance[row] * rhs[row - 1]) * pivot[row];
+  }
 }
 
 // n_cells over [bottom, top], each cell `ratio` times the one below, the top one `stretching` times the bottom one.
@@ -158,6 +177,14 @@ void Fluid1D::buildGrid(double bottom, double free_surface) {
   face_solid_fraction_.assign(cells + 1, 0.0);
   drag_rate_.assign(cells, 0.0);
   drag_source_.assign(cells, 0.0);
+  inverse_face_spacing_.assign(cells + 1, 0.0);
+  for (std::size_t f = 0; f < cells; ++f) inverse_face_spacing_[f] = 1.0 / faceSpacing(profile_->grid, f);
+  cell_mass_.assign(cells, 0.0);
+  conductance_.assign(cells + 1, 0.0);  // the top face's stays 0: the free surface couples no cell
+  offset_.assign(cells + 1, 0.0);
+  diagonal_.assign(cells, 0.0);
+  solution_.assign(cells, 0.0);
+  solid_fraction_terms_ready_ = false;
 }
 
 TimeStepLimit Fluid1D::timeStepLimit() const {
@@ -165,26 +192,28 @@ TimeStepLimit Fluid1D::timeStepLimit() const {
   return {std::numeric_limits<double>::infinity(), fluid_time_step_, "fluid_1d: fluid_time_step"};
 }
 
-// The solid fraction at the faces and the mixing length there (from the
-// cells' solid fraction), once per fluid step: both depend on the solid
-// fraction alone, which the step's iterations do not change.
-void Fluid1D::prepareTurbulence() {
-  const std::size_t cells = profile_->grid.cells();
-  const auto& phi = profile_->solid_fraction;
+// What depends on the solid fraction alone, which changes only between
+// coupling periods: the faces' solid fraction, the mixing length there and
+// each cell's fluid mass per unit area rho (1 - phi) h.
+void Fluid1D::prepareSolidFractionTerms() {
+  const FluidProfile& p = *profile_;
+  const std::size_t cells = p.grid.cells();
+  const auto& phi = p.solid_fraction;
   face_solid_fraction_[0] = phi[0];
   face_solid_fraction_[cells] = phi[cells - 1];
   for (std::size_t f = 1; f < cells; ++f) face_solid_fraction_[f] = 0.5 * (phi[f - 1] + phi[f]);
   mixing_length_.resize(cells + 1);
-  turbulence_->mixingLength(profile_->grid, phi, mixing_length_);
+  turbulence_->mixingLength(p.grid, phi, mixing_length_);
+  for (std::size_t k = 0; k < cells; ++k) cell_mass_[k] = p.density * (1.0 - phi[k]) * p.grid.height(k);
+  solid_fraction_terms_ready_ = true;
 }
 
 // du/dz and nu_t = l_m^2 |du/dz| at the faces for the velocity u.
 void Fluid1D::updateTurbulence(const std::vector<double>& u) {
-  const Grid1D& grid = profile_->grid;
-  const std::size_t cells = grid.cells();
-  shear_rate_[0] = u[0] / faceSpacing(grid, 0);
+  const std::size_t cells = profile_->grid.cells();
+  shear_rate_[0] = u[0] * inverse_face_spacing_[0];
   shear_rate_[cells] = 0.0;  // free surface: no stress
-  for (std::size_t f = 1; f < cells; ++f) shear_rate_[f] = (u[f] - u[f - 1]) / faceSpacing(grid, f);
+  for (std::size_t f = 1; f < cells; ++f) shear_rate_[f] = (u[f] - u[f - 1]) * inverse_face_spacing_[f];
   auto& eddy_viscosity = profile_->eddy_viscosity;
   for (std::size_t f = 0; f <= cells; ++f)
     eddy_viscosity[f] = mixing_length_[f] * mixing_length_[f] * std::abs(shear_rate_[f]);
@@ -192,39 +221,35 @@ void Fluid1D::updateTurbulence(const std::vector<double>& u) {
 
 // Newton's method on the nonlinear flux F(g) = rho (1 - phi) (nu + l^2 |g|) g, g = du/dz:
 // linearised about the current iterate g*, F ~ rho (1 - phi) [(nu + 2 nu_t*) g - nu_t* g*],
-// each iteration is one tridiagonal solve; it converges quadratically.
+// each iteration is one tridiagonal solve; it converges quadratically (two
+// iterations a step in the flowing bed).
 int Fluid1D::advance(double dt) {
   FluidProfile& p = *profile_;
-  const Grid1D& grid = p.grid;
-  const std::size_t cells = grid.cells();
+  const std::size_t cells = p.grid.cells();
   const double rho = p.density, nu = p.kinematic_viscosity;
-  std::vector<double> slope_conductance(cells + 1, 0.0), offset(cells + 1, 0.0);
-  std::vector<double> lower(cells, 0.0), diagonal(cells), upper(cells, 0.0);
-  std::vector<double> iterate = p.velocity, solution(cells);
-  prepareTurbulence();
+  if (!solid_fraction_terms_ready_) prepareSolidFractionTerms();
+  iterate_ = p.velocity;
   for (int iteration = 1; iteration <= max_iterations_; ++iteration) {
-    updateTurbulence(iterate);
+    updateTurbulence(iterate_);
     for (std::size_t f = 0; f < cells; ++f) {  // the top face (f = cells) carries no stress
       const double open = rho * (1.0 - face_solid_fraction_[f]);
-      slope_conductance[f] = open * (nu + 2.0 * p.eddy_viscosity[f]) / faceSpacing(grid, f);
-      offset[f] = -open * p.eddy_viscosity[f] * shear_rate_[f];
+      conductance_[f] = open * (nu + 2.0 * p.eddy_viscosity[f]) * inverse_face_spacing_[f];
+      offset_[f] = -open * p.eddy_viscosity[f] * shear_rate_[f];
     }
     for (std::size_t k = 0; k < cells; ++k) {
-      const double mass = rho * (1.0 - p.solid_fraction[k]) * grid.height(k);
-      diagonal[k] = mass / dt + slope_conductance[k] + slope_conductance[k + 1] + drag_rate_[k];
-      if (k > 0) lower[k] = -slope_conductance[k];
-      if (k + 1 < cells) upper[k] = -slope_conductance[k + 1];
-      solution[k] = mass / dt * p.velocity[k] + mass * driving_acceleration_ + offset[k + 1] - offset[k] + drag_source_[k];
+      const double mass = cell_mass_[k];
+      diagonal_[k] = mass / dt + conductance_[k] + conductance_[k + 1] + drag_rate_[k];
+      solution_[k] = mass / dt * p.velocity[k] + mass * driving_acceleration_ + offset_[k + 1] - offset_[k] + drag_source_[k];
     }
-    solveTridiagonal(lower, diagonal, upper, solution);
+    solveSymmetricTridiagonal(conductance_, diagonal_, solution_);
     double change = 0.0, largest = 0.0;
     for (std::size_t k = 0; k < cells; ++k) {
-      change = std::max(change, std::abs(solution[k] - iterate[k]));
-      largest = std::max(largest, std::abs(solution[k]));
+      change = std::max(change, std::abs(solution_[k] - iterate_[k]));
+      largest = std::max(largest, std::abs(solution_[k]));
     }
-    iterate.swap(solution);
+    iterate_.swap(solution_);
     if (change <= tolerance_ * largest || largest == 0.0) {
-      p.velocity = iterate;
+      p.velocity.swap(iterate_);
       updateTurbulence(p.velocity);
       for (std::size_t f = 0; f <= cells; ++f) {
         const double open = rho * (1.0 - face_solid_fraction_[f]);
@@ -255,6 +280,7 @@ void Fluid1D::initialize(RunContext&) {
 void Fluid1D::beginCouplingPeriod() {
   if (!exchange_ || exchange_->elapsed <= 0.0) return;
   profile_->solid_fraction = exchange_->solid_fraction;
+  solid_fraction_terms_ready_ = false;
   seen_velocity_ = profile_->velocity;
   period_correction_.assign(drag_rate_.size(), 0.0);
   const double per_area_time = 1.0 / (exchange_->area * exchange_->elapsed);
@@ -391,6 +417,7 @@ void Fluid1D::restoreState(const StateReader& in, RunContext&) {
   last_iterations_ = static_cast<int>(in.getInt("last_iterations"));
   spun_up_ = !in.has("spun_up") || in.getInt("spun_up") != 0;  // an older checkpoint: its run had started
   average_.restore(in.group("average"));
+  solid_fraction_terms_ready_ = false;  // the mixing length is not saved: prepared again from the restored phi
 }
 
 void registerStageFluid1D(Registrar& registrar) { registerType<Fluid1D>(registrar); }

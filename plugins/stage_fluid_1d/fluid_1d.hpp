@@ -82,7 +82,7 @@ class Fluid1D : public Node {
  private:
   void buildGrid(double bottom, double free_surface);
   double reynoldsShields(const std::vector<double>& reynolds_stress) const;
-  void prepareTurbulence();
+  void prepareSolidFractionTerms();
   void updateTurbulence(const std::vector<double>& velocity);
   void beginCouplingPeriod();
   void endFluidStep(double dt);
@@ -111,7 +111,11 @@ class Fluid1D : public Node {
   bool domain_given_;  // bottom and free_surface set (else from the scene)
   std::vector<double> shear_rate_;  // du/dz at the faces
   std::vector<double> face_solid_fraction_;
-  std::vector<double> mixing_length_;  // at the faces, from the cells' solid fraction (prepareTurbulence)
+  std::vector<double> mixing_length_;  // at the faces, from the cells' solid fraction (prepareSolidFractionTerms)
+  std::vector<double> cell_mass_;       // rho (1 - phi) h per cell (prepareSolidFractionTerms)
+  bool solid_fraction_terms_ready_ = false;    // the three above follow the present solid fraction
+  std::vector<double> inverse_face_spacing_;  // 1 / the distance between the centres beside each face (the wall for 0)
+  std::vector<double> conductance_, offset_, diagonal_, iterate_, solution_;  // one step's scratch (advance)
   ProfileAverage average_;  // of velocity, solid fraction, eddy viscosity, Reynolds and total shear stress, l_m
   int last_iterations_ = 0;
 };
