@@ -1,7 +1,8 @@
 // The 1-D fluid against closed forms.
 //  - Laminar film on a slope (kappa = 0): u = (g sin a / nu)(h z - z^2 / 2) within
-//    0.1 % of u_max on 40 uniform cells (a 2 % change of nu fails), second order in
-//    the grid spacing on uniform and stretched grids (error ratio 3.5 to 4.5 per halving).
+//    0.1 % of u_max on 40 and 41 uniform cells and 41 stretched ones (a 2 % change
+//    of nu fails), second order in the grid spacing on uniform and stretched grids
+//    (error ratio 3.5 to 4.5 per halving).
 //  - Clear water with Prandtl's mixing length over a smooth wall and a rough bed
 //    (l_m = kappa (z + k_s / 30), k_s = 6 mm): the steady
 //    profile against the exact balance rho (nu + (kappa z)^2 |u'|) u' = rho g sin(a) (h - z),
@@ -69,7 +70,12 @@ double laminarError(std::int64_t cells, double stretching) {
   return error;
 }
 
-TEST(LaminarFilm, HalfPoiseuilleProfile) { EXPECT_LT(laminarError(40, 1.0), 1e-3); }
+// Even and odd cell counts: the solve eliminates from both ends and meets at the middle row.
+TEST(LaminarFilm, HalfPoiseuilleProfile) {
+  EXPECT_LT(laminarError(40, 1.0), 1e-3);
+  EXPECT_LT(laminarError(41, 1.0), 1e-3);
+  EXPECT_LT(laminarError(41, 10.0), 1e-3);
+}
 
 TEST(LaminarFilm, SecondOrderOnUniformAndStretchedGrids) {
   for (const double stretching : {1.0, 10.0}) {
