@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "bedload/io/state_archive.hpp"
 #include "bedload/core/diagnostics.hpp"
@@ -103,7 +105,7 @@ ParamDecl Fluid1D::validParams() {
                  "fluid time solved at the first solve over the grains held as they are, before they feel the "
                  "fluid (YADE's HydroForceEngine scripts: 1 s; 0: none); takes no simulated time")
       .unit("s").defaultValue(0.0).atLeast(0.0);
-  decl.addDouble("tolerance", "convergence of the implicit step: largest change / largest velocity").unit("1")
+  decl.addDouble("tolerance", "convergence of the implicit step: bound on the error of its velocity, or its last Newton change, / largest velocity").unit("1")
       .defaultValue(1.0e-10).greaterThan(0.0);
   decl.addInt("max_iterations", "iterations before the step is declared failed").unit("1").defaultValue(100)
       .atLeast(1);
@@ -221,36 +223,44 @@ void Fluid1D::updateTurbulence(const std::vector<double>& u) {
 
 // Newton's method on the nonlinear flux F(g) = rho (1 - phi) (nu + l^2 |g|) g, g = du/dz:
 // linearised about the current iterate g*, F ~ rho (1 - phi) [(nu + 2 nu_t*) g - nu_t* g*],
-// each iteration is one tridiagonal solve; it converges quadratically (two
-// iterations a step in the flowing bed).
+// each iteration is one tridiagonal solve; it converges quadratically. An
+// iterate u is accepted when a bound on its error, or its change from the
+// iterate before (the test for long steps, whose bound stays at the rounding
+// of a small m / dt), is below `tolerance` times its largest velocity. The
+// bound: the step's Jacobian M / dt + beta + dF/du is an M-matrix whose
+// diagonal exceeds the off-diagonal sum by at least m_k / dt + beta_k in every
+// row (m_k the cell's fluid mass, beta_k its drag rate), so |u - u_exact| <=
+// max |R(u)| / min_k (m_k / dt + beta_k), with R the residual of the nonlinear
+// step. From the last step's velocity one iteration almost always meets 1e-10
+// in the flowing bed, where the change test took two.
 int Fluid1D::advance(double dt) {
   FluidProfile& p = *profile_;
   const std::size_t cells = p.grid.cells();
   const double rho = p.density, nu = p.kinematic_viscosity;
   if (!solid_fraction_terms_ready_) prepareSolidFractionTerms();
   iterate_ = p.velocity;
+  updateTurbulence(iterate_);
   for (int iteration = 1; iteration <= max_iterations_; ++iteration) {
-    updateTurbulence(iterate_);
     for (std::size_t f = 0; f < cells; ++f) {  // the top face (f = cells) carries no stress
       const double open = rho * (1.0 - face_solid_fraction_[f]);
       conductance_[f] = open * (nu + 2.0 * p.eddy_viscosity[f]) * inverse_face_spacing_[f];
       offset_[f] = -open * p.eddy_viscosity[f] * shear_rate_[f];
     }
+    double margin = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < cells; ++k) {
       const double mass = cell_mass_[k];
       diagonal_[k] = mass / dt + conductance_[k] + conductance_[k + 1] + drag_rate_[k];
       solution_[k] = mass / dt * p.velocity[k] + mass * driving_acceleration_ + offset_[k + 1] - offset_[k] + drag_source_[k];
+      margin = std::min(margin, mass / dt + drag_rate_[k]);
     }
     solveSymmetricTridiagonal(conductance_, diagonal_, solution_);
-    double change = 0.0, largest = 0.0;
-    for (std::size_t k = 0; k < cells; ++k) {
-      change = std::max(change, std::abs(solution_[k] - iterate_[k]));
-      largest = std::max(largest, std::abs(solution_[k]));
-    }
     iterate_.swap(solution_);
-    if (change <= tolerance_ * largest || largest == 0.0) {
+    updateTurbulence(iterate_);
+    const auto [residual, largest] = stepResidual(dt);
+    double change = 0.0;
+    for (std::size_t k = 0; k < cells; ++k) change = std::max(change, std::abs(iterate_[k] - solution_[k]));
+    if (std::min(residual / margin, change) <= tolerance_ * largest || largest == 0.0) {
       p.velocity.swap(iterate_);
-      updateTurbulence(p.velocity);
       for (std::size_t f = 0; f <= cells; ++f) {
         const double open = rho * (1.0 - face_solid_fraction_[f]);
         p.reynolds_stress[f] = open * p.eddy_viscosity[f] * shear_rate_[f];
@@ -261,6 +271,30 @@ int Fluid1D::advance(double dt) {
   }
   throw SimulationError("fluid_1d '" + name() + "': the eddy-viscosity iteration did not converge in " +
                         std::to_string(max_iterations_) + " iterations (step " + std::to_string(dt) + " s)");
+}
+
+// The largest |R_k| of the step's nonlinear balance at the iterate u (shear
+// rate and eddy viscosity already at u), with R_k = m_k (u_k - u_k^old) / dt
+// + beta_k u_k - m_k g sin(a) - s_k - (F_{k+1} - F_k) (s_k the drag source,
+// F the flux at the faces, 0 at the free surface), and the largest |u_k|.
+std::pair<double, double> Fluid1D::stepResidual(double dt) const {
+  const FluidProfile& p = *profile_;
+  const std::size_t cells = p.grid.cells();
+  const auto flux = [&](std::size_t f) {
+    return f == cells ? 0.0
+                      : p.density * (1.0 - face_solid_fraction_[f]) * (p.kinematic_viscosity + p.eddy_viscosity[f]) *
+                            shear_rate_[f];
+  };
+  double residual = 0.0, largest = 0.0, below = flux(0);
+  for (std::size_t k = 0; k < cells; ++k) {
+    const double above = flux(k + 1), mass = cell_mass_[k], u = iterate_[k];
+    const double r = mass / dt * (u - p.velocity[k]) + drag_rate_[k] * u - mass * driving_acceleration_ -
+                     drag_source_[k] - (above - below);
+    residual = std::max(residual, std::abs(r));
+    largest = std::max(largest, std::abs(u));
+    below = above;
+  }
+  return {residual, largest};
 }
 
 double Fluid1D::bedShearStress() const {

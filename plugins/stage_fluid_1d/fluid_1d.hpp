@@ -84,6 +84,7 @@ class Fluid1D : public Node {
   double reynoldsShields(const std::vector<double>& reynolds_stress) const;
   void prepareSolidFractionTerms();
   void updateTurbulence(const std::vector<double>& velocity);
+  std::pair<double, double> stepResidual(double dt) const;
   void beginCouplingPeriod();
   void endFluidStep(double dt);
   void endCouplingPeriod();
