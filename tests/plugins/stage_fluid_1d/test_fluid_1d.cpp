@@ -9,10 +9,12 @@
 //    integrated finely from the same no-slip bottom, within 1 %; bed shear stress
 //    rho g h sin(a) to 1e-6; in a deep flow the log-law slope du / d ln z = u* / kappa
 //    within 3 % in the log layer (the model departs by 1.5 % there: viscosity, stress decrease).
-//  - The implicit solver reaches the same steady state with steps 100 times apart.
+//  - The implicit solver reaches the same steady state with steps 100 times apart;
+//    a step stopped at its tolerance is within it of the converged step.
 //  - Mixing lengths: Li & Sawamoto's integral and Prandtl's kappa (z + k_s / 30), exact.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -33,14 +35,14 @@ std::shared_ptr<plugins::Prandtl> prandtl(double kappa, double roughness = 0.0) 
 }
 
 plugins::Fluid1D makeFluid(std::shared_ptr<TurbulenceModel> model, double depth, double slope, std::int64_t cells,
-                           double stretching) {
+                           double stretching, double tolerance = 1e-12) {
   ParamSet params;
   params.setReference("turbulence", "mixing", std::move(model));
   for (const auto& [name, value] : {std::pair{"bottom", 0.0}, std::pair{"free_surface", depth},
                                     std::pair{"stretching", stretching}, std::pair{"fluid_density", 1000.0},
                                     std::pair{"kinematic_viscosity", kNu}, std::pair{"gravity", kG},
                                     std::pair{"slope", slope}, std::pair{"fluid_time_step", 1.0},
-                                    std::pair{"initial_velocity", 0.0}, std::pair{"held_bed_spinup", 0.0}, std::pair{"tolerance", 1e-12},
+                                    std::pair{"initial_velocity", 0.0}, std::pair{"held_bed_spinup", 0.0}, std::pair{"tolerance", tolerance},
                                     std::pair{"average_start", 0.0}})
     params.set(name, value);
   params.set("n_cells", cells);
@@ -148,6 +150,27 @@ TEST(ClearWater, SameSteadyStateWithStepsHundredTimesApart) {
   const auto& a = small_steps.profile().velocity;
   const auto& b = large_steps.profile().velocity;
   for (std::size_t k = 0; k < a.size(); ++k) EXPECT_NEAR(a[k], b[k], 1e-8 * b.back()) << "cell " << k;
+}
+
+// The implicit step stops once a bound on its error is below the tolerance:
+// the first step of a turbulent flow from rest (far from the start: several
+// Newton iterations) at tolerance 1e-6 against the same step solved to 1e-14 differs
+// by at most 1e-6 of the largest velocity, in fewer iterations. (Trusting the
+// bound 1e4 times more than it allows, a margin 1e4 times too large, fails it.)
+TEST(ImplicitStep, AcceptedIterateIsWithinItsToleranceOfTheConvergedStep) {
+  const double depth = 0.04, slope = 0.01;
+  for (const double dt : {0.05, 0.2}) {
+    auto loose = makeFluid(prandtl(0.41), depth, slope, 200, 20.0, 1e-6);
+    auto tight = makeFluid(prandtl(0.41), depth, slope, 200, 20.0, 1e-14);
+    const int loose_iterations = loose.advance(dt), tight_iterations = tight.advance(dt);
+    const auto& a = loose.profile().velocity;
+    const auto& b = tight.profile().velocity;
+    const double largest = *std::max_element(b.begin(), b.end());
+    double worst = 0.0;
+    for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, std::abs(a[k] - b[k]));
+    EXPECT_LE(worst, 1e-6 * largest) << "step " << dt;
+    EXPECT_LT(loose_iterations, tight_iterations) << "step " << dt;
+  }
 }
 
 plugins::LiSawamoto liSawamoto(const std::string& origin) {
