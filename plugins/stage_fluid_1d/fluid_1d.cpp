@@ -259,7 +259,8 @@ int Fluid1D::advance(double dt) {
     const auto [residual, largest] = stepResidual(dt);
     double change = 0.0;
     for (std::size_t k = 0; k < cells; ++k) change = std::max(change, std::abs(iterate_[k] - solution_[k]));
-    if (std::min(residual / margin, change) <= tolerance_ * largest || largest == 0.0) {
+    const double error_bound = margin > 0.0 ? residual / margin : std::numeric_limits<double>::infinity();
+    if (std::min(error_bound, change) <= tolerance_ * largest || largest == 0.0) {
       p.velocity.swap(iterate_);
       for (std::size_t f = 0; f <= cells; ++f) {
         const double open = rho * (1.0 - face_solid_fraction_[f]);
