@@ -186,6 +186,7 @@ void Fluid1D::buildGrid(double bottom, double free_surface) {
   offset_.assign(cells + 1, 0.0);
   diagonal_.assign(cells, 0.0);
   solution_.assign(cells, 0.0);
+  flux_.assign(cells + 1, 0.0);
   solid_fraction_terms_ready_ = false;
 }
 
@@ -262,11 +263,9 @@ int Fluid1D::advance(double dt) {
     const double error_bound = margin > 0.0 ? residual / margin : std::numeric_limits<double>::infinity();
     if (std::min(error_bound, change) <= tolerance_ * largest || largest == 0.0) {
       p.velocity.swap(iterate_);
-      for (std::size_t f = 0; f <= cells; ++f) {
-        const double open = rho * (1.0 - face_solid_fraction_[f]);
-        p.reynolds_stress[f] = open * p.eddy_viscosity[f] * shear_rate_[f];
-        p.shear_stress[f] = open * (nu + p.eddy_viscosity[f]) * shear_rate_[f];
-      }
+      p.shear_stress.swap(flux_);  // the fluxes of the accepted iterate (stepResidual)
+      for (std::size_t f = 0; f <= cells; ++f)
+        p.reynolds_stress[f] = rho * (1.0 - face_solid_fraction_[f]) * p.eddy_viscosity[f] * shear_rate_[f];
       return iteration;
     }
   }
@@ -276,24 +275,24 @@ int Fluid1D::advance(double dt) {
 
 // The largest |R_k| of the step's nonlinear balance at the iterate u (shear
 // rate and eddy viscosity already at u), with R_k = m_k (u_k - u_k^old) / dt
-// + beta_k u_k - m_k g sin(a) - s_k - (F_{k+1} - F_k) (s_k the drag source,
-// F the flux at the faces, 0 at the free surface), and the largest |u_k|.
-std::pair<double, double> Fluid1D::stepResidual(double dt) const {
+// + beta_k u_k - m_k g sin(a) - s_k - (F_{k+1} - F_k) (s_k the drag source),
+// and the largest |u_k|. The fluxes F = rho (1 - phi) (nu + nu_t) du/dz at the
+// faces (0 at the free surface) are kept in flux_: the accepted iterate's
+// shear stress.
+std::pair<double, double> Fluid1D::stepResidual(double dt) {
   const FluidProfile& p = *profile_;
   const std::size_t cells = p.grid.cells();
-  const auto flux = [&](std::size_t f) {
-    return f == cells ? 0.0
-                      : p.density * (1.0 - face_solid_fraction_[f]) * (p.kinematic_viscosity + p.eddy_viscosity[f]) *
-                            shear_rate_[f];
-  };
-  double residual = 0.0, largest = 0.0, below = flux(0);
+  for (std::size_t f = 0; f < cells; ++f)
+    flux_[f] = p.density * (1.0 - face_solid_fraction_[f]) * (p.kinematic_viscosity + p.eddy_viscosity[f]) *
+               shear_rate_[f];
+  flux_[cells] = 0.0;
+  double residual = 0.0, largest = 0.0;
   for (std::size_t k = 0; k < cells; ++k) {
-    const double above = flux(k + 1), mass = cell_mass_[k], u = iterate_[k];
+    const double mass = cell_mass_[k], u = iterate_[k];
     const double r = mass / dt * (u - p.velocity[k]) + drag_rate_[k] * u - mass * driving_acceleration_ -
-                     drag_source_[k] - (above - below);
+                     drag_source_[k] - (flux_[k + 1] - flux_[k]);
     residual = std::max(residual, std::abs(r));
     largest = std::max(largest, std::abs(u));
-    below = above;
   }
   return {residual, largest};
 }

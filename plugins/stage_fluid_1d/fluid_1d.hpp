@@ -84,7 +84,7 @@ class Fluid1D : public Node {
   double reynoldsShields(const std::vector<double>& reynolds_stress) const;
   void prepareSolidFractionTerms();
   void updateTurbulence(const std::vector<double>& velocity);
-  std::pair<double, double> stepResidual(double dt) const;
+  std::pair<double, double> stepResidual(double dt);
   void beginCouplingPeriod();
   void endFluidStep(double dt);
   void endCouplingPeriod();
@@ -116,7 +116,7 @@ class Fluid1D : public Node {
   std::vector<double> cell_mass_;       // rho (1 - phi) h per cell (prepareSolidFractionTerms)
   bool solid_fraction_terms_ready_ = false;    // the three above follow the present solid fraction
   std::vector<double> inverse_face_spacing_;  // 1 / the distance between the centres beside each face (the wall for 0)
-  std::vector<double> conductance_, offset_, diagonal_, iterate_, solution_;  // one step's scratch (advance)
+  std::vector<double> conductance_, offset_, diagonal_, iterate_, solution_, flux_;  // one step's scratch (advance)
   ProfileAverage average_;  // of velocity, solid fraction, eddy viscosity, Reynolds and total shear stress, l_m
   int last_iterations_ = 0;
 };
