@@ -9,8 +9,10 @@ from a checkpoint's state at the end of the spin-up.
 - at half the time step it runs on the new step from the checkpoint's time:
   dt halved, twice the steps after the branch, the series' times increasing
   and reaching the uninterrupted run's last row;
-- with half the Verlet skin (dem.skin_ratio) and half the fluid's step
-  (fluid.fluid_time_step) it runs, on that fluid step, and rebuilds its
+- with half the Verlet skin (dem.skin_ratio), half the fluid's step
+  (fluid.fluid_time_step) and four times the contact stiffness
+  (contacts.stiffness_ratio) it runs, on that fluid step and at half the DEM
+  step (t_c goes as k_n^-1/2, and the step follows t_c), and rebuilds its
   neighbour list more often than the branch at the checkpoint's skin;
 - refused (exit 2, a message, nothing run): a changed physical parameter, the
   checkpoint's own folder, a checkpoint taken after the averages started.
@@ -78,8 +80,12 @@ def half_skin_branch(bedload, workflow, root, spun_up):
     same, branch = root / "branch_same_step", root / "branch_half_skin"
     components = json.loads((spun_up / "resolved_workflow.json").read_text())["components"]
     ratio, fluid_step = components["dem"]["params"]["skin_ratio"], components["fluid"]["params"]["fluid_time_step"]
+    stiffness = components["contacts"]["params"]["stiffness_ratio"]
     run(bedload, workflow, "--branch-from", spun_up, "--out", branch, "--set", f"dem.skin_ratio={ratio / 2}",
-        "--set", f"fluid.fluid_time_step={fluid_step / 2}")
+        "--set", f"fluid.fluid_time_step={fluid_step / 2}", "--set", f"contacts.stiffness_ratio={4 * stiffness}")
+    if abs(summary(branch)["dt"] / summary(same)["dt"] - 0.5) > 1e-9:
+        sys.exit(f"FAIL: the branch at four times the stiffness steps {summary(branch)['dt']} s, not half of "
+                 f"{summary(same)['dt']} s")
     branch_step = json.loads((branch / "resolved_workflow.json").read_text())["components"]["fluid"]["params"]
     if branch_step["fluid_time_step"] != fluid_step / 2:
         sys.exit(f"FAIL: the branch's fluid step is {branch_step['fluid_time_step']}, not {fluid_step / 2}")
@@ -88,8 +94,8 @@ def half_skin_branch(bedload, workflow, root, spun_up):
     if summary(branch)["status"] != "completed" or not rebuilds_half > rebuilds_same:
         sys.exit(f"FAIL: the half-skin branch ({summary(branch)['status']}) rebuilt {rebuilds_half} times after the "
                  f"branch, the same-skin branch {rebuilds_same}")
-    print(f"branch at half the skin and the fluid step {fluid_step / 2:g} s: {rebuilds_half} rebuilds after the "
-          f"branch (same skin: {rebuilds_same})")
+    print(f"branch at half the skin, the fluid step {fluid_step / 2:g} s and four times the stiffness: dt "
+          f"{summary(branch)['dt']:.4g} s, {rebuilds_half} rebuilds after the branch (same skin: {rebuilds_same})")
 
 
 def refusals(bedload, workflow, root, whole, spun_up):
