@@ -5,11 +5,11 @@
 # bottom of fixed 6 mm spheres (the grains' own size: on 3 mm spheres this bed
 # orders into layers and slides after ~10 s, see docs/scene.md, "The rough bottom").
 # The additional transport of a mixture is measured against this run at the
-# same theta. It steps at 0.2 t_c: on three beds its Q_s* is within
-# -0.1 +- 0.7 % of 0.05 t_c's and a resting bed of 6 mm grains does not creep
-# below 0.22 t_c (docs/performance.md, "Speed against error"). The campaigns'
-# references run bidisperse_bedload.yaml with `mixture: monodisperse`, at the
-# mixtures' 0.15 t_c, so that a mixture and its reference share their numerics.
+# same theta. It steps at the parent's 0.2 t_c: on three beds its Q_s* is
+# within -0.1 +- 0.7 % of 0.05 t_c's and a resting bed of 6 mm grains does not
+# creep below 0.22 t_c (docs/performance.md, "Speed against error"). The
+# campaigns' references run bidisperse_bedload.yaml with `mixture:
+# monodisperse`, the same scene at the same numerics.
 #   bedload run workflows/monodisperse_reference.yaml --set theta=0.45
 format: bedload-workflow/1
 extends: bidisperse_bedload.yaml
@@ -17,4 +17,4 @@ name: monodisperse_reference
 description: the paper's monodisperse reference scene, all grains large
 parameters:
   mixture: {default: monodisperse, doc: "all mobile grains large, with the bed height of the bidisperse runs"}
-  time_step_fraction: {default: 0.2, unit: "1", doc: "DEM step dt / t_c (the largest within 2 % of 0.05 t_c on this scene; docs/performance.md)"}
+  skin_ratio: {default: 0.3, unit: "1", doc: "Verlet skin over the grain diameter (0.3: 2 % faster than 0.5 on this bed of 6 mm grains)"}

@@ -2,8 +2,10 @@
 """Hard cases of the bidisperse scene (workflows/bidisperse_bedload.yaml), run
 long enough to flow: each must complete without a failure stop, keep every
 particle (the count of each class and each radius exactly as placed, so the
-volume exactly), keep the largest overlap of any step below 1 % of the small
-diameter, and (above threshold) transport grains.
+volume exactly), keep the largest overlap of any step below 1 % of the
+smaller diameter of the pair that overlaps (what the rigid-grain limit is
+about: two 6 mm grains overlapping by 0.06 mm are at 1 % of their own size,
+though at 2 % of a 3 mm grain's), and (above threshold) transport grains.
 
 usage: check_hard_cases.py BEDLOAD WORKFLOW_DIR CASE   (CASE: one of CASES below)"""
 import json
@@ -20,16 +22,17 @@ import numpy as np
 
 CASES = {  # name -> (settings, smallest Q_s* of a flowing case, or None near threshold)
     # The fluid starts at rest and needs 1 to 2 s to carry the grains (Q_s* still grows at the end).
-    # Large grains landing at ~0.5 m/s overlap by v / omega, about 0.5 % of d_l = 2 % of d_s at
-    # k_n / (P_max d) = 1e4 (measured 2.1 %); the rigid-grain limit is k_n / (P_max d) >= 1e4, and
-    # 6e4 keeps every overlap below 1 % of d_s (2.4 times more steps).
+    # Grains landing at ~0.5 m/s overlap by v / omega: at the shipped k_n / (P_max d) = 1e4 the
+    # largest overlap reached 1.02 % of the pair's smaller diameter (at 0.2 t_c, skin 0.5); the
+    # rigid-grain limit is k_n / (P_max d) >= 1e4, and 6e4 keeps every overlap below 1 % (2.4
+    # times more steps).
     "size_ratio_4": (["d_small=1.5e-3", "domain_length=18", "spinup_time=1.0", "average_time=0.5",
                       "contacts.stiffness_ratio=6e4"], 0.1),
     "theta_1_deep_bed": (["theta=1.0", "domain_length=9", "spinup_time=2.0", "average_time=1.0"], 0.1),
     "n_large_layers_0.5": (["n_large_layers=0.5", "domain_length=9", "spinup_time=1.0", "average_time=1.0"], 0.1),
     "theta_0.1": (["theta=0.1", "domain_length=9", "spinup_time=1.0", "average_time=1.0"], None),
 }
-MAX_OVERLAP_OF_SMALL_DIAMETER = 0.01
+MAX_OVERLAP_OF_PAIR_DIAMETER = 0.01
 
 
 def placed_counts(log):
@@ -76,8 +79,9 @@ def main():
             problems.append(f"particles per class {counts} (radius exactly d/2) != placed {placed}")
         volume = np.pi / 6 * (counts["small"] * d_small**3 + counts["large"] * d_large**3)
         overlap = summary["largest_overlap"] / d_small
-        if overlap >= MAX_OVERLAP_OF_SMALL_DIAMETER:
-            problems.append(f"largest overlap {overlap:.4f} d_small >= {MAX_OVERLAP_OF_SMALL_DIAMETER}")
+        if summary["max_overlap_ratio"] >= MAX_OVERLAP_OF_PAIR_DIAMETER:
+            problems.append(f"largest overlap {summary['max_overlap_ratio']:.4f} of the pair's smaller diameter >= "
+                            f"{MAX_OVERLAP_OF_PAIR_DIAMETER}")
         qs_star = summary.get("qs_star", float("nan"))
         if not np.isfinite(qs_star) or qs_star < 0 or (smallest_qs_star is not None and qs_star < smallest_qs_star):
             problems.append(f"Q_s* = {qs_star} (a flowing case needs >= {smallest_qs_star})")
