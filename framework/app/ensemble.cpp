@@ -45,7 +45,10 @@ std::vector<double> numbersOf(const std::vector<Replica>& replicas, const std::s
 // Every scalar the replicas share: numbers averaged, strings and booleans kept when all agree.
 nlohmann::json sharedScalars(const std::vector<Replica>& replicas) {
   nlohmann::json shared = nlohmann::json::object();
-  for (const auto& [key, first] : replicas.front().summary.items()) {
+  for (const auto& item : replicas.front().summary.items()) {
+    // Named copies, not a structured binding: the lambda below captures them, which clang 14 refuses.
+    const std::string& key = item.key();
+    const nlohmann::json& first = item.value();
     if (first.is_number()) {
       const auto values = numbersOf(replicas, key);
       if (values.size() == replicas.size()) shared[key] = mean(values);
