@@ -9,7 +9,8 @@
 # within -0.1 +- 0.7 % of 0.05 t_c's and a resting bed of 6 mm grains does not
 # creep below 0.22 t_c (docs/performance.md, "Speed against error"). The
 # campaigns' references run bidisperse_bedload.yaml with `mixture:
-# monodisperse`, the same scene at the same numerics.
+# monodisperse`, the same scene at the same step (with the parent's skin of
+# 0.5, which changes only the rounding).
 #   bedload run workflows/monodisperse_reference.yaml --set theta=0.45
 format: bedload-workflow/1
 extends: bidisperse_bedload.yaml
