@@ -42,7 +42,6 @@ parameters:
   mixing_origin: {default: top_of_packing, doc: "start of the mixing-length integral: top_of_packing (the top of the highest cell where phi reaches phi_max, as YADE's HydroForceEngine, the paper's code), or fluid_bottom"}
   contact_law: {default: contacts, doc: "the grains' contact law, a component: contacts (the paper's linear spring-dashpot) or hertz_contacts (Hertz-Mindlin)"}
   time_step_fraction: {default: 0.2, unit: "1", doc: "DEM step dt / t_c, t_c the smallest binary contact time (the largest within 2 % of 0.05 t_c on the monodisperse and N_l = 2 beds, and the stable limit; docs/performance.md, \"Speed against error\")"}
-  skin_ratio: {default: 0.5, unit: "1", doc: "Verlet skin over the small diameter (0.5: the fastest on the N_l = 2 bed at 0.2 t_c; results do not depend on it)"}
   impact_velocity: {default: 1.0, unit: m/s, doc: "fastest normal impact the time step is sized for (Hertz-Mindlin's contact time falls as v^-1/5; the linear law ignores it)"}
   coupling_period: {default: 1.0e-2, unit: s, doc: "simulated time between fluid solves (the paper's 1e-2 s)"}
   resample_period: {default: 3.0e-4, unit: s, doc: "simulated time between fresh samples of the fluid each grain sees (its place on the grid, u_p, phi_p, beta_p); the steps in between drag it with their own grain velocity (0: every step)"}
@@ -98,7 +97,7 @@ components:
     kind: stage
     type: dem
     params: {contact_law: "${contact_law}", sample_interval: 0.01, impact_velocity: "${impact_velocity}",
-             time_step_fraction: "${time_step_fraction}", skin_ratio: "${skin_ratio}"}
+             time_step_fraction: "${time_step_fraction}"}
   fluid:
     kind: stage
     type: fluid_1d

@@ -9,8 +9,7 @@
 # within -0.1 +- 0.7 % of 0.05 t_c's and a resting bed of 6 mm grains does not
 # creep below 0.22 t_c (docs/performance.md, "Speed against error"). The
 # campaigns' references run bidisperse_bedload.yaml with `mixture:
-# monodisperse`, the same scene at the same step (with the parent's skin of
-# 0.5, which changes only the rounding).
+# monodisperse`, the same scene with the same numerics.
 #   bedload run workflows/monodisperse_reference.yaml --set theta=0.45
 format: bedload-workflow/1
 extends: bidisperse_bedload.yaml
@@ -18,4 +17,3 @@ name: monodisperse_reference
 description: the paper's monodisperse reference scene, all grains large
 parameters:
   mixture: {default: monodisperse, doc: "all mobile grains large, with the bed height of the bidisperse runs"}
-  skin_ratio: {default: 0.3, unit: "1", doc: "Verlet skin over the grain diameter (0.3: 2 % faster than 0.5 on this bed of 6 mm grains)"}

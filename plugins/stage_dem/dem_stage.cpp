@@ -17,8 +17,14 @@ ParamDecl DemStage::validParams() {
       .sceneConstant("gravity");
   decl.addDouble("slope", "bed slope tan(a); g = |g| (sin a, 0, -cos a)").unit("1").defaultValue(0.0).atLeast(0.0)
       .sceneConstant("slope");
-  decl.addDouble("skin_ratio", "Verlet skin as a fraction of the smallest diameter").unit("1").defaultValue(0.3)
-      .greaterThan(0.0).atMost(2.0);
+  decl.addDouble("skin_ratio", "Verlet skin of two resting spheres as a fraction of the smallest diameter (each "
+                               "has half of it as its margin)")
+      .unit("1").defaultValue(0.05).greaterThan(0.0).atMost(2.0);
+  decl.addDouble("skin_lookahead_steps", "a sphere's Verlet margin grows by the distance it covers in this many "
+                                         "steps at its speed at the list's rebuild, up to the smallest diameter (less "
+                                         "in a narrow box; 0: one skin for all). Only which pairs are listed depends "
+                                         "on the skin, never which touch (docs/performance.md, \"Verlet margins\")")
+      .unit("1").defaultValue(150.0).atLeast(0.0);
   decl.addDouble("time_step_fraction", "`time_step: auto` = this fraction of the smallest binary contact time")
       .unit("1").defaultValue(0.15).greaterThan(0.0).atMost(kStableContactTimeFraction);
   decl.addDouble("impact_velocity", "fastest normal impact speed the time step is sized for (laws whose contact time "
@@ -45,6 +51,7 @@ Ports DemStage::ports() {
 DemStage::DemStage(const ParamSet& params)
     : law_(params.reference<ContactLaw>("contact_law")),
       skin_ratio_(params.getDouble("skin_ratio")),
+      skin_lookahead_steps_(params.getDouble("skin_lookahead_steps")),
       time_step_fraction_(params.getDouble("time_step_fraction")),
       impact_velocity_(params.getDouble("impact_velocity")),
       sample_interval_(params.getDouble("sample_interval")) {
@@ -69,8 +76,10 @@ void DemStage::connected() {
   law_->prepare(*particles_);
   for (const auto& [constant, value] : law_->resolvedConstants())
     log().info("contact law '{}': {} = {:.6g} (from the scene)", law_->name(), constant, value);
-  NeighbourList(settings_.skin, law_->historySize()).checkScene(*particles_);
   contact_time_ = smallestContactTime(*particles_, *law_, impact_velocity_);
+  // The box check needs only whether margins grow; initialize() sets the lookahead from the run's step.
+  settings_.skin_lookahead = skin_lookahead_steps_ * time_step_fraction_ * contact_time_;
+  NeighbourList(settings_.skin, settings_.skin_lookahead, law_->historySize()).checkScene(*particles_);
 }
 
 TimeStepLimit DemStage::timeStepLimit() const {
@@ -81,6 +90,7 @@ TimeStepLimit DemStage::timeStepLimit() const {
 std::size_t DemStage::particleCount() const { return particles_ ? particles_->mobileCount() : 0; }
 
 void DemStage::initialize(RunContext& context) {
+  settings_.skin_lookahead = skin_lookahead_steps_ * context.timeStep();
   engine_.emplace(*particles_, law_, settings_);
   engine_->initialize();
   contacts_->pairs = &engine_->neighbours().pairs();

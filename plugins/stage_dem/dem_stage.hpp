@@ -54,7 +54,7 @@ class DemStage : public Node {
 
   std::shared_ptr<ContactLaw> law_;
   DemSettings settings_;
-  double skin_ratio_, time_step_fraction_, impact_velocity_, sample_interval_;
+  double skin_ratio_, skin_lookahead_steps_, time_step_fraction_, impact_velocity_, sample_interval_;
   double next_sample_ = 0.0, contact_time_ = 0.0, largest_overlap_ratio_ = 0.0, largest_overlap_ = 0.0;
   Particles* particles_ = nullptr;
   std::optional<DemEngine> engine_;

@@ -104,7 +104,7 @@ double smallestContactTime(const Particles& scene, const ContactLaw& law, double
 }
 
 DemEngine::DemEngine(Particles& particles, std::shared_ptr<const ContactLaw> law, DemSettings settings)
-    : particles_(particles), law_(std::move(law)), settings_(settings), neighbours_(settings.skin, law_->historySize()) {}
+    : particles_(particles), law_(std::move(law)), settings_(settings), neighbours_(settings.skin, settings.skin_lookahead, law_->historySize()) {}
 
 void DemEngine::initialize() {
   neighbours_.checkScene(particles_);

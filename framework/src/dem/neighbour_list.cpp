@@ -134,14 +134,27 @@ void sortByRadius(const std::vector<double>& radius, std::vector<std::int32_t>& 
 
 }  // namespace
 
+// The smallest diameter, or less in a box too narrow for it (the minimum image
+// needs L > 2 (2 r_max + 2 m_max)); never less than half the skin.
+double NeighbourList::largestMargin(const Particles& particles) const {
+  if (lookahead_ <= 0.0) return 0.5 * skin_;
+  double min_diameter = std::numeric_limits<double>::infinity(), max_radius = 0.0;
+  for (const auto& particle_class : particles.classes) {
+    min_diameter = std::min(min_diameter, particle_class.diameter);
+    max_radius = std::max(max_radius, 0.5 * particle_class.diameter);
+  }
+  const double box_room = 0.9 * (0.25 * std::min(particles.box.length_x, particles.box.length_y) - max_radius);
+  return std::max(0.5 * skin_, std::min(min_diameter, box_room));
+}
+
 void NeighbourList::checkScene(const Particles& particles) const {
   double max_radius = 0.0;
   for (const auto& particle_class : particles.classes) max_radius = std::max(max_radius, 0.5 * particle_class.diameter);
-  const double cutoff = 2.0 * max_radius + skin_;
+  const double cutoff = 2.0 * (max_radius + largestMargin(particles));
   for (const auto& [name, length] : {std::pair{"x", particles.box.length_x}, std::pair{"y", particles.box.length_y}}) {
     if (!(length > 2.0 * cutoff))
       throw std::invalid_argument("the periodic box length in " + std::string(name) + " (" + std::to_string(length) +
-                                  " m) must exceed twice the largest interaction range 2 (2 r_max + skin) = " +
+                                  " m) must exceed twice the largest interaction range 2 (2 r_max + 2 m_max) = " +
                                   std::to_string(2.0 * cutoff) + " m");
   }
 }
@@ -153,14 +166,14 @@ bool NeighbourList::update(Particles& particles, bool force) {
 }
 
 bool NeighbourList::needsRebuild(const Particles& particles) const {
-  if (reference_position_.cols() != particles.position.cols()) return true;
+  if (reference_position_.cols() != particles.position.cols() || margin_.size() != particles.size()) return true;
   if (particles.size() == 0) return false;
-  const double limit = 0.25 * skin_ * skin_;
   bool moved_far = false;
   const Eigen::Index n = particles.position.cols();
+  const double* margin = margin_.data();
 #pragma omp parallel for schedule(static) reduction(|| : moved_far)
   for (Eigen::Index i = 0; i < n; ++i)
-    moved_far = moved_far || (particles.position.col(i) - reference_position_.col(i)).squaredNorm() > limit;
+    moved_far = moved_far || (particles.position.col(i) - reference_position_.col(i)).squaredNorm() > margin[i] * margin[i];
   return moved_far;
 }
 
@@ -168,6 +181,7 @@ bool NeighbourList::needsRebuild(const Particles& particles) const {
 // the lists, and the search's scratch, keep their memory from rebuild to rebuild.
 void NeighbourList::rebuild(Particles& particles) {
   particles.wrapIntoBox();
+  assignMargins(particles);
   buildCells(particles);
   const std::size_t n = particles.size();
   if (pairs_start_.size() != n + 1) groupStarts(pairs_.first, n, pairs_start_);  // restored, or particles added
@@ -189,10 +203,42 @@ void NeighbourList::rebuild(Particles& particles) {
   ++rebuilds_;
 }
 
+// m_i = min(skin / 2 + tau |v_i|, m_max) for a mobile sphere, 0 for a fixed
+// one; per class, the largest margin of the classes of smaller diameter.
+void NeighbourList::assignMargins(const Particles& particles) {
+  const double rest = 0.5 * skin_, cap = largestMargin(particles);
+  const std::size_t n = particles.size();
+  margin_.resize(n);
+  std::vector<double> class_margin(particles.classes.size(), 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double speed = particles.velocity.col(static_cast<Eigen::Index>(i)).norm();
+    margin_[i] = particles.fixed[i] != 0 ? 0.0 : std::min(cap, rest + lookahead_ * speed);
+    double& largest = class_margin[static_cast<std::size_t>(particles.class_index[i])];
+    largest = std::max(largest, margin_[i]);
+  }
+  smaller_margin_.assign(particles.classes.size(), 0.0);
+  for (std::size_t a = 0; a < particles.classes.size(); ++a)
+    for (std::size_t b = 0; b < particles.classes.size(); ++b)
+      if (particles.classes[b].diameter < particles.classes[a].diameter)
+        smaller_margin_[a] = std::max(smaller_margin_[a], class_margin[b]);
+}
+
+// The 95th percentile of the mobile spheres' margins (half the skin when there is none).
+double NeighbourList::typicalMargin(const Particles& particles) const {
+  std::vector<double> mobile;
+  mobile.reserve(particles.size());
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    if (particles.fixed[i] == 0) mobile.push_back(margin_[i]);
+  if (mobile.empty()) return 0.5 * skin_;
+  const auto percentile = mobile.begin() + static_cast<std::ptrdiff_t>(0.95 * static_cast<double>(mobile.size() - 1));
+  std::nth_element(mobile.begin(), percentile, mobile.end());
+  return *percentile;
+}
+
 void NeighbourList::buildCells(const Particles& particles) {
   double min_radius = std::numeric_limits<double>::infinity();
   for (const double r : particles.radius) min_radius = std::min(min_radius, r);
-  const double edge = particles.size() == 0 ? 1.0 : 2.0 * min_radius + skin_;
+  const double edge = particles.size() == 0 ? 1.0 : 2.0 * (min_radius + typicalMargin(particles));
   CellGrid& g = grid_;
   g.nx = std::max(1, static_cast<int>(std::floor(particles.box.length_x / edge)));
   g.ny = std::max(1, static_cast<int>(std::floor(particles.box.length_y / edge)));
@@ -225,10 +271,12 @@ void NeighbourList::buildCells(const Particles& particles) {
   std::vector<std::int32_t> fill(g.start.begin(), g.start.end() - 1);
   for (const std::int32_t i : g.by_radius)
     g.members[static_cast<std::size_t>(fill[static_cast<std::size_t>(g.cell_of[static_cast<std::size_t>(i)])]++)] = i;
+  orderCellsByKey(particles);
   g.x.resize(n);
   g.y.resize(n);
   g.z.resize(n);
   g.radius.resize(n);
+  g.margin.resize(n);
   g.id.resize(n);
   g.fixed.resize(n);
 #pragma omp parallel for schedule(static)
@@ -240,8 +288,25 @@ void NeighbourList::buildCells(const Particles& particles) {
     g.y[m] = particles.position(1, ci);
     g.z[m] = particles.position(2, ci);
     g.radius[m] = particles.radius[i];
+    g.margin[m] = margin_[i];
     g.id[m] = particles.id[i];
     g.fixed[m] = particles.fixed[i];
+  }
+}
+
+// Each cell's members, filled by ascending radius (ties by index), sorted by
+// (radius, margin): a stable insertion sort, the cells holding a few each.
+void NeighbourList::orderCellsByKey(const Particles& particles) {
+  CellGrid& g = grid_;
+  const auto before = [&](std::int32_t a, std::int32_t b) {
+    const auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
+    return particles.radius[ia] < particles.radius[ib] ||
+           (particles.radius[ia] == particles.radius[ib] && margin_[ia] < margin_[ib]);
+  };
+  for (std::size_t c = 0; c + 1 < g.start.size(); ++c) {
+    const auto first = g.members.begin() + g.start[c], last = g.members.begin() + g.start[c + 1];
+    for (auto k = first + 1; k < last; ++k)
+      for (auto m = k; m > first && before(*m, *(m - 1)); --m) std::iter_swap(m, m - 1);
   }
 }
 
@@ -258,18 +323,19 @@ void NeighbourList::findPairs(const Particles& p, ContactPairs& out, std::vector
   listByFirst(p.size(), out, start);
 }
 
-// The pairs of the sphere at place k of the cells' member order with its smaller
-// partners, its equal ones in the forward half of its stencil and those of larger
-// id in its own cell.
+// The pairs of the sphere at place k of the cells' member order with its
+// partners of smaller key (radius, margin), its equal ones in the forward half
+// of its stencil and those of larger id in its own cell.
 void NeighbourList::findPartners(const Particles& p, std::size_t k, std::vector<FoundPair>& found) const {
   const CellGrid& g = grid_;
   const std::int32_t i = g.members[k];
-  const double xi = g.x[k], yi = g.y[k], zi = g.z[k], ri = g.radius[k];
+  const double xi = g.x[k], yi = g.y[k], zi = g.z[k], ri = g.radius[k], mi = g.margin[k];
   const std::int64_t id_i = g.id[k];
   const bool i_fixed = g.fixed[k] != 0;
   const int cell = g.cell_of[static_cast<std::size_t>(i)];
   const int cx = cell % g.nx, cy = (cell / g.nx) % g.ny, cz = cell / (g.nx * g.ny);
-  const double reach_length = 2.0 * ri + skin_;
+  const double reach_length =
+      2.0 * ri + mi + std::max(mi, smaller_margin_[static_cast<std::size_t>(p.class_index[static_cast<std::size_t>(i)])]);
   const AxisRange ax = axisRange(cx, static_cast<int>(std::ceil(reach_length / g.hx)), g.nx, true);
   const AxisRange ay = axisRange(cy, static_cast<int>(std::ceil(reach_length / g.hy)), g.ny, true);
   const AxisRange az = axisRange(cz, static_cast<int>(std::ceil(reach_length / g.hz)), g.nz, false);
@@ -282,15 +348,15 @@ void NeighbourList::findPartners(const Particles& p, std::size_t k, std::vector<
         const double bx0 = wx.image * p.box.length_x - xi, by0 = wy.image * p.box.length_y - yi;
         const auto c = static_cast<std::size_t>((kz * g.ny + wy.cell) * g.nx + wx.cell);
         for (auto m = static_cast<std::size_t>(g.start[c]); m < static_cast<std::size_t>(g.start[c + 1]); ++m) {
-          const double rj = g.radius[m];
-          const bool equal = rj == ri;
-          if (rj > ri || (equal && side < 0)) break;  // the cell's members ascend in radius
+          const double rj = g.radius[m], mj = g.margin[m];
+          const bool equal = rj == ri && mj == mi;
+          if (rj > ri || (rj == ri && mj > mi) || (equal && side < 0)) break;  // the cell's members ascend in key
           if ((equal && side == 0 && g.id[m] <= id_i) || (i_fixed && g.fixed[m] != 0)) continue;
           const double bx = g.x[m] + bx0, by = g.y[m] + by0, bz = g.z[m] - zi;
-          const double range = ri + rj + skin_;
+          const double range = ri + rj + mi + mj;
           if (bx * bx + by * by + bz * bz >= range * range) continue;
           const std::int32_t j = g.members[m];
-          if (equal && g.id[m] < id_i)  // found from the forward half: listed from the smaller id
+          if (rj == ri && g.id[m] < id_i)  // equal spheres are listed from the smaller id
             found.push_back({j, i, static_cast<std::int8_t>(-wx.image), static_cast<std::int8_t>(-wy.image)});
           else
             found.push_back({i, j, static_cast<std::int8_t>(wx.image), static_cast<std::int8_t>(wy.image)});
@@ -351,6 +417,7 @@ std::size_t NeighbourList::memoryBytes() const {
   std::size_t found_bytes = heldBytes(found_, pairs_start_, next_start_);
   for (const auto& block : found_) found_bytes += heldBytes(block.pairs, block.slots);
   return found_bytes + list_bytes(pairs_) + list_bytes(next_pairs_) + heldBytes(walls_.particle, walls_.wall) +
+         heldBytes(margin_, smaller_margin_, grid_.margin) +
          heldBytes(walls_.history, walls_.force) + heldBytes(grid_.start, grid_.members, grid_.cell_of, grid_.by_radius) +
          heldBytes(grid_.x, grid_.y, grid_.z, grid_.radius, grid_.id, grid_.fixed) +
          heldBytes(reference_position_);
@@ -374,7 +441,9 @@ void NeighbourList::save(const StateWriter& out) const {
   walls.put("history", listed(walls_.history, walls_.size()));
   walls.put("force", listed(walls_.force, walls_.size()));
   out.put("reference_position", reference_position_);
+  out.put("margin", margin_);
   out.put("skin", skin_);
+  out.put("lookahead", lookahead_);
   out.put("rebuilds", rebuilds_);
 }
 
@@ -394,8 +463,13 @@ void NeighbourList::restore(const StateReader& in) {
   walls.get("force", walls_.force);
   groupByFirst();
   in.get("reference_position", reference_position_);
-  // A list built with another skin (a branch that changes it) is rebuilt at the next update.
-  if (!in.has("skin") || in.getDouble("skin") != skin_) reference_position_.resize(3, 0);
+  // A list built with other margins (a branch that changes the skin or the
+  // lookahead, or a checkpoint from before margins) is rebuilt at the next update.
+  const bool same_margins = in.has("margin") && in.getDouble("skin") == skin_ && in.getDouble("lookahead") == lookahead_;
+  if (same_margins)
+    in.get("margin", margin_);
+  else
+    margin_.clear();
   rebuilds_ = in.getInt("rebuilds");
 }
 
@@ -427,7 +501,7 @@ void NeighbourList::findWallContacts(const Particles& p, WallContacts& out) cons
     for (std::size_t w = 0; w < p.walls.size(); ++w) {
       const Wall& wall = p.walls[w];
       const double distance = (p.position.col(static_cast<Eigen::Index>(i)) - wall.point).dot(wall.normal);
-      if (distance < p.radius[i] + skin_) out.push(static_cast<std::int32_t>(i), static_cast<std::int32_t>(w));
+      if (distance < p.radius[i] + margin_[i]) out.push(static_cast<std::int32_t>(i), static_cast<std::int32_t>(w));
     }
   }
 }

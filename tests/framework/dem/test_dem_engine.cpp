@@ -7,7 +7,11 @@
 //    O(N^2) set, each pair listed once and as (larger, smaller) sphere (equal
 //    ones as (smaller id, larger id)), for size ratios 2 and 4 and a box that is
 //    no multiple of the cell, and in a box so narrow (4.7 d under 2 d spheres)
-//    that the large spheres' stencil (5 cells) is wider than the box (3 cells).
+//    that the large spheres' stencil (5 cells) is wider than the box (3 cells);
+//    the same with margins that grow with each sphere's speed (half of the
+//    spheres starting at rest). Listing by the resting skin alone while
+//    rebuilding by the grown margins misses touching pairs and fails it.
+//  - The lookahead rebuilds the list of a gas less often than one skin does.
 //  - A settled bidisperse bed: the force on the fixed bottom equals the weight
 //    of the grains within 1e-3, and the largest overlap stays below 1e-3 d at the
 //    rigid-grain stiffness k_n = 1e4 P_max d.
@@ -96,19 +100,27 @@ TEST(NeighbourSearch, MatchesBruteForceAfterManyStepsOfMotion) {
     std::size_t count;
   };
   // 0.0437 m: not a multiple of any cell edge. 4.7 d: just above twice the range of a large pair.
+  // Margins that grow with speed (over 400 steps); in the narrow box they are capped by its width.
+  const double dt = 2.0e-6;
+  for (const double lookahead : {0.0, 400.0 * dt})
   for (const Case& scene : {Case{2.0, 0.0437, 400}, Case{4.0, 0.0437, 400}, Case{2.0, 4.7 * test::kDiameter, 80}}) {
     std::mt19937_64 generator(11);
     Particles gas = test::randomGas(scene.count, scene.ratio, scene.ratio > 3.0 ? 20 : 4, scene.box, 0.05, 1.0,
                                     generator);
+    if (lookahead > 0.0)  // half the spheres at rest: margins of every size, many equal ones
+      for (Eigen::Index i = 0; i < gas.velocity.cols(); i += 2) gas.velocity.col(i).setZero();
     auto law = test::springDashpot(0.8, 0.3, 2.0e4);
     law->prepare(gas);
     const double skin = 0.3 * test::kDiameter;
-    DemEngine engine(gas, law, test::settingsWithGravity(Eigen::Vector3d(0.0, 0.0, -9.81), skin));
+    DemSettings settings = test::settingsWithGravity(Eigen::Vector3d(0.0, 0.0, -9.81), skin);
+    settings.skin_lookahead = lookahead;
+    DemEngine engine(gas, law, settings);
     engine.initialize();
-    const std::string label = "ratio " + std::to_string(scene.ratio) + ", box " + std::to_string(scene.box);
+    const std::string label = "ratio " + std::to_string(scene.ratio) + ", box " + std::to_string(scene.box) +
+                              ", lookahead " + std::to_string(lookahead);
     std::int64_t compared = 0, touching = 0;
     for (std::int64_t step = 1; step <= 4000; ++step) {
-      engine.step(2.0e-6, step);
+      engine.step(dt, step);
       if (step % 200 != 0) continue;
       const ContactPairs& list = engine.neighbours().pairs();
       const PairSet near = bruteForcePairs(gas, 0.0);
@@ -130,6 +142,26 @@ TEST(NeighbourSearch, MatchesBruteForceAfterManyStepsOfMotion) {
     EXPECT_GT(touching, 20) << label << ": the spheres should collide";
     EXPECT_EQ(compared, 20);
   }
+}
+
+// Rebuilds of the list of a moving gas over 2000 steps, with margins grown over `lookahead` (s).
+std::int64_t gasRebuilds(double lookahead) {
+  std::mt19937_64 generator(17);
+  Particles gas = test::randomGas(300, 2.0, 4, 0.0437, 0.05, 1.0, generator);
+  auto law = test::springDashpot(0.8, 0.3, 2.0e4);
+  law->prepare(gas);
+  DemSettings settings = test::settingsWithGravity(Eigen::Vector3d(0.0, 0.0, -9.81), 0.3 * test::kDiameter);
+  settings.skin_lookahead = lookahead;
+  DemEngine engine(gas, law, settings);
+  engine.initialize();
+  for (std::int64_t step = 1; step <= 2000; ++step) engine.step(2.0e-6, step);
+  return engine.neighbours().rebuildCount();
+}
+
+TEST(NeighbourSearch, TheLookaheadRebuildsLessOften) {
+  const std::int64_t one_skin = gasRebuilds(0.0), grown = gasRebuilds(400 * 2.0e-6);
+  EXPECT_GT(one_skin, 10);
+  EXPECT_LT(grown, one_skin / 2) << "one skin: " << one_skin << " rebuilds, margins grown over 400 steps: " << grown;
 }
 
 TEST(SettledBed, BottomCarriesTheWeightWithSmallOverlaps) {
@@ -172,7 +204,7 @@ ContactPairs listOnThreads(int threads) {
   omp_set_num_threads(threads);
   std::mt19937_64 generator(13);
   Particles gas = test::randomGas(400, 2.0, 4, 0.0437, 0.05, 1.0, generator);
-  NeighbourList list(0.3 * test::kDiameter, 1);
+  NeighbourList list(0.3 * test::kDiameter, 0.0, 1);
   list.update(gas, true);
   omp_set_num_threads(1);
   return list.pairs();

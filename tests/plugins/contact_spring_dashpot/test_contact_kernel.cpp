@@ -21,7 +21,7 @@ namespace {
 struct KernelScene {
   Particles particles;
   Eigen::Matrix3Xd velocity, angular_velocity, step_velocity, step_angular_velocity;
-  NeighbourList neighbours{0.6 * test::kDiameter, plugins::LinearSpringDashpot::history_size};
+  NeighbourList neighbours{0.6 * test::kDiameter, 0.0, plugins::LinearSpringDashpot::history_size};
 };
 
 // A gas of 3 and 6 mm spheres, listed, then jittered so that many listed pairs

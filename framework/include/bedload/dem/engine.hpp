@@ -47,7 +47,8 @@ namespace bedload {
 
 struct BEDLOAD_API DemSettings {
   Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
-  double skin = 0.0;                // Verlet skin (m)
+  double skin = 0.0;                // Verlet skin of a pair of resting spheres (m)
+  double skin_lookahead = 0.0;      // s: a sphere's margin grows by its speed times this (NeighbourList)
   double max_overlap_ratio = 0.25;  // stop above this overlap / diameter
   double max_step_displacement_ratio = 0.1;  // stop when a particle moves more than this of its diameter in one step
 };

@@ -1,24 +1,36 @@
 // Verlet neighbour list on a cell list, O(N) per rebuild.
 //
-// A pair (i, j) is listed when |b| < r_i + r_j + skin (minimum image across
-// the periodic x and y boundaries). The list is rebuilt only when some mobile
-// particle has moved more than skin / 2 since the last build, so no contact
-// can be missed in between.
+// Each sphere i gets a margin m_i at every rebuild, and a pair (i, j) is
+// listed when |b| < r_i + r_j + m_i + m_j (minimum image across the periodic
+// x and y boundaries). The list is rebuilt only when some sphere has moved
+// more than its margin since the last build, so no contact can be missed in
+// between. A resting sphere's margin is half the skin; with a lookahead time
+// tau it is
+//     m_i = min(skin / 2 + tau |v_i|, m_max),   m_max = d_min (less in a narrow box),
+// |v_i| its speed at the rebuild: the few fast grains of a flowing bed get the
+// margin they need for about tau, the bed under them a thin one, so that the
+// list is rebuilt less often and holds fewer pairs than one skin for all
+// would give (tau = 0: that single skin). A fixed sphere never moves: its
+// margin is 0. Which pairs touch never depends on the margins.
 //
-// Cells: edge h >= 2 r_min + skin, fitted to the box (L / floor(L / h), so any
-// box length works); in z the cells span the particles' current extent, so
-// grains leaving the bed in saltation are still found. A sphere searches the
-// ceil((2 r_i + skin) / h) cells around it (exact for any size ratio) for its
-// smaller partners, and for its equal ones only in the forward half of that
-// stencil (the cells after its own, in (z, y, x) order) and among the larger
-// ids of its own cell: each pair is found once, and the many small spheres
-// of a bidisperse bed look past the first member of 14 of their 27 nearest
-// cells: a cell's members ascend in radius, so the search of a cell stops at
-// its first larger sphere (in the backward half, its first equal one).
-// A pair is listed as (larger sphere, smaller one), equal ones as (smaller
-// id, larger id), whichever sphere found it. The threads search contiguous
-// blocks of spheres in cell order; the pairs are then grouped by their first
-// sphere, in the order found, so the list is the same on any thread count.
+// Cells: edge h = 2 r_min + 2 m_95, m_95 the 95th percentile of the mobile
+// spheres' margins (the skin when tau = 0), fitted to the box (L / floor(L / h),
+// so any box length works); in z the cells span the particles' current
+// extent, so grains leaving the bed in saltation are still found. A sphere's
+// members are ordered by key (radius, margin), ascending within each cell; a
+// sphere searches for the partners of smaller key, whose range is at most
+// 2 r_i + m_i + max(m_i, M_i) (M_i the largest margin of the smaller spheres),
+// in the ceil(range / h) cells around it (exact for any size ratio), and for
+// those of equal key only in the forward half of that stencil (the cells after
+// its own, in (z, y, x) order) and among the larger ids of its own cell: each
+// pair is found once, and the search of a cell stops at its first member of
+// larger key (in the backward half, its first equal one), so the many small
+// spheres of a bidisperse bed look past the first member of 14 of their 27
+// nearest cells. A pair is listed as (larger sphere, smaller one), equal ones
+// as (smaller id, larger id), whichever sphere found it. The threads search
+// contiguous blocks of spheres in cell order; the pairs are then grouped by
+// their first sphere, in the order found, so the list is the same on any
+// thread count.
 //
 // History (the contact law's, e.g. the tangential spring, of touching pairs)
 // is carried across rebuilds by the pair's particle indices, which never
@@ -39,9 +51,12 @@ namespace bedload {
 
 class BEDLOAD_API NeighbourList {
  public:
-  // `history_size`: doubles of contact-law history per pair (ContactLaw::historySize()).
-  NeighbourList(double skin, int history_size)
-      : skin_(skin), history_size_(history_size), pairs_(history_size), walls_(history_size), next_pairs_(history_size) {}
+  // `skin`: the Verlet skin of a pair of resting spheres (m); `lookahead`: the
+  // time tau a sphere's margin grows with its speed over (s; 0: one skin for
+  // all); `history_size`: doubles of contact-law history per pair (ContactLaw::historySize()).
+  NeighbourList(double skin, double lookahead, int history_size)
+      : skin_(skin), lookahead_(lookahead), history_size_(history_size), pairs_(history_size), walls_(history_size),
+        next_pairs_(history_size) {}
 
   // Throws std::invalid_argument when the box is too small for the minimum image.
   void checkScene(const Particles& particles) const;
@@ -54,19 +69,26 @@ class BEDLOAD_API NeighbourList {
   WallContacts& wallContacts() { return walls_; }
   const WallContacts& wallContacts() const { return walls_; }
   double skin() const { return skin_; }
+  double lookahead() const { return lookahead_; }
+  // The largest margin a sphere of this scene can get (m).
+  double largestMargin(const Particles& particles) const;
   std::int64_t rebuildCount() const { return rebuilds_; }
   // Bytes held by the pair and wall lists (with their history), the cells and the reference positions.
   std::size_t memoryBytes() const;
   // Checkpoint: the lists with their history, the positions of the last build
-  // (which decide the next rebuild) and the skin (a list restored with another
-  // skin is rebuilt at the next update); the cells are rebuilt with the list.
+  // and the margins (which decide the next rebuild) and the skin and lookahead
+  // (a list restored with others is rebuilt at the next update); the cells are
+  // rebuilt with the list.
   void save(const StateWriter& out) const;
   void restore(const StateReader& in);
 
  private:
   bool needsRebuild(const Particles& particles) const;
   void rebuild(Particles& particles);
+  void assignMargins(const Particles& particles);
+  double typicalMargin(const Particles& particles) const;
   void buildCells(const Particles& particles);
+  void orderCellsByKey(const Particles& particles);
   void findPairs(const Particles& particles, ContactPairs& out, std::vector<std::int32_t>& start);
   struct FoundPair {  // a pair as the search lists it, before the grouping by first sphere
     std::int32_t first, second;
@@ -89,18 +111,20 @@ class BEDLOAD_API NeighbourList {
     int nx = 1, ny = 1, nz = 1;
     double hx = 1.0, hy = 1.0, hz = 1.0, z0 = 0.0;
     std::vector<std::int32_t> start;    // first entry of each cell in `members`, size cells + 1
-    std::vector<std::int32_t> members;  // particle indices sorted by cell, by ascending radius within one
+    std::vector<std::int32_t> members;  // particle indices sorted by cell, by ascending key (radius, margin) within one
     std::vector<std::int32_t> by_radius;  // particle indices by ascending radius
-    // The members' positions, radii, ids and fixed flags in member order, so
-    // that the search reads a cell's members contiguously.
-    std::vector<double> x, y, z, radius;
+    // The members' positions, radii, margins, ids and fixed flags in member
+    // order, so that the search reads a cell's members contiguously.
+    std::vector<double> x, y, z, radius, margin;
     std::vector<std::int64_t> id;
     std::vector<std::uint8_t> fixed;
     std::vector<std::int32_t> cell_of;  // cell of each particle
   };
 
-  double skin_;
+  double skin_, lookahead_;
   int history_size_;
+  std::vector<double> margin_;                // m_i of each particle, from the last rebuild
+  std::vector<double> smaller_margin_;        // per class: the largest margin of the classes of smaller diameter
   CellGrid grid_;
   ContactPairs pairs_;
   std::vector<std::int32_t> pairs_start_;  // pairs_ grouped by first sphere: its offsets (see groupStarts)
