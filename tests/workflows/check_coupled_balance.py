@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Two short two-way coupled runs on a small bed (workflows/coupled_bed.yaml at
-theta = 0.2: free surface 4.5 cm, 10 s, averaged from 3 s; beds of seeds 1 and 2
-side by side, one thread each), whose mean profiles must balance, in
+theta = 0.2: free surface 4.5 cm, 10 s, averaged from 3 s; beds of seeds 1 to 4
+run at once, one thread each), whose mean profiles must balance, in
 every slice above the fixed bottom (z >= 2 d_b, the bottom's spheres of diameter d_b
 having centres within [0, d_b)) to the surface,
     fluid shear + grain shear = integral_z^h (rho_f (1 - phi) + rho_p phi) g sin(a) dz'
@@ -16,14 +16,17 @@ the volume shares of the spheres (`contact_spreading: volume`, the partition
 consistent with volume-weighted loads). The paper's branch spreading fails all
 four checks here (measured: total shear -7.9 %, P^p -13.7 %, tau^p +12 %,
 slice step 1.9 %, within a grain of the bed surface). The checks take the
-mean of two realisations: near threshold one bed's 7 s average is a lottery
+mean of four realisations: near threshold one bed's 7 s average is a lottery
 (the run is chaotic: any rounding change gives another realisation, and some
 beds hardly move). Over nine single realisations (seeds 1-4, 1 and 2 threads,
 two builds that differ at the rounding level) the total shear departed by up
 to 3.4 % and P^p by up to 4.7 %, so a single run passed the tolerances by
 luck; the means of seeds 1 and 2 of the two builds depart by 2.0 and 1.0 %
 (total shear), 1.0 and 0.8 % (P^p), 2.1 and 4.2 % (tau^p, biased high: not
-understood yet). On the bottom of fixed 6 mm spheres (the grains' own size, since the rough-bottom
+understood yet). A change of the neighbour list's order alone (2026-12-22)
+gave a mean of seeds 1 and 2 off by 3.4 % in total shear at one slice near
+the bed top, and seeds 3-4 and 5-6 within 0.5 %: two realisations were not
+enough, hence four. On the bottom of fixed 6 mm spheres (the grains' own size, since the rough-bottom
 change) the realisation departs by 8.1 %: 2.9 % at z = 12 mm rising to 8.1 % near
 the bed top, where the load above is 5-10 % of the whole (P^p within 2.9 %);
 hence 9 %. The load with full buoyancy in place of the bed-normal one departs by
@@ -53,7 +56,7 @@ def above_of(per_slice):
 
 
 PROFILES = ("phi_fluid", "fluid_shear_stress", "tau_p", "pressure_p", "drag_x", "phi")
-SEEDS = (1, 2)  # realisations run side by side, one thread each; the checks use their mean profiles
+SEEDS = (1, 2, 3, 4)  # realisations run at once, one thread each; the checks use their mean profiles
 
 
 def run_realisations(bedload, workflow, folder):

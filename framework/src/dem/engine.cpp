@@ -118,8 +118,7 @@ void DemEngine::initialize() {
 
 void DemEngine::step(double dt, std::int64_t step_index) {
   const auto start = Clock::now();
-  checkFinite(step_index, "at the start of the step (set by another stage or restored)", true);
-  advance(dt);
+  if (!advance(dt)) checkFinite(step_index, "at the start of the step (set by another stage or restored)", true);
   const auto search_start = Clock::now();
   if (neighbours_.update(particles_)) cutPairBlocks();
   const auto search_end = Clock::now();
@@ -139,26 +138,36 @@ std::size_t DemEngine::memoryBytes() const {
   return bytes;
 }
 
-// The first half kick, the drift, and the estimate of v(t + dt) with the old
-// forces for the dashpots (independent of the neighbour list): one pass.
-void DemEngine::advance(double dt) {
+// The first half kick, the drift, the estimate of v(t + dt) with the old
+// forces for the dashpots (independent of the neighbour list) and the start
+// of the new forces (startForces), in one pass that first checks that the
+// state and the external loads are finite. A block that is not is left as
+// it was, for checkFinite to name the particle; false then.
+bool DemEngine::advance(double dt) {
   Particles& p = particles_;
   const double half_dt = 0.5 * dt;
   half_velocity_.resize(3, p.position.cols());
   half_angular_velocity_.resize(3, p.position.cols());
-  forEachBlock(p.position.cols(), [&](Eigen::Index b, Eigen::Index m) {
+  reserveBaseForces();
+  const Eigen::Matrix3Xd* const checked[] = {&p.position, &p.velocity, &p.angular_velocity, &p.external_force,
+                                             &p.external_torque};
+  return !anyOfBlocks(p.position.cols(), [&](Eigen::Index b, Eigen::Index m) {
+    if (!finiteColumns(checked, b, m)) return true;
     kick(half_velocity_, p.velocity, half_dt, p.force, p.inverse_mass, b, m);
     kick(half_angular_velocity_, p.angular_velocity, half_dt, p.torque, p.inverse_inertia, b, m);
     p.position.middleCols(b, m) += dt * half_velocity_.middleCols(b, m);
     kick(p.velocity, half_velocity_, half_dt, p.force, p.inverse_mass, b, m);
     kick(p.angular_velocity, half_angular_velocity_, half_dt, p.torque, p.inverse_inertia, b, m);
+    startForces(b, m);
+    return false;
   });
 }
 
 // Each block of the pair and wall lists into its own buffer (one block per
 // thread; a team smaller than asked for takes the blocks of the missing
-// threads too). A buffer is zeroed only on the columns its block's contacts
-// write (a block of the bidisperse bed's list touches 58 % of the spheres).
+// threads too). Block 0 adds to the loads startForces put in its buffer; the
+// others' buffers are zeroed only on the columns their contacts write (a block
+// of the bidisperse bed's list touches 58 % of the spheres).
 void DemEngine::evaluateContacts(double dt) {
   Particles& p = particles_;
   const ContactKinematics state{p, p.velocity, p.angular_velocity, half_velocity_, half_angular_velocity_, dt};
@@ -170,10 +179,13 @@ void DemEngine::evaluateContacts(double dt) {
   for (auto b = static_cast<std::size_t>(omp_get_thread_num()); b < blocks;
        b += static_cast<std::size_t>(omp_get_num_threads())) {
     ContactAccumulator& out = thread_forces_[b];
-    if (out.force.cols() != n) out.force.resize(3, n), out.torque.resize(3, n);
-    const auto first = static_cast<Eigen::Index>(touched_[b].begin), count = static_cast<Eigen::Index>(touched_[b].size());
-    out.force.middleCols(first, count).setZero();
-    out.torque.middleCols(first, count).setZero();
+    if (b > 0) {
+      if (out.force.cols() != n) out.force.resize(3, n), out.torque.resize(3, n);
+      const auto first = static_cast<Eigen::Index>(touched_[b].begin);
+      const auto count = static_cast<Eigen::Index>(touched_[b].size());
+      out.force.middleCols(first, count).setZero();
+      out.torque.middleCols(first, count).setZero();
+    }
     out.statistics = {};
     law_->addPairForces(state, pairs, pair_cuts_[b], pair_cuts_[b + 1], out);
     law_->addWallForces(state, walls, wall_cuts_[b], wall_cuts_[b + 1], out);
@@ -226,18 +238,37 @@ void DemEngine::describeBlocks() {
   }
 }
 
-// F = m g + F_ext + sum of the blocks' buffers, in block order (deterministic), on columns [b, b + m).
-// The external loads are an accumulating port: force stages add to them before
-// each step, and the engine, their owner, clears them here, once used.
-void DemEngine::sumForces(Eigen::Index b, Eigen::Index m) {
+void DemEngine::reserveBaseForces() {
+  ContactAccumulator& base = thread_forces_.front();
+  const Eigen::Index n = particles_.position.cols();
+  if (base.force.cols() != n) base.force.resize(3, n), base.torque.resize(3, n);
+}
+
+// Block 0's buffer on columns [b, b + m) before its contacts: m g + F_ext and
+// T_ext. The external loads are an accumulating port: force stages add to them
+// before each step, and the engine, their owner, clears them here, once used.
+void DemEngine::startForces(Eigen::Index b, Eigen::Index m) {
   Particles& p = particles_;
+  ContactAccumulator& base = thread_forces_.front();
   const Eigen::Map<const Eigen::RowVectorXd> mass(p.mass.data() + b, m);
-  p.force.middleCols(b, m) = p.external_force.middleCols(b, m);
-  p.force.middleCols(b, m).noalias() += settings_.gravity * mass;  // the outer product, without a temporary
-  p.torque.middleCols(b, m) = p.external_torque.middleCols(b, m);
+  base.force.middleCols(b, m) = p.external_force.middleCols(b, m);
+  base.force.middleCols(b, m).noalias() += settings_.gravity * mass;  // the outer product, without a temporary
+  base.torque.middleCols(b, m) = p.external_torque.middleCols(b, m);
   p.external_force.middleCols(b, m).setZero();
   p.external_torque.middleCols(b, m).setZero();
-  for (std::size_t k = 0; k < thread_forces_.size(); ++k) {
+}
+
+// The particles take block 0's buffer as their force and torque (a swap: the
+// old arrays become the buffer startForces fills at the next step).
+void DemEngine::takeBaseForces() {
+  particles_.force.swap(thread_forces_.front().force);
+  particles_.torque.swap(thread_forces_.front().torque);
+}
+
+// F += the other blocks' buffers, in block order (deterministic), on columns [b, b + m).
+void DemEngine::addOtherBlocks(Eigen::Index b, Eigen::Index m) {
+  Particles& p = particles_;
+  for (std::size_t k = 1; k < thread_forces_.size(); ++k) {
     const Eigen::Index first = std::max(b, static_cast<Eigen::Index>(touched_[k].begin));
     const Eigen::Index last = std::min(b + m, static_cast<Eigen::Index>(touched_[k].end));
     if (first >= last) continue;
@@ -248,8 +279,11 @@ void DemEngine::sumForces(Eigen::Index b, Eigen::Index m) {
 
 // The forces of the initial state (no step).
 void DemEngine::evaluateForces() {
+  reserveBaseForces();
+  forEachBlock(particles_.position.cols(), [&](Eigen::Index b, Eigen::Index m) { startForces(b, m); });
   evaluateContacts(0.0);
-  forEachBlock(particles_.position.cols(), [&](Eigen::Index b, Eigen::Index m) { sumForces(b, m); });
+  takeBaseForces();
+  forEachBlock(particles_.position.cols(), [&](Eigen::Index b, Eigen::Index m) { addOtherBlocks(b, m); });
 }
 
 // The forces, the second half kick and the state checks of the step, in one
@@ -258,8 +292,9 @@ bool DemEngine::finishStep(double dt) {
   Particles& p = particles_;
   const double half_dt = 0.5 * dt;
   const Eigen::Matrix3Xd* const state[] = {&p.position, &p.velocity, &p.angular_velocity};
+  takeBaseForces();
   return anyOfBlocks(p.position.cols(), [&](Eigen::Index b, Eigen::Index m) {
-    sumForces(b, m);
+    addOtherBlocks(b, m);
     kick(p.velocity, half_velocity_, half_dt, p.force, p.inverse_mass, b, m);
     kick(p.angular_velocity, half_angular_velocity_, half_dt, p.torque, p.inverse_inertia, b, m);
     return !finiteColumns(state, b, m) || anyBeyondLimits(b, m, dt);

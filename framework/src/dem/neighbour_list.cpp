@@ -105,6 +105,13 @@ PeriodicCell periodicCell(int cell, int cells) {
   return {cell - image * cells, image};
 }
 
+// The squared distance from a coordinate to the cell [low, low + edge] along
+// one axis (0 inside; unwrapped cells in a periodic axis).
+double squaredGap(double coordinate, double low, double edge) {
+  const double gap = std::max({low - coordinate, coordinate - (low + edge), 0.0});
+  return gap * gap;
+}
+
 // Which half of the stencil the cell at offset (dz, dy, dx) from a sphere's own
 // cell lies in: +1 forward (lexicographically after (0, 0, 0)), -1 backward, 0
 // the own cell. Offsets are unwrapped, so a cell seen at two periodic images
@@ -223,14 +230,14 @@ void NeighbourList::assignMargins(const Particles& particles) {
         smaller_margin_[a] = std::max(smaller_margin_[a], class_margin[b]);
 }
 
-// The 95th percentile of the mobile spheres' margins (half the skin when there is none).
+// The 99th percentile of the mobile spheres' margins (half the skin when there is none).
 double NeighbourList::typicalMargin(const Particles& particles) const {
   std::vector<double> mobile;
   mobile.reserve(particles.size());
   for (std::size_t i = 0; i < particles.size(); ++i)
     if (particles.fixed[i] == 0) mobile.push_back(margin_[i]);
   if (mobile.empty()) return 0.5 * skin_;
-  const auto percentile = mobile.begin() + static_cast<std::ptrdiff_t>(0.95 * static_cast<double>(mobile.size() - 1));
+  const auto percentile = mobile.begin() + static_cast<std::ptrdiff_t>(0.99 * static_cast<double>(mobile.size() - 1));
   std::nth_element(mobile.begin(), percentile, mobile.end());
   return *percentile;
 }
@@ -339,10 +346,18 @@ void NeighbourList::findPartners(const Particles& p, std::size_t k, std::vector<
   const AxisRange ax = axisRange(cx, static_cast<int>(std::ceil(reach_length / g.hx)), g.nx, true);
   const AxisRange ay = axisRange(cy, static_cast<int>(std::ceil(reach_length / g.hy)), g.ny, true);
   const AxisRange az = axisRange(cz, static_cast<int>(std::ceil(reach_length / g.hz)), g.nz, false);
+  // Cells wholly beyond the reach are skipped, slab by slab, row by row (the
+  // slack covers a member rounded into the cell next to its own).
+  const double reach_squared = std::pow(reach_length * (1.0 + 1e-9), 2);
   for (int kz = az.first; kz < az.first + az.count; ++kz) {
+    const double gap_z = squaredGap(zi, g.z0 + kz * g.hz, g.hz);
+    if (gap_z >= reach_squared) continue;
     for (int ky = ay.first; ky < ay.first + ay.count; ++ky) {
+      const double gap_zy = gap_z + squaredGap(yi, ky * g.hy, g.hy);
+      if (gap_zy >= reach_squared) continue;
       const PeriodicCell wy = periodicCell(ky, g.ny);
       for (int kx = ax.first; kx < ax.first + ax.count; ++kx) {
+        if (gap_zy + squaredGap(xi, kx * g.hx, g.hx) >= reach_squared) continue;
         const PeriodicCell wx = periodicCell(kx, g.nx);
         const int side = stencilSide(kz - cz, ky - cy, kx - cx);
         const double bx0 = wx.image * p.box.length_x - xi, by0 = wy.image * p.box.length_y - yi;

@@ -15,7 +15,9 @@
 //
 // Contacts are evaluated in parallel: each thread takes a contiguous block of
 // the pair list and adds into its own force buffer; the buffers are summed in
-// block order, so a run is bit-identical for a given thread count. The blocks
+// block order, so a run is bit-identical for a given thread count. Block 0's
+// buffer starts from m g + F_ext and becomes the particles' force (a swap), so
+// one thread neither zeroes nor sums a buffer. The blocks
 // are cut at each rebuild of the list so that each holds an equal share of the
 // work, a listed pair counting 1 and a touching one (non-zero history, as
 // carried by the rebuild) kTouchingPairWork more: the kernel's cost per
@@ -94,11 +96,14 @@ class BEDLOAD_API DemEngine {
   void restore(const StateReader& in);
 
  private:
-  void advance(double dt);
+  bool advance(double dt);
   void evaluateContacts(double dt);
   void cutPairBlocks();
   void describeBlocks();
-  void sumForces(Eigen::Index first, Eigen::Index count);
+  void reserveBaseForces();
+  void startForces(Eigen::Index first, Eigen::Index count);
+  void takeBaseForces();
+  void addOtherBlocks(Eigen::Index first, Eigen::Index count);
   void evaluateForces();
   bool finishStep(double dt);
   // Position, velocity and spin; with `with_external` also the external force and torque.

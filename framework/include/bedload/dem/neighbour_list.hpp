@@ -13,20 +13,19 @@
 // would give (tau = 0: that single skin). A fixed sphere never moves: its
 // margin is 0. Which pairs touch never depends on the margins.
 //
-// Cells: edge h = 2 r_min + 2 m_95, m_95 the 95th percentile of the mobile
+// Cells: edge h = 2 r_min + 2 m_99, m_99 the 99th percentile of the mobile
 // spheres' margins (the skin when tau = 0), fitted to the box (L / floor(L / h),
 // so any box length works); in z the cells span the particles' current
-// extent, so grains leaving the bed in saltation are still found. A sphere's
-// members are ordered by key (radius, margin), ascending within each cell; a
-// sphere searches for the partners of smaller key, whose range is at most
+// extent, so grains leaving the bed in saltation are still found. A cell's
+// members are ordered by key (radius, margin), ascending; a sphere searches
+// for the partners of smaller key, whose range is at most
 // 2 r_i + m_i + max(m_i, M_i) (M_i the largest margin of the smaller spheres),
-// in the ceil(range / h) cells around it (exact for any size ratio), and for
-// those of equal key only in the forward half of that stencil (the cells after
-// its own, in (z, y, x) order) and among the larger ids of its own cell: each
-// pair is found once, and the search of a cell stops at its first member of
-// larger key (in the backward half, its first equal one), so the many small
-// spheres of a bidisperse bed look past the first member of 14 of their 27
-// nearest cells. A pair is listed as (larger sphere, smaller one), equal ones
+// in the ceil(range / h) cells around it (exact for any size ratio; a cell
+// whose box lies beyond that range is skipped), and for those of equal key
+// only in the forward half of that stencil (the cells after its own, in
+// (z, y, x) order) and among the larger ids of its own cell: each pair is
+// found once, and the search of a cell stops at its first member of larger
+// key (in the backward half, at its first equal one). A pair is listed as (larger sphere, smaller one), equal ones
 // as (smaller id, larger id), whichever sphere found it. The threads search
 // contiguous blocks of spheres in cell order; the pairs are then grouped by
 // their first sphere, in the order found, so the list is the same on any
