@@ -20,10 +20,12 @@ ParamDecl DemStage::validParams() {
   decl.addDouble("skin_ratio", "Verlet skin of two resting spheres as a fraction of the smallest diameter (each "
                                "has half of it as its margin)")
       .unit("1").defaultValue(0.05).greaterThan(0.0).atMost(2.0);
-  decl.addDouble("skin_lookahead_steps", "a sphere's Verlet margin grows by the distance it covers in this many "
-                                         "steps at its speed at the list's rebuild, up to the smallest diameter (less "
-                                         "in a narrow box; 0: one skin for all). Only which pairs are listed depends "
-                                         "on the skin, never which touch (docs/performance.md, \"Verlet margins\")")
+  decl.addDouble("skin_lookahead_steps", "a sphere's Verlet margin grows by the distance it covers in at most this "
+                                         "many steps at its speed at the list's rebuild (fewer where a dense flow "
+                                         "makes a rebuild cheaper than the pairs a wider margin lists), up to the "
+                                         "smallest diameter (less in a narrow box; 0: one skin for all). Only which "
+                                         "pairs are listed depends on the skin, never which touch "
+                                         "(docs/performance.md, \"Verlet margins\")")
       .unit("1").defaultValue(150.0).atLeast(0.0);
   decl.addDouble("time_step_fraction", "`time_step: auto` = this fraction of the smallest binary contact time")
       .unit("1").defaultValue(0.15).greaterThan(0.0).atMost(kStableContactTimeFraction);

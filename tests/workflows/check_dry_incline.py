@@ -2,7 +2,12 @@
 """Slow check (ctest -L slow): the dry_incline workflow, 20 layers of 3 mm
 spheres on a 24 degree rough incline, run to 10 s and averaged from 6 s
 (the flow accelerates for about 5 s).
- - steady: the kinetic energy of 6-8 s and of 8-10 s agree within 3 %;
+ - steady: the kinetic energy of 8-10 s is within 5 % of that of 6-8 s. The
+   energy of a steady flow fluctuates by about 2.5 % in 1 s windows,
+   correlated over seconds: five runs (seeds 1 and 2, three neighbour-list
+   settings, whose rounding differs) gave -0.3 to +4.2 % between these
+   windows, while the flow still accelerating gives +5.6 to +9.8 % between
+   3-5 s and 5-7 s in the same runs;
  - tau_p / P_p = tan(24 deg) within 3 % in every slice of the flowing depth
    (2 d above the rough bottom to 3 d below the free surface);
  - the velocity profile is Bagnold's, v = A (H^1.5 - (H - z)^1.5): relative
@@ -45,7 +50,7 @@ def check(bedload, workflow, folder):
     first = energy[(t >= 6.0) & (t < 8.0)].mean()
     second = energy[t >= 8.0].mean()
     print(f"kinetic energy: {first:.5g} J (6-8 s), {second:.5g} J (8-10 s)")
-    if abs(second - first) > 0.03 * first:
+    if abs(second - first) > 0.05 * first:
         problems.append(f"not steady: kinetic energy {first:.4g} J then {second:.4g} J")
     bulk = np.median(phi[phi > 0.3])
     surface = z[np.where(phi > 0.5 * bulk)[0].max()]

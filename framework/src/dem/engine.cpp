@@ -108,7 +108,7 @@ DemEngine::DemEngine(Particles& particles, std::shared_ptr<const ContactLaw> law
 
 void DemEngine::initialize() {
   neighbours_.checkScene(particles_);
-  neighbours_.update(particles_, true);
+  neighbours_.update(particles_, 0.0, true);
   half_velocity_ = particles_.velocity;
   half_angular_velocity_ = particles_.angular_velocity;
   thread_forces_.resize(static_cast<std::size_t>(omp_get_max_threads()));
@@ -120,7 +120,7 @@ void DemEngine::step(double dt, std::int64_t step_index) {
   const auto start = Clock::now();
   if (!advance(dt)) checkFinite(step_index, "at the start of the step (set by another stage or restored)", true);
   const auto search_start = Clock::now();
-  if (neighbours_.update(particles_)) cutPairBlocks();
+  if (neighbours_.update(particles_, dt)) cutPairBlocks();
   const auto search_end = Clock::now();
   evaluateContacts(dt);
   const auto forces_end = Clock::now();

@@ -15,6 +15,16 @@ namespace bedload {
 
 namespace {
 
+// K of the lookahead's cost balance (NeighbourList::costBalancedLookahead):
+// a rebuild per sphere against a listed pair per step, fitted on three scenes.
+constexpr double kRebuildToPairCost = 25.0;
+
+double smallestDiameter(const Particles& particles) {
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const auto& particle_class : particles.classes) smallest = std::min(smallest, particle_class.diameter);
+  return smallest;
+}
+
 // The offsets of entries grouped by key in ascending order (keys in [0, keys)):
 // the entries of key k are [start[k], start[k + 1]). For a list grouped by
 // first sphere, the pairs of each sphere; for the particles by cell, the
@@ -145,13 +155,10 @@ void sortByRadius(const std::vector<double>& radius, std::vector<std::int32_t>& 
 // needs L > 2 (2 r_max + 2 m_max)); never less than half the skin.
 double NeighbourList::largestMargin(const Particles& particles) const {
   if (lookahead_ <= 0.0) return 0.5 * skin_;
-  double min_diameter = std::numeric_limits<double>::infinity(), max_radius = 0.0;
-  for (const auto& particle_class : particles.classes) {
-    min_diameter = std::min(min_diameter, particle_class.diameter);
-    max_radius = std::max(max_radius, 0.5 * particle_class.diameter);
-  }
+  double max_radius = 0.0;
+  for (const auto& particle_class : particles.classes) max_radius = std::max(max_radius, 0.5 * particle_class.diameter);
   const double box_room = 0.9 * (0.25 * std::min(particles.box.length_x, particles.box.length_y) - max_radius);
-  return std::max(0.5 * skin_, std::min(min_diameter, box_room));
+  return std::max(0.5 * skin_, std::min(smallestDiameter(particles), box_room));
 }
 
 void NeighbourList::checkScene(const Particles& particles) const {
@@ -166,9 +173,9 @@ void NeighbourList::checkScene(const Particles& particles) const {
   }
 }
 
-bool NeighbourList::update(Particles& particles, bool force) {
+bool NeighbourList::update(Particles& particles, double time_step, bool force) {
   if (!force && !needsRebuild(particles)) return false;
-  rebuild(particles);
+  rebuild(particles, time_step);
   return true;
 }
 
@@ -186,9 +193,9 @@ bool NeighbourList::needsRebuild(const Particles& particles) const {
 
 // The new list is built in the spare one (next_pairs_) and the two are swapped:
 // the lists, and the search's scratch, keep their memory from rebuild to rebuild.
-void NeighbourList::rebuild(Particles& particles) {
+void NeighbourList::rebuild(Particles& particles, double time_step) {
+  assignMargins(particles, time_step);  // before the wrap: it reads the old list's pairs at their images
   particles.wrapIntoBox();
-  assignMargins(particles);
   buildCells(particles);
   const std::size_t n = particles.size();
   if (pairs_start_.size() != n + 1) groupStarts(pairs_.first, n, pairs_start_);  // restored, or particles added
@@ -210,16 +217,52 @@ void NeighbourList::rebuild(Particles& particles) {
   ++rebuilds_;
 }
 
-// m_i = min(skin / 2 + tau |v_i|, m_max) for a mobile sphere, 0 for a fixed
-// one; per class, the largest margin of the classes of smaller diameter.
-void NeighbourList::assignMargins(const Particles& particles) {
+// Per particle, how many partners of the current list lie within a gap of `gap` (m).
+std::vector<std::int32_t> NeighbourList::nearNeighbourCounts(const Particles& p, double gap) const {
+  std::vector<std::int32_t> count(p.size(), 0);
+  const double lx = p.box.length_x, ly = p.box.length_y;
+  for (std::size_t c = 0; c < pairs_.size(); ++c) {
+    const auto i = pairs_.first[c], j = pairs_.second[c];
+    const Eigen::Vector3d shift(pairs_.shift_x[c] * lx, pairs_.shift_y[c] * ly, 0.0);
+    const double reach = p.radius[static_cast<std::size_t>(i)] + p.radius[static_cast<std::size_t>(j)] + gap;
+    if ((p.position.col(j) + shift - p.position.col(i)).squaredNorm() >= reach * reach) continue;
+    ++count[static_cast<std::size_t>(i)];
+    ++count[static_cast<std::size_t>(j)];
+  }
+  return count;
+}
+
+// tau = min(lookahead, sqrt(K N d_min dt / sum_i n_i |v_i|)) over the mobile
+// spheres, n_i the partners of i within a gap of one skin on the list being
+// replaced (every such pair is on it: each mobile margin is at least half the
+// skin). The longest lookahead before any step (dt = 0) or with no sphere in
+// motion.
+double NeighbourList::costBalancedLookahead(const Particles& particles, double time_step) const {
+  if (lookahead_ <= 0.0 || time_step <= 0.0) return lookahead_;
+  const std::vector<std::int32_t> near = nearNeighbourCounts(particles, skin_);
+  double mobile = 0.0, crowded_speed = 0.0;
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    if (particles.fixed[i] != 0) continue;
+    mobile += 1.0;
+    crowded_speed += near[i] * particles.velocity.col(static_cast<Eigen::Index>(i)).norm();
+  }
+  if (crowded_speed <= 0.0) return lookahead_;
+  const double balanced = std::sqrt(kRebuildToPairCost * mobile * smallestDiameter(particles) * time_step / crowded_speed);
+  return std::min(lookahead_, balanced);
+}
+
+// m_i = min(skin / 2 + tau |v_i|, m_max) for a mobile sphere (tau from
+// costBalancedLookahead, m_max from largestMargin), 0 for a fixed one; per
+// class, the largest margin of the classes of smaller diameter.
+void NeighbourList::assignMargins(const Particles& particles, double time_step) {
   const double rest = 0.5 * skin_, cap = largestMargin(particles);
+  const double tau = costBalancedLookahead(particles, time_step);
   const std::size_t n = particles.size();
   margin_.resize(n);
   std::vector<double> class_margin(particles.classes.size(), 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     const double speed = particles.velocity.col(static_cast<Eigen::Index>(i)).norm();
-    margin_[i] = particles.fixed[i] != 0 ? 0.0 : std::min(cap, rest + lookahead_ * speed);
+    margin_[i] = particles.fixed[i] != 0 ? 0.0 : std::min(cap, rest + tau * speed);
     double& largest = class_margin[static_cast<std::size_t>(particles.class_index[i])];
     largest = std::max(largest, margin_[i]);
   }

@@ -12,6 +12,12 @@
 //    spheres starting at rest). Listing by the resting skin alone while
 //    rebuilding by the grown margins misses touching pairs and fails it.
 //  - The lookahead rebuilds the list of a gas less often than one skin does.
+//  - The lookahead's cost balance: a cubic lattice of equal spheres 0.01 d
+//    apart (6 partners within one skin each, 5 in the top and bottom layers),
+//    all moving at v, gets margins skin / 2 + v sqrt(25 d dt / (n v)), n the
+//    mean partner count, to 1e-12 (a partner miscounted by one,
+//    or K off by 4 %, fails it); the same spheres spread 3 d apart (no partner)
+//    keep the longest lookahead; before any step (dt = 0) the longest too.
 //  - A settled bidisperse bed: the force on the fixed bottom equals the weight
 //    of the grains within 1e-3, and the largest overlap stays below 1e-3 d at the
 //    rigid-grain stiffness k_n = 1e4 P_max d.
@@ -164,6 +170,36 @@ TEST(NeighbourSearch, TheLookaheadRebuildsLessOften) {
   EXPECT_LT(grown, one_skin / 2) << "one skin: " << one_skin << " rebuilds, margins grown over 400 steps: " << grown;
 }
 
+// A periodic cubic lattice of 6 x 6 x 6 spheres of diameter d, `spacing` apart
+// centre to centre, all moving at `speed` along x; its list (lookahead at
+// most 150 dt) built twice at step `build_step` (the second build counts the
+// partners on the first).
+std::vector<double> latticeMargins(double spacing, double speed, double dt, double build_step) {
+  const double d = test::kDiameter, skin = 0.05 * d;
+  Particles lattice;
+  lattice.box = {6.0 * spacing, 6.0 * spacing};
+  const int grains = lattice.addClass({"grains", d, test::kDensity, false});
+  for (int k = 0; k < 6; ++k)
+    for (int j = 0; j < 6; ++j)
+      for (int i = 0; i < 6; ++i)
+        lattice.add(grains, spacing * Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5), Eigen::Vector3d(speed, 0.0, 0.0));
+  NeighbourList list(skin, 150.0 * dt, 1);
+  list.update(lattice, build_step, true);
+  list.update(lattice, build_step, true);
+  return list.margins();
+}
+
+TEST(NeighbourSearch, TheLookaheadBalancesRebuildsAgainstPairs) {
+  const double d = test::kDiameter, rest = 0.025 * d, speed = 1.0, dt = 1.0e-6;
+  const double partners = (4.0 * 6.0 + 2.0 * 5.0) / 6.0;  // the top and bottom layers (open z) have 5
+  const double balanced = std::sqrt(25.0 * d * dt / (partners * speed));
+  ASSERT_LT(balanced, 150.0 * dt);  // the balance is what sets the lookahead here
+  for (const double margin : latticeMargins(1.01 * d, speed, dt, dt)) EXPECT_NEAR(margin, rest + balanced * speed, 1e-12 * d);
+  for (const double margin : latticeMargins(3.0 * d, speed, dt, dt)) EXPECT_NEAR(margin, rest + 150.0 * dt * speed, 1e-12 * d);
+  for (const double margin : latticeMargins(1.01 * d, speed, dt, 0.0))
+    EXPECT_NEAR(margin, rest + 150.0 * dt * speed, 1e-12 * d);
+}
+
 TEST(SettledBed, BottomCarriesTheWeightWithSmallOverlaps) {
   Particles bed;
   bed.box = {0.03, 0.03};
@@ -205,7 +241,7 @@ ContactPairs listOnThreads(int threads) {
   std::mt19937_64 generator(13);
   Particles gas = test::randomGas(400, 2.0, 4, 0.0437, 0.05, 1.0, generator);
   NeighbourList list(0.3 * test::kDiameter, 0.0, 1);
-  list.update(gas, true);
+  list.update(gas, 0.0, true);
   omp_set_num_threads(1);
   return list.pairs();
 }

@@ -28,7 +28,7 @@ struct KernelScene {
 // overlap, with random velocities, spins and tangential springs.
 void prepareScene(KernelScene& scene, std::mt19937_64& generator) {
   scene.particles = test::randomGas(400, 2.0, 4, 0.04, 0.03, 0.1, generator);
-  scene.neighbours.update(scene.particles, true);
+  scene.neighbours.update(scene.particles, 0.0, true);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const auto random = [&](double scale) -> Eigen::Vector3d {
     return scale * Eigen::Vector3d(unit(generator), unit(generator), unit(generator));

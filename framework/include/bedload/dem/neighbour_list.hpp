@@ -10,8 +10,19 @@
 // |v_i| its speed at the rebuild: the few fast grains of a flowing bed get the
 // margin they need for about tau, the bed under them a thin one, so that the
 // list is rebuilt less often and holds fewer pairs than one skin for all
-// would give (tau = 0: that single skin). A fixed sphere never moves: its
-// margin is 0. Which pairs touch never depends on the margins.
+// would give (tau = 0: that single skin). tau is chosen at each rebuild, at
+// most the given lookahead, by balancing the two costs per step: rebuilding
+// (about N / T, the list rebuilt every T = tau / dt steps) against the pairs
+// the margins add (about sum_i n_i tau |v_i| / d_min, n_i the partners of i
+// within one skin, so a grain in a dense flow weighs more than one in flight).
+// Their sum is least at
+//     tau = sqrt(K N d_min dt / sum_i n_i |v_i|),   K = 25,
+// N the mobile spheres, K the cost of a rebuild per sphere in listed pairs
+// per step, fitted to the best fixed lookahead on three scenes (a flowing
+// bidisperse bed: 150 steps, the model 152; a monodisperse one: 135; a dense
+// dry flow on an incline, every grain moving: 40, the model 40). A fixed
+// sphere never moves: its margin is 0. Which pairs touch never depends on the
+// margins.
 //
 // Cells: edge h = 2 r_min + 2 m_99, m_99 the 99th percentile of the mobile
 // spheres' margins (the skin when tau = 0), fitted to the box (L / floor(L / h),
@@ -51,8 +62,8 @@ namespace bedload {
 class BEDLOAD_API NeighbourList {
  public:
   // `skin`: the Verlet skin of a pair of resting spheres (m); `lookahead`: the
-  // time tau a sphere's margin grows with its speed over (s; 0: one skin for
-  // all); `history_size`: doubles of contact-law history per pair (ContactLaw::historySize()).
+  // longest time tau a sphere's margin grows with its speed over (s; 0: one skin
+  // for all); `history_size`: doubles of contact-law history per pair (ContactLaw::historySize()).
   NeighbourList(double skin, double lookahead, int history_size)
       : skin_(skin), lookahead_(lookahead), history_size_(history_size), pairs_(history_size), walls_(history_size),
         next_pairs_(history_size) {}
@@ -60,8 +71,9 @@ class BEDLOAD_API NeighbourList {
   // Throws std::invalid_argument when the box is too small for the minimum image.
   void checkScene(const Particles& particles) const;
   // Rebuilds if needed (or if `force`); wraps positions into the box when it does.
-  // Returns true when the list was rebuilt.
-  bool update(Particles& particles, bool force = false);
+  // `time_step`: the step of the coming steps (s; the lookahead's cost balance;
+  // 0 before any step: the longest lookahead). Returns true when the list was rebuilt.
+  bool update(Particles& particles, double time_step, bool force = false);
 
   ContactPairs& pairs() { return pairs_; }
   const ContactPairs& pairs() const { return pairs_; }
@@ -72,6 +84,8 @@ class BEDLOAD_API NeighbourList {
   // The largest margin a sphere of this scene can get (m).
   double largestMargin(const Particles& particles) const;
   std::int64_t rebuildCount() const { return rebuilds_; }
+  // m_i of each particle, from the last rebuild (m).
+  const std::vector<double>& margins() const { return margin_; }
   // Bytes held by the pair and wall lists (with their history), the cells and the reference positions.
   std::size_t memoryBytes() const;
   // Checkpoint: the lists with their history, the positions of the last build
@@ -83,8 +97,10 @@ class BEDLOAD_API NeighbourList {
 
  private:
   bool needsRebuild(const Particles& particles) const;
-  void rebuild(Particles& particles);
-  void assignMargins(const Particles& particles);
+  void rebuild(Particles& particles, double time_step);
+  std::vector<std::int32_t> nearNeighbourCounts(const Particles& particles, double gap) const;
+  double costBalancedLookahead(const Particles& particles, double time_step) const;
+  void assignMargins(const Particles& particles, double time_step);
   double typicalMargin(const Particles& particles) const;
   void buildCells(const Particles& particles);
   void orderCellsByKey(const Particles& particles);
