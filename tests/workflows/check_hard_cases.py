@@ -5,7 +5,13 @@ particle (the count of each class and each radius exactly as placed, so the
 volume exactly), keep the largest overlap of any step below 1 % of the
 smaller diameter of the pair that overlaps (what the rigid-grain limit is
 about: two 6 mm grains overlapping by 0.06 mm are at 1 % of their own size,
-though at 2 % of a 3 mm grain's), and (above threshold) transport grains.
+though at 2 % of a 3 mm grain's), and (above threshold) transport grains: the
+Q_s* series over the last 0.1 s reaches the case's flowing value. The runs
+end in the transient, where Q_s* still rises several-fold within the
+averaging window (size_ratio_4: about 0.07 at 1.3 s, 0.26-0.28 at 1.5 s), so
+its mean over the window falls on either side of a threshold with the
+rounding (0.076 with the grains' own Verlet margins, 0.082 with one skin of
+0.5 d_s); a case below threshold stays near 1e-3.
 
 usage: check_hard_cases.py BEDLOAD WORKFLOW_DIR CASE   (CASE: one of CASES below)"""
 import json
@@ -20,7 +26,7 @@ from pathlib import Path
 import h5py
 import numpy as np
 
-CASES = {  # name -> (settings, smallest Q_s* of a flowing case, or None near threshold)
+CASES = {  # name -> (settings, smallest late Q_s* of a flowing case, or None near threshold)
     # The fluid starts at rest and needs 1 to 2 s to carry the grains (Q_s* still grows at the end).
     # Grains landing at ~0.5 m/s overlap by v / omega: at the shipped k_n / (P_max d) = 1e4 the
     # largest overlap reached 1.02 % of the pair's smaller diameter (at 0.2 t_c, skin 0.5); the
@@ -83,16 +89,20 @@ def main():
             problems.append(f"largest overlap {summary['max_overlap_ratio']:.4f} of the pair's smaller diameter >= "
                             f"{MAX_OVERLAP_OF_PAIR_DIAMETER}")
         qs_star = summary.get("qs_star", float("nan"))
-        if not np.isfinite(qs_star) or qs_star < 0 or (smallest_qs_star is not None and qs_star < smallest_qs_star):
-            problems.append(f"Q_s* = {qs_star} (a flowing case needs >= {smallest_qs_star})")
         with h5py.File(out / "profiles.h5", "r") as h5:
             t, series = h5["series/t"][()], h5["series/qs_star"][()]
+        late_qs_star = float(series[t >= t[-1] - 0.1].mean())
+        if not np.isfinite(qs_star) or qs_star < 0:
+            problems.append(f"Q_s* = {qs_star}")
+        if smallest_qs_star is not None and not late_qs_star >= smallest_qs_star:
+            problems.append(f"Q_s* over the last 0.1 s = {late_qs_star:.4g} (a flowing case reaches {smallest_qs_star})")
         print("Q_s*(t): " + ", ".join(f"{a:.2f} s: {b:.3g}" for a, b in zip(t[:: max(1, len(t) // 8)], series[:: max(1, len(t) // 8)])))
         z = final["position"][mobile, 2]
         print(f"{case}: {summary['n_particles']} mobile spheres, {summary['steps']} steps in {wall:.0f} s "
               f"({summary['particle_steps_per_second']:.3g} particle-steps/s); status {summary['status']}; "
               f"per class {counts} = placed; mobile volume {volume:.6g} m^3 kept; largest overlap {overlap:.4f} d_small "
               f"({summary['max_overlap_ratio']:.4f} of the pair's smaller d); Q_s* = {qs_star:.4g} "
+              f"(last 0.1 s: {late_qs_star:.3g}) "
               f"+- {summary.get('qs_star_stderr', float('nan')):.2g}; theta_reynolds {summary.get('theta_reynolds', 0):.3g}; "
               f"grains between z = {z.min():.4g} and {z.max():.4g} m (h_w = {summary['h_w']:.4g} m)")
         if problems:
