@@ -71,10 +71,7 @@ DemStage::DemStage(const ParamSet& params)
 void DemStage::connected() {
   particles_ = &writableInput<Particles>("particles");
   if (particles_->classes.empty()) throw std::invalid_argument("the particle source states no particle classes");
-  double smallest_diameter = std::numeric_limits<double>::infinity();
-  for (const auto& particle_class : particles_->classes)
-    smallest_diameter = std::min(smallest_diameter, particle_class.diameter);
-  settings_.skin = skin_ratio_ * smallest_diameter;
+  settings_.skin = skin_ratio_ * particles_->smallestDiameter();
   law_->prepare(*particles_);
   for (const auto& [constant, value] : law_->resolvedConstants())
     log().info("contact law '{}': {} = {:.6g} (from the scene)", law_->name(), constant, value);

@@ -63,6 +63,12 @@ std::size_t Particles::mobileCount() const {
   return count;
 }
 
+double Particles::smallestDiameter() const {
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const auto& particle_class : classes) smallest = std::min(smallest, particle_class.diameter);
+  return smallest;
+}
+
 double Particles::kineticEnergy() const {
   double energy = 0.0;
   for (std::size_t i = 0; i < size(); ++i) {

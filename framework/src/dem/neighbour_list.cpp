@@ -19,12 +19,6 @@ namespace {
 // a rebuild per sphere against a listed pair per step, fitted on three scenes.
 constexpr double kRebuildToPairCost = 25.0;
 
-double smallestDiameter(const Particles& particles) {
-  double smallest = std::numeric_limits<double>::infinity();
-  for (const auto& particle_class : particles.classes) smallest = std::min(smallest, particle_class.diameter);
-  return smallest;
-}
-
 // The offsets of entries grouped by key in ascending order (keys in [0, keys)):
 // the entries of key k are [start[k], start[k + 1]). For a list grouped by
 // first sphere, the pairs of each sphere; for the particles by cell, the
@@ -158,7 +152,7 @@ double NeighbourList::largestMargin(const Particles& particles) const {
   double max_radius = 0.0;
   for (const auto& particle_class : particles.classes) max_radius = std::max(max_radius, 0.5 * particle_class.diameter);
   const double box_room = 0.9 * (0.25 * std::min(particles.box.length_x, particles.box.length_y) - max_radius);
-  return std::max(0.5 * skin_, std::min(smallestDiameter(particles), box_room));
+  return std::max(0.5 * skin_, std::min(particles.smallestDiameter(), box_room));
 }
 
 void NeighbourList::checkScene(const Particles& particles) const {
@@ -217,38 +211,29 @@ void NeighbourList::rebuild(Particles& particles, double time_step) {
   ++rebuilds_;
 }
 
-// Per particle, how many partners of the current list lie within a gap of `gap` (m).
-std::vector<std::int32_t> NeighbourList::nearNeighbourCounts(const Particles& p, double gap) const {
-  std::vector<std::int32_t> count(p.size(), 0);
-  const double lx = p.box.length_x, ly = p.box.length_y;
-  for (std::size_t c = 0; c < pairs_.size(); ++c) {
-    const auto i = pairs_.first[c], j = pairs_.second[c];
-    const Eigen::Vector3d shift(pairs_.shift_x[c] * lx, pairs_.shift_y[c] * ly, 0.0);
-    const double reach = p.radius[static_cast<std::size_t>(i)] + p.radius[static_cast<std::size_t>(j)] + gap;
-    if ((p.position.col(j) + shift - p.position.col(i)).squaredNorm() >= reach * reach) continue;
-    ++count[static_cast<std::size_t>(i)];
-    ++count[static_cast<std::size_t>(j)];
-  }
-  return count;
-}
-
 // tau = min(lookahead, sqrt(K N d_min dt / sum_i n_i |v_i|)) over the mobile
 // spheres, n_i the partners of i within a gap of one skin on the list being
 // replaced (every such pair is on it: each mobile margin is at least half the
-// skin). The longest lookahead before any step (dt = 0) or with no sphere in
-// motion.
-double NeighbourList::costBalancedLookahead(const Particles& particles, double time_step) const {
+// skin), summed pair by pair. The longest lookahead before any step (dt = 0)
+// or with no sphere in motion.
+double NeighbourList::costBalancedLookahead(const Particles& p, double time_step) const {
   if (lookahead_ <= 0.0 || time_step <= 0.0) return lookahead_;
-  const std::vector<std::int32_t> near = nearNeighbourCounts(particles, skin_);
-  double mobile = 0.0, crowded_speed = 0.0;
-  for (std::size_t i = 0; i < particles.size(); ++i) {
-    if (particles.fixed[i] != 0) continue;
-    mobile += 1.0;
-    crowded_speed += near[i] * particles.velocity.col(static_cast<Eigen::Index>(i)).norm();
+  const auto mobileSpeed = [&](std::int32_t i) {
+    const auto k = static_cast<std::size_t>(i);
+    return p.fixed[k] != 0 ? 0.0 : p.velocity.col(static_cast<Eigen::Index>(k)).norm();
+  };
+  const double lx = p.box.length_x, ly = p.box.length_y;
+  double crowded_speed = 0.0;
+  for (std::size_t c = 0; c < pairs_.size(); ++c) {
+    const auto i = pairs_.first[c], j = pairs_.second[c];
+    const Eigen::Vector3d shift(pairs_.shift_x[c] * lx, pairs_.shift_y[c] * ly, 0.0);
+    const double reach = p.radius[static_cast<std::size_t>(i)] + p.radius[static_cast<std::size_t>(j)] + skin_;
+    if ((p.position.col(j) + shift - p.position.col(i)).squaredNorm() < reach * reach)
+      crowded_speed += mobileSpeed(i) + mobileSpeed(j);
   }
   if (crowded_speed <= 0.0) return lookahead_;
-  const double balanced = std::sqrt(kRebuildToPairCost * mobile * smallestDiameter(particles) * time_step / crowded_speed);
-  return std::min(lookahead_, balanced);
+  const double mobile = static_cast<double>(p.mobileCount());
+  return std::min(lookahead_, std::sqrt(kRebuildToPairCost * mobile * p.smallestDiameter() * time_step / crowded_speed));
 }
 
 // m_i = min(skin / 2 + tau |v_i|, m_max) for a mobile sphere (tau from

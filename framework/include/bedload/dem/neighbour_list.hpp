@@ -98,7 +98,6 @@ class BEDLOAD_API NeighbourList {
  private:
   bool needsRebuild(const Particles& particles) const;
   void rebuild(Particles& particles, double time_step);
-  std::vector<std::int32_t> nearNeighbourCounts(const Particles& particles, double gap) const;
   double costBalancedLookahead(const Particles& particles, double time_step) const;
   void assignMargins(const Particles& particles, double time_step);
   double typicalMargin(const Particles& particles) const;
