@@ -69,6 +69,12 @@ double Particles::smallestDiameter() const {
   return smallest;
 }
 
+double Particles::largestDiameter() const {
+  double largest = 0.0;
+  for (const auto& particle_class : classes) largest = std::max(largest, particle_class.diameter);
+  return largest;
+}
+
 double Particles::kineticEnergy() const {
   double energy = 0.0;
   for (std::size_t i = 0; i < size(); ++i) {

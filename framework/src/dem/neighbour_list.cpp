@@ -149,15 +149,13 @@ void sortByRadius(const std::vector<double>& radius, std::vector<std::int32_t>& 
 // needs L > 2 (2 r_max + 2 m_max)); never less than half the skin.
 double NeighbourList::largestMargin(const Particles& particles) const {
   if (lookahead_ <= 0.0) return 0.5 * skin_;
-  double max_radius = 0.0;
-  for (const auto& particle_class : particles.classes) max_radius = std::max(max_radius, 0.5 * particle_class.diameter);
+  const double max_radius = 0.5 * particles.largestDiameter();
   const double box_room = 0.9 * (0.25 * std::min(particles.box.length_x, particles.box.length_y) - max_radius);
   return std::max(0.5 * skin_, std::min(particles.smallestDiameter(), box_room));
 }
 
 void NeighbourList::checkScene(const Particles& particles) const {
-  double max_radius = 0.0;
-  for (const auto& particle_class : particles.classes) max_radius = std::max(max_radius, 0.5 * particle_class.diameter);
+  const double max_radius = 0.5 * particles.largestDiameter();
   const double cutoff = 2.0 * (max_radius + largestMargin(particles));
   for (const auto& [name, length] : {std::pair{"x", particles.box.length_x}, std::pair{"y", particles.box.length_y}}) {
     if (!(length > 2.0 * cutoff))

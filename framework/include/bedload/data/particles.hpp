@@ -82,6 +82,8 @@ class BEDLOAD_API Particles : public PortData {
   std::size_t mobileCount() const;
   // The smallest diameter of the classes (m; infinity without classes).
   double smallestDiameter() const;
+  // The largest diameter of the classes (m; 0 without classes).
+  double largestDiameter() const;
   int addClass(ParticleClass particle_class);
   // Appends a sphere of class `class_index` without spin; returns its index. Ids are 0, 1, 2, ...
   std::size_t add(int class_index, const Eigen::Vector3d& position,
