@@ -23,16 +23,23 @@ using Clock = std::chrono::steady_clock;
 constexpr double kTouchingPairWork = 5.0;  // see the header
 double seconds(Clock::duration duration) { return std::chrono::duration<double>(duration).count(); }
 
-// body(first, count) on one contiguous block of particles per thread, so that
-// the block's array expressions vectorise; elementwise, so any thread count
-// gives the same values. True when the body returned true on any block.
+// Particles per tile: the dozen arrays a step's passes read and write stay in
+// the core's L2 cache from one pass to the next over a tile (12 KB each).
+constexpr Eigen::Index kTileColumns = 512;
+
+// body(first, count) on one contiguous block of particles per thread, tile by
+// tile, so that the block's array expressions vectorise and each array comes
+// from memory once per step; elementwise, so any thread count gives the same
+// values. True when the body returned true on any tile.
 template <class Body>
 bool anyOfBlocks(Eigen::Index n, Body&& body) {
   bool any = false;
 #pragma omp parallel reduction(|| : any)
   {
     const ItemRange share = threadShare(static_cast<std::size_t>(n));
-    any = body(static_cast<Eigen::Index>(share.begin), static_cast<Eigen::Index>(share.size()));
+    const auto end = static_cast<Eigen::Index>(share.end);
+    for (auto first = static_cast<Eigen::Index>(share.begin); first < end; first += kTileColumns)
+      any = body(first, std::min(kTileColumns, end - first)) || any;
   }
   return any;
 }
@@ -45,18 +52,31 @@ void forEachBlock(Eigen::Index n, Body&& body) {
   });
 }
 
+// A tile's 1/m and 1/I, each repeated for x, y and z, so that the kicks run
+// over the interleaved 3 x N arrays as flat ones (without the shuffles that a
+// per-particle factor costs).
+struct TileInverses {
+  alignas(64) double mass[3 * kTileColumns];
+  alignas(64) double inertia[3 * kTileColumns];
+
+  TileInverses(const Particles& p, Eigen::Index first, Eigen::Index count) {
+    for (Eigen::Index i = 0; i < count; ++i)
+      for (Eigen::Index a = 0; a < 3; ++a) {
+        mass[3 * i + a] = p.inverse_mass[static_cast<std::size_t>(first + i)];
+        inertia[3 * i + a] = p.inverse_inertia[static_cast<std::size_t>(first + i)];
+      }
+  }
+};
+
 // Columns [first, first + count): out = base + scale * vectors / (mass or
-// inertia), as a plain loop over the interleaved x, y, z (GCC vectorises it;
-// Eigen's rowwise product of the 3 x N blocks it did not).
+// inertia), the inverse given per axis from the tile's first column.
 void kick(Eigen::Matrix3Xd& out, const Eigen::Matrix3Xd& base, double scale, const Eigen::Matrix3Xd& vectors,
-          const std::vector<double>& inverse, Eigen::Index first, Eigen::Index count) {
+          const double* inverse_per_axis, Eigen::Index first, Eigen::Index count) {
   double* const o = out.data() + 3 * first;
   const double* const b = base.data() + 3 * first;
   const double* const v = vectors.data() + 3 * first;
-  const double* const w = inverse.data() + first;
 #pragma omp simd
-  for (Eigen::Index i = 0; i < count; ++i)
-    for (Eigen::Index a = 0; a < 3; ++a) o[3 * i + a] = b[3 * i + a] + scale * (v[3 * i + a] * w[i]);
+  for (Eigen::Index k = 0; k < 3 * count; ++k) o[k] = b[k] + scale * (v[k] * inverse_per_axis[k]);
 }
 
 // Whether columns [first, first + count) of every array are finite, in one
@@ -153,11 +173,12 @@ bool DemEngine::advance(double dt) {
                                              &p.external_torque};
   return !anyOfBlocks(p.position.cols(), [&](Eigen::Index b, Eigen::Index m) {
     if (!finiteColumns(checked, b, m)) return true;
-    kick(half_velocity_, p.velocity, half_dt, p.force, p.inverse_mass, b, m);
-    kick(half_angular_velocity_, p.angular_velocity, half_dt, p.torque, p.inverse_inertia, b, m);
+    const TileInverses inverse(p, b, m);
+    kick(half_velocity_, p.velocity, half_dt, p.force, inverse.mass, b, m);
+    kick(half_angular_velocity_, p.angular_velocity, half_dt, p.torque, inverse.inertia, b, m);
     p.position.middleCols(b, m) += dt * half_velocity_.middleCols(b, m);
-    kick(p.velocity, half_velocity_, half_dt, p.force, p.inverse_mass, b, m);
-    kick(p.angular_velocity, half_angular_velocity_, half_dt, p.torque, p.inverse_inertia, b, m);
+    kick(p.velocity, half_velocity_, half_dt, p.force, inverse.mass, b, m);
+    kick(p.angular_velocity, half_angular_velocity_, half_dt, p.torque, inverse.inertia, b, m);
     startForces(b, m);
     return false;
   });
@@ -295,8 +316,9 @@ bool DemEngine::finishStep(double dt) {
   takeBaseForces();
   return anyOfBlocks(p.position.cols(), [&](Eigen::Index b, Eigen::Index m) {
     addOtherBlocks(b, m);
-    kick(p.velocity, half_velocity_, half_dt, p.force, p.inverse_mass, b, m);
-    kick(p.angular_velocity, half_angular_velocity_, half_dt, p.torque, p.inverse_inertia, b, m);
+    const TileInverses inverse(p, b, m);
+    kick(p.velocity, half_velocity_, half_dt, p.force, inverse.mass, b, m);
+    kick(p.angular_velocity, half_angular_velocity_, half_dt, p.torque, inverse.inertia, b, m);
     return !finiteColumns(state, b, m) || anyBeyondLimits(b, m, dt);
   });
 }
