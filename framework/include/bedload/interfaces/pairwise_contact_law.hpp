@@ -61,6 +61,13 @@
 #include <string>
 #include <vector>
 
+#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__)
+#include <immintrin.h>
+#define BEDLOAD_AVX512_LISTING 1
+#else
+#define BEDLOAD_AVX512_LISTING 0
+#endif
+
 #include "bedload/core/vec3.hpp"
 #include "bedload/interfaces/contact_law.hpp"
 
@@ -151,7 +158,7 @@ class PairwiseContactLaw : public ContactLaw {
     PairBatch batch;
     for (std::size_t first = begin; first < end; first += kBatch) {
       const std::size_t count = std::min(kBatch, end - first);
-      const std::size_t touching = listTouching(state.particles, pairs, first, count, batch);
+      const std::size_t touching = listTouchingPairs(state.particles, pairs, first, count, batch);
       touchingForces(state, pairs, first, touching, batch);
       addToParticles(pairs, first, touching, batch, out, stats);
     }
@@ -205,23 +212,25 @@ class PairwiseContactLaw : public ContactLaw {
   static constexpr std::size_t kLanes = 8;  // doubles in a 512-bit vector: lanes are padded to a multiple
   static constexpr int kHistoryRows = Law::history_size > 0 ? Law::history_size : 1;
 
-  // A batch's scratch, on the stack: per pair of the batch its branch vector,
-  // |b|^2 and r_i + r_j; per touching contact (lane) its offset in the batch,
+  // A batch's scratch, on the stack, per touching contact (lane): its offset in
+  // the batch, its particles, branch vector, |b|^2 and r_i + r_j (listed
+  // contiguously, so that the force pass loads them without gathers), then
   // the force on i, the torques on i and j, the new history, delta,
   // delta / min(d_i, d_j) and the stored energy.
   struct PairBatch {
+    alignas(64) std::int32_t offset[kBatch], i[kBatch], j[kBatch];
     alignas(64) double bx[kBatch], by[kBatch], bz[kBatch], distance_squared[kBatch], reach[kBatch];
-    alignas(64) std::int32_t offset[kBatch];
     alignas(64) double fx[kBatch], fy[kBatch], fz[kBatch];
     alignas(64) double tix[kBatch], tiy[kBatch], tiz[kBatch], tjx[kBatch], tjy[kBatch], tjz[kBatch];
     alignas(64) double history[kHistoryRows][kBatch];
     alignas(64) double overlap[kBatch], overlap_ratio[kBatch], energy[kBatch];
   };
 
-  // Pairs [first, first + count): b = x_j + shift - x_i, |b|^2 and r_i + r_j
-  // into the batch, and the offsets of the touching ones (delta = 0 counts: a
-  // dashpot acts from first contact), listed without a branch (which pair
-  // touches is unpredictable). A pair that has just separated has its history
+  // Pairs [first, first + count): the touching ones (delta = 0 counts: a
+  // dashpot acts from first contact) into the batch's lanes with their offset,
+  // particles, b = x_j + shift - x_i, |b|^2 and r_i + r_j, listed without a
+  // branch (which pair touches is unpredictable: every pair is written at the
+  // next free lane, which only a touching one keeps). A pair that has just separated has its history
   // and force cleared (the rare branch). Scalar: with gathers for the
   // positions this loop was slower. Returns the count touching.
   static std::size_t listTouching(const Particles& p, ContactPairs& pairs, std::size_t first, std::size_t count,
@@ -235,22 +244,81 @@ class PairwiseContactLaw : public ContactLaw {
       const std::ptrdiff_t i = pairs.first[c], j = pairs.second[c];
       const Vec3 branch = Vec3::at(x, j) + Vec3{pairs.shift_x[c] * lx, pairs.shift_y[c] * ly, 0.0} - Vec3::at(x, i);
       const double distance_squared = squaredNorm(branch), reach = radius[i] + radius[j];
-      batch.bx[k] = branch.x;
-      batch.by[k] = branch.y;
-      batch.bz[k] = branch.z;
-      batch.distance_squared[k] = distance_squared;
-      batch.reach[k] = reach;
-      const bool touches = distance_squared <= reach * reach;
       batch.offset[touching] = static_cast<std::int32_t>(k);
+      batch.i[touching] = static_cast<std::int32_t>(i);
+      batch.j[touching] = static_cast<std::int32_t>(j);
+      batch.bx[touching] = branch.x;
+      batch.by[touching] = branch.y;
+      batch.bz[touching] = branch.z;
+      batch.distance_squared[touching] = distance_squared;
+      batch.reach[touching] = reach;
+      const bool touches = distance_squared <= reach * reach;
       touching += touches ? 1 : 0;
       const bool separated = !touches & (pairs.loaded[c] != 0);
       pairs.loaded[c] = touches ? 1 : 0;
-      if (separated) {
-        pairs.history.col(static_cast<Eigen::Index>(c)).setZero();
-        pairs.force.col(static_cast<Eigen::Index>(c)).setZero();
-      }
+      if (separated) clearPair(pairs, c);
     }
     return touching;
+  }
+
+#if BEDLOAD_AVX512_LISTING
+  // listTouching on 8 pairs per instruction (AVX-512F/VL/BW): the positions
+  // and radii gathered, the touching lanes compressed into the batch. Its
+  // arithmetic is the scalar loop's as GCC 12 compiles it, operation for
+  // operation (b_x, b_y with one fused multiply-add each, |b|^2 as
+  // fma(b_z, b_z, fma(b_x, b_x, b_y b_y))), so both give the same bits.
+  static std::size_t listTouchingPairs(const Particles& p, ContactPairs& pairs, std::size_t first, std::size_t count,
+                                       PairBatch& batch) {
+    const double* x = p.position.data();
+    const double* radius = p.radius.data();
+    const __m512d lx = _mm512_set1_pd(p.box.length_x), ly = _mm512_set1_pd(p.box.length_y);
+    const __m256i lane_index = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    std::size_t touching = 0;
+    for (std::size_t k = 0; k < count; k += 8) {
+      const std::size_t c = first + k;
+      const auto valid = static_cast<__mmask8>(count - k >= 8 ? 0xFF : (1u << (count - k)) - 1u);
+      const __m256i i = _mm256_maskz_loadu_epi32(valid, pairs.first.data() + c);
+      const __m256i j = _mm256_maskz_loadu_epi32(valid, pairs.second.data() + c);
+      const __m256i i3 = _mm256_add_epi32(_mm256_slli_epi32(i, 1), i), j3 = _mm256_add_epi32(_mm256_slli_epi32(j, 1), j);
+      const __m512d sx = _mm512_cvtepi32_pd(_mm256_cvtepi8_epi32(_mm_maskz_loadu_epi8(valid, pairs.shift_x.data() + c)));
+      const __m512d sy = _mm512_cvtepi32_pd(_mm256_cvtepi8_epi32(_mm_maskz_loadu_epi8(valid, pairs.shift_y.data() + c)));
+      const __m512d bx = _mm512_sub_pd(_mm512_fmadd_pd(sx, lx, _mm512_i32gather_pd(j3, x, 8)), _mm512_i32gather_pd(i3, x, 8));
+      const __m512d by =
+          _mm512_sub_pd(_mm512_fmadd_pd(sy, ly, _mm512_i32gather_pd(j3, x + 1, 8)), _mm512_i32gather_pd(i3, x + 1, 8));
+      const __m512d bz = _mm512_sub_pd(_mm512_i32gather_pd(j3, x + 2, 8), _mm512_i32gather_pd(i3, x + 2, 8));
+      const __m512d distance_squared = _mm512_fmadd_pd(bz, bz, _mm512_fmadd_pd(bx, bx, _mm512_mul_pd(by, by)));
+      const __m512d reach = _mm512_add_pd(_mm512_i32gather_pd(i, radius, 8), _mm512_i32gather_pd(j, radius, 8));
+      const __mmask8 touches =
+          _mm512_mask_cmp_pd_mask(valid, distance_squared, _mm512_mul_pd(reach, reach), _CMP_LE_OQ);
+      // Lanes [touching, touching + 8) are written; touching <= k keeps them inside the batch.
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(batch.offset + touching),
+                          _mm256_maskz_compress_epi32(touches, _mm256_add_epi32(lane_index, _mm256_set1_epi32(static_cast<int>(k)))));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(batch.i + touching), _mm256_maskz_compress_epi32(touches, i));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(batch.j + touching), _mm256_maskz_compress_epi32(touches, j));
+      _mm512_storeu_pd(batch.bx + touching, _mm512_maskz_compress_pd(touches, bx));
+      _mm512_storeu_pd(batch.by + touching, _mm512_maskz_compress_pd(touches, by));
+      _mm512_storeu_pd(batch.bz + touching, _mm512_maskz_compress_pd(touches, bz));
+      _mm512_storeu_pd(batch.distance_squared + touching, _mm512_maskz_compress_pd(touches, distance_squared));
+      _mm512_storeu_pd(batch.reach + touching, _mm512_maskz_compress_pd(touches, reach));
+      touching += static_cast<std::size_t>(__builtin_popcount(touches));
+      const __m128i was_loaded = _mm_maskz_loadu_epi8(valid, pairs.loaded.data() + c);
+      _mm_mask_storeu_epi8(pairs.loaded.data() + c, valid, _mm_maskz_set1_epi8(touches, 1));
+      unsigned separated = _mm_test_epi8_mask(was_loaded, was_loaded) & valid & ~static_cast<unsigned>(touches);
+      for (; separated != 0; separated &= separated - 1) clearPair(pairs, c + static_cast<std::size_t>(__builtin_ctz(separated)));
+    }
+    return touching;
+  }
+#else
+  static std::size_t listTouchingPairs(const Particles& p, ContactPairs& pairs, std::size_t first, std::size_t count,
+                                       PairBatch& batch) {
+    return listTouching(p, pairs, first, count, batch);
+  }
+#endif
+
+  // A pair that has just separated: no history, no force.
+  static void clearPair(ContactPairs& pairs, std::size_t c) {
+    pairs.history.col(static_cast<Eigen::Index>(c)).setZero();
+    pairs.force.col(static_cast<Eigen::Index>(c)).setZero();
   }
 
   // The forces of the batch's touching contacts, one per SIMD lane: reads the
@@ -260,7 +328,7 @@ class PairwiseContactLaw : public ContactLaw {
     if (touching == 0) return;
     // Lanes up to a multiple of kLanes repeat the last contact (results unused), so no scalar remainder runs.
     const std::size_t lanes = (touching + kLanes - 1) & ~(kLanes - 1);
-    for (std::size_t lane = touching; lane < lanes; ++lane) batch.offset[lane] = batch.offset[touching - 1];
+    for (std::size_t lane = touching; lane < lanes; ++lane) repeatLane(batch, touching - 1, lane);
     const Particles& p = state.particles;
     const double* radius = p.radius.data();
     const std::int32_t* class_index = p.class_index.data();
@@ -268,8 +336,6 @@ class PairwiseContactLaw : public ContactLaw {
     const double* w = state.angular_velocity.data();
     const double* step_v = state.half_step_velocity.data();
     const double* step_w = state.half_step_angular_velocity.data();
-    const std::int32_t* pair_i = pairs.first.data() + first;
-    const std::int32_t* pair_j = pairs.second.data() + first;
     const double* old_history = pairs.history.data() + Law::history_size * static_cast<std::ptrdiff_t>(first);
     const Constants* constants = pair_constants_.data();
     const double* inverse_min_diameter = pair_inverse_min_diameter_.data();
@@ -278,11 +344,11 @@ class PairwiseContactLaw : public ContactLaw {
 #pragma GCC ivdep  // lanes read the batch's pair arrays and write its lane arrays: no dependence between lanes
     for (std::size_t lane = 0; lane < lanes; ++lane) {
       const std::ptrdiff_t k = batch.offset[lane];
-      const std::ptrdiff_t i = pair_i[k], j = pair_j[k];
-      const double distance = std::sqrt(batch.distance_squared[k]);
+      const std::ptrdiff_t i = batch.i[lane], j = batch.j[lane];
+      const double distance = std::sqrt(batch.distance_squared[lane]);
       ContactPoint contact;
-      contact.normal = Vec3{batch.bx[k], batch.by[k], batch.bz[k]} / distance;
-      contact.overlap = batch.reach[k] - distance;
+      contact.normal = Vec3{batch.bx[lane], batch.by[lane], batch.bz[lane]} / distance;
+      contact.overlap = batch.reach[lane] - distance;
       const double arm_i = radius[i] - 0.5 * contact.overlap, arm_j = radius[j] - 0.5 * contact.overlap;
       contact.velocity = relativeVelocity(v, w, i, j, arm_i, arm_j, contact.normal);
       contact.step_velocity = relativeVelocity(step_v, step_w, i, j, arm_i, arm_j, contact.normal);
@@ -304,6 +370,18 @@ class PairwiseContactLaw : public ContactLaw {
       batch.overlap[lane] = contact.overlap;
       batch.overlap_ratio[lane] = contact.overlap * inverse_min_diameter[class_pair];
     }
+  }
+
+  // Lane `to` a copy of lane `from`'s contact (padding).
+  static void repeatLane(PairBatch& batch, std::size_t from, std::size_t to) {
+    batch.offset[to] = batch.offset[from];
+    batch.i[to] = batch.i[from];
+    batch.j[to] = batch.j[from];
+    batch.bx[to] = batch.bx[from];
+    batch.by[to] = batch.by[from];
+    batch.bz[to] = batch.bz[from];
+    batch.distance_squared[to] = batch.distance_squared[from];
+    batch.reach[to] = batch.reach[from];
   }
 
   // v_i - v_j + (a_i w_i + a_j w_j) x n, from arrays of 3-vectors.
