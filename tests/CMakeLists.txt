@@ -118,6 +118,9 @@ set_tests_properties(plugins.docs_up_to_date PROPERTIES LABELS plugins)
 add_test(NAME workflows.branch
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_branch.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows)
+add_test(NAME workflows.reorder
+         COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_reorder.py ${BEDLOAD_EXE}
+                 ${PROJECT_SOURCE_DIR}/workflows)
 add_test(NAME workflows.replicas
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_replicas.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows ${CMAKE_CURRENT_SOURCE_DIR}/workflows/campaigns)

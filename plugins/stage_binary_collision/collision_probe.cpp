@@ -17,16 +17,26 @@ ParamDecl CollisionProbe::validParams() {
 
 Ports CollisionProbe::ports() { return Ports().input<Particles>("particles", "sphere 0 and its partner"); }
 
+// The index of the sphere with this id (the DEM may reorder the spheres).
+Eigen::Index CollisionProbe::indexOf(std::int64_t id) const {
+  const auto& ids = particles_->id;
+  return static_cast<Eigen::Index>(std::find(ids.begin(), ids.end(), id) - ids.begin());
+}
+
 CollisionProbe::Geometry CollisionProbe::measure() const {
   const Particles& p = *particles_;
-  const Eigen::Vector3d x0 = p.position.col(0);
+  const Eigen::Index a = indexOf(0);
+  const Eigen::Vector3d x0 = p.position.col(a);
+  const double r0 = p.radius[static_cast<std::size_t>(a)];
   if (p.size() >= 2) {
-    const Eigen::Vector3d branch = p.position.col(1) - x0;
+    const Eigen::Index b = indexOf(1);
+    const Eigen::Vector3d branch = p.position.col(b) - x0;
     const double distance = branch.norm();
-    return {branch / distance, p.radius[0] + p.radius[1] - distance, p.velocity.col(0) - p.velocity.col(1)};
+    return {branch / distance, r0 + p.radius[static_cast<std::size_t>(b)] - distance,
+            p.velocity.col(a) - p.velocity.col(b)};
   }
   const Wall& wall = p.walls.at(0);
-  return {-wall.normal, p.radius[0] - (x0 - wall.point).dot(wall.normal), p.velocity.col(0)};
+  return {-wall.normal, r0 - (x0 - wall.point).dot(wall.normal), p.velocity.col(a)};
 }
 
 void CollisionProbe::initialize(RunContext& context) {
@@ -49,7 +59,7 @@ void CollisionProbe::execute(RunContext& context) {
   previous_overlap_ = geometry.overlap;
   previous_time_ = time;
   if (!start_time_ || end_time_) return;
-  const double normal_force = -particles_->force.col(0).dot(geometry.normal);
+  const double normal_force = -particles_->force.col(indexOf(0)).dot(geometry.normal);
   if (normal_force > 0.0) {
     before_last_force_ = last_force_;
     last_force_ = normal_force;
@@ -71,7 +81,7 @@ void CollisionProbe::finalize(RunContext& context) {
       geometry.relative_velocity - geometry.relative_velocity.dot(contact_normal_) * contact_normal_;
   summary["impact_normal_velocity"] = approach_speed_;
   summary["max_overlap"] = max_overlap_;
-  summary["rebound_angular_velocity"] = particles_->angular_velocity.col(0).norm();
+  summary["rebound_angular_velocity"] = particles_->angular_velocity.col(indexOf(0)).norm();
   summary["rebound_tangential_velocity"] = tangential.norm();
   if (const double impact = impact_tangential_.squaredNorm(); impact > 0.0)
     summary["rebound_tangential_ratio"] = tangential.dot(impact_tangential_) / impact;

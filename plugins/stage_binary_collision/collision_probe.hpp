@@ -1,5 +1,5 @@
-// collision_probe (post_processor): measures the collision of sphere 0 with
-// its partner (sphere 1, or wall 0) in a scene without gravity, every step.
+// collision_probe (post_processor): measures the collision of sphere id 0 with
+// its partner (sphere id 1, or wall 0) in a scene without gravity, every step.
 //   measured_restitution     = -(v_rel . n) after / (v_rel . n) before (centre velocities)
 //   contact_duration         = from the first overlap (overlap interpolated linearly
 //                              between steps) to the end of the contact force (the
@@ -41,6 +41,7 @@ class CollisionProbe : public Node {
     Eigen::Vector3d relative_velocity;
   };
   Geometry measure() const;
+  Eigen::Index indexOf(std::int64_t id) const;
 
   const Particles* particles_ = nullptr;
   double approach_speed_ = 0.0, max_overlap_ = 0.0;

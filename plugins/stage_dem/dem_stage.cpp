@@ -27,6 +27,10 @@ ParamDecl DemStage::validParams() {
                                          "pairs are listed depends on the skin, never which touch "
                                          "(docs/performance.md, \"Verlet margins\")")
       .unit("1").defaultValue(150.0).atLeast(0.0);
+  decl.addInt("reorder_interval", "rebuilds of the neighbour list between reorders of the grains along a "
+                                 "space-filling curve, so that neighbours sit close in memory (0: keep the order "
+                                 "they were made in; docs/performance.md, \"Grains in space order\")")
+      .unit("1").defaultValue(20).atLeast(0);
   decl.addDouble("time_step_fraction", "`time_step: auto` = this fraction of the smallest binary contact time")
       .unit("1").defaultValue(0.15).greaterThan(0.0).atMost(kStableContactTimeFraction);
   decl.addDouble("impact_velocity", "fastest normal impact speed the time step is sized for (laws whose contact time "
@@ -60,6 +64,7 @@ DemStage::DemStage(const ParamSet& params)
   settings_.gravity = slopeGravity(params.getDouble("gravity"), params.getDouble("slope"));
   settings_.max_overlap_ratio = params.getDouble("max_overlap_ratio");
   settings_.max_step_displacement_ratio = params.getDouble("max_step_displacement_ratio");
+  settings_.reorder_interval = params.getInt("reorder_interval");
   forward("particles", "particles");
   contacts_ = provide<ContactNetwork>("contacts");
   series_ = provide<TimeSeries>("series");

@@ -71,10 +71,26 @@ FluidForces::FluidForces(const ParamSet& params)
 void FluidForces::initialize(RunContext&) {
   particles_ = &writableInput<Particles>("particles");
   fluid_ = &input<FluidProfile>("fluid");
+  particles_->reorder_listeners.add([this](const ParticleOrder& order) { followReorder(order); });
   exchange_->area = particles_->box.area();
   const Eigen::Vector3d gravity = slopeGravity(gravity_, slope_);
   buoyancy_per_volume_ = full_buoyancy_ ? Eigen::Vector3d(-fluid_->density * gravity)
                                         : Eigen::Vector3d(0.0, 0.0, -fluid_->density * gravity.z());
+}
+
+// The DEM reordered the spheres: every per-sphere array in the new order (those
+// not sized yet stay empty), so that a sample in progress carries on unchanged.
+void FluidForces::followReorder(const ParticleOrder& order) {
+  const auto follow = [&](auto& values) {
+    if constexpr (requires { values.cols(); }) {
+      if (values.cols() == static_cast<Eigen::Index>(order.size())) permuteColumnsByOrder(values, order);
+    } else if (values.size() == order.size()) {
+      permuteByOrder(values, order);
+    }
+  };
+  follow(placement_), follow(sampled_height_), follow(speed_), follow(diameter_), follow(phi_);
+  follow(fluid_velocity_), follow(beta_), follow(held_momentum_), follow(wet_volume_), follow(seen_velocity_);
+  follow(owed_drag_), follow(eddy_velocity_), follow(eddy_expiry_), follow(eddy_draws_);
 }
 
 // Each sphere's place on the fluid grid (its volume inside the domain), and the cells' solid fraction.

@@ -103,6 +103,7 @@ class FluidForces : public Node {
   void depositInBlocks(Weight&& weight, std::vector<double>& out);
   template <class Weight>
   void depositShares(Weight&& weight, std::vector<double>& out);
+  void followReorder(const ParticleOrder& order);
   std::size_t centreCell(std::size_t i) const;
   ColumnIntegrals::Placement placeSphere(std::size_t i) const;
   double seenBy(const ColumnIntegrals::Moments& profile, std::size_t i) const;

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 #include "bedload/core/memory_bytes.hpp"
 #include "bedload/io/state_archive.hpp"
@@ -136,6 +137,19 @@ void Particles::saveState(const StateWriter& out) const {
 void Particles::restoreState(const StateReader& in) {
   in.expectLength("id", "particles", size());
   forEachArray(*this, [&in](const char* name, auto& values) { in.get(name, values); });
+}
+
+void Particles::reorder(const ParticleOrder& order) {
+  if (order.size() != size())
+    throw std::logic_error("Particles::reorder: an order of " + std::to_string(order.size()) + " for " +
+                           std::to_string(size()) + " particles");
+  forEachArray(*this, [&order](const char*, auto& values) {
+    if constexpr (requires { values.cols(); })
+      permuteColumnsByOrder(values, order);
+    else
+      permuteByOrder(values, order);
+  });
+  reorder_listeners.notify(order);
 }
 
 }  // namespace bedload

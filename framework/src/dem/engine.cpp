@@ -140,7 +140,10 @@ void DemEngine::step(double dt, std::int64_t step_index) {
   const auto start = Clock::now();
   if (!advance(dt)) checkFinite(step_index, "at the start of the step (set by another stage or restored)", true);
   const auto search_start = Clock::now();
-  if (neighbours_.update(particles_, dt)) cutPairBlocks();
+  if (neighbours_.update(particles_, dt)) {
+    if (settings_.reorder_interval > 0 && neighbours_.rebuildCount() % settings_.reorder_interval == 0) reorderInSpace();
+    cutPairBlocks();
+  }
   const auto search_end = Clock::now();
   evaluateContacts(dt);
   const auto forces_end = Clock::now();
@@ -182,6 +185,21 @@ bool DemEngine::advance(double dt) {
     startForces(b, m);
     return false;
   });
+}
+
+// Right after a rebuild (the list's cells are those of the current
+// positions): the particles, the neighbour list and the step's own arrays
+// (the half-step velocities, block 0's buffer, which holds m g + F_ext) in
+// space-filling order. The other blocks' buffers are zeroed where they write.
+void DemEngine::reorderInSpace() {
+  const ParticleOrder order = neighbours_.spatialOrder();
+  particles_.reorder(order);
+  neighbours_.followReorder(order);
+  permuteColumnsByOrder(half_velocity_, order);
+  permuteColumnsByOrder(half_angular_velocity_, order);
+  ContactAccumulator& base = thread_forces_.front();
+  permuteColumnsByOrder(base.force, order);
+  permuteColumnsByOrder(base.torque, order);
 }
 
 // Each block of the pair and wall lists into its own buffer (one block per

@@ -33,8 +33,9 @@ void groupStarts(const std::vector<std::int32_t>& key, std::size_t keys, std::ve
 // list held: the old list is grouped by first sphere (offsets `old_start`, see
 // groupStarts), and a sphere has a partner (a sphere, or a wall) once in a list
 // (one periodic image is in range). Particle indices are stable between
-// rebuilds (particles are only ever appended), so they key an entry as well as
-// ids would. The other entries keep the zero history they were listed with.
+// rebuilds (a reorder renames the old list's too, see followReorder), so they
+// key an entry as well as ids would. The other entries keep the zero history
+// they were listed with.
 void carryHistory(const std::vector<std::int32_t>& old_start, const std::vector<std::int32_t>& old_partner,
                   const Eigen::MatrixXd& old_history, const std::vector<std::int32_t>& first,
                   const std::vector<std::int32_t>& partner, Eigen::MatrixXd& history) {
@@ -63,19 +64,15 @@ std::vector<std::size_t> orderByFirst(const std::vector<std::int32_t>& first) {
   return order;
 }
 
-template <class T>
-void permute(std::vector<T>& values, const std::vector<std::size_t>& order) {
-  std::vector<T> permuted(order.size());
-  for (std::size_t c = 0; c < order.size(); ++c) permuted[c] = values[order[c]];
-  values = std::move(permuted);
-}
-
-template <class Matrix>
-void permuteColumns(Matrix& values, const std::vector<std::size_t>& order) {
-  Matrix permuted(values.rows(), static_cast<Eigen::Index>(order.size()));
-  for (std::size_t c = 0; c < order.size(); ++c)
-    permuted.col(static_cast<Eigen::Index>(c)) = values.col(static_cast<Eigen::Index>(order[c]));
-  values = std::move(permuted);
+// v's bits spread to every third bit (v < 2^21), for a Morton code.
+std::uint64_t spreadToThirdBits(std::uint64_t v) {
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffULL;
+  v = (v | v << 16) & 0x1f0000ff0000ffULL;
+  v = (v | v << 8) & 0x100f00f00f00f00fULL;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+  v = (v | v << 2) & 0x1249249249249249ULL;
+  return v;
 }
 
 int cellIndex(double coordinate, double origin, double edge, int count) {
@@ -514,17 +511,52 @@ void NeighbourList::restore(const StateReader& in) {
   rebuilds_ = in.getInt("rebuilds");
 }
 
+ParticleOrder NeighbourList::spatialOrder() const {
+  const CellGrid& g = grid_;
+  const std::size_t cells = g.start.empty() ? 0 : g.start.size() - 1;
+  std::vector<std::pair<std::uint64_t, std::int32_t>> by_code(cells);
+  for (std::size_t c = 0; c < cells; ++c) {
+    const auto cell = static_cast<std::uint64_t>(c), nx = static_cast<std::uint64_t>(g.nx),
+               ny = static_cast<std::uint64_t>(g.ny);
+    const std::uint64_t code = spreadToThirdBits(cell % nx) | spreadToThirdBits((cell / nx) % ny) << 1 |
+                               spreadToThirdBits(cell / (nx * ny)) << 2;
+    by_code[c] = {code, static_cast<std::int32_t>(c)};
+  }
+  std::sort(by_code.begin(), by_code.end());
+  ParticleOrder order;
+  order.reserve(g.members.size());
+  for (const auto& [code, cell] : by_code)
+    for (auto m = g.start[static_cast<std::size_t>(cell)]; m < g.start[static_cast<std::size_t>(cell) + 1]; ++m)
+      order.push_back(g.members[static_cast<std::size_t>(m)]);
+  return order;
+}
+
+void NeighbourList::followReorder(const ParticleOrder& order) {
+  std::vector<std::int32_t> new_index(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) new_index[static_cast<std::size_t>(order[k])] = static_cast<std::int32_t>(k);
+  const auto rename = [&](std::vector<std::int32_t>& indices) {
+    for (std::int32_t& i : indices) i = new_index[static_cast<std::size_t>(i)];
+  };
+  rename(pairs_.first), rename(pairs_.second), rename(walls_.particle), rename(grid_.members);
+  groupByFirst();
+  if (reference_position_.cols() == static_cast<Eigen::Index>(order.size()))
+    permuteColumnsByOrder(reference_position_, order);
+  if (margin_.size() == order.size()) permuteByOrder(margin_, order);
+  if (grid_.cell_of.size() == order.size()) permuteByOrder(grid_.cell_of, order);
+  grid_.by_radius.clear();  // sorted again at the next rebuild, ties by the new indices
+}
+
 // Lists restored in another order than by first sphere (see orderByFirst) are
 // put in that order, which the carry of the history at the next rebuild needs.
 void NeighbourList::groupByFirst() {
   if (const auto order = orderByFirst(pairs_.first); !order.empty()) {
-    permute(pairs_.first, order), permute(pairs_.second, order);
-    permute(pairs_.shift_x, order), permute(pairs_.shift_y, order), permute(pairs_.loaded, order);
-    permuteColumns(pairs_.history, order), permuteColumns(pairs_.force, order);
+    permuteByOrder(pairs_.first, order), permuteByOrder(pairs_.second, order);
+    permuteByOrder(pairs_.shift_x, order), permuteByOrder(pairs_.shift_y, order), permuteByOrder(pairs_.loaded, order);
+    permuteColumnsByOrder(pairs_.history, order), permuteColumnsByOrder(pairs_.force, order);
   }
   if (const auto order = orderByFirst(walls_.particle); !order.empty()) {
-    permute(walls_.particle, order), permute(walls_.wall, order);
-    permuteColumns(walls_.history, order), permuteColumns(walls_.force, order);
+    permuteByOrder(walls_.particle, order), permuteByOrder(walls_.wall, order);
+    permuteColumnsByOrder(walls_.history, order), permuteColumnsByOrder(walls_.force, order);
   }
   pairs_start_.clear();  // recomputed at the next rebuild
 }

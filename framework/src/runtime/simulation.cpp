@@ -199,7 +199,8 @@ nlohmann::json restartRecord(nlohmann::json resolved) {
 // The workflow record a branch must match: a restart's, less the time step,
 // the parameters that set it, the contact stiffness (the rigid-grain rule's
 // ratio, a numerical setting in the rigid limit; the pairs' constants are
-// computed again at the start), the Verlet skin and its lookahead, the fluid forces' sampling
+// computed again at the start), the Verlet skin and its lookahead, how often the
+// grains are reordered in memory, the fluid forces' sampling
 // period, the fluid's own step and the start of the averages (numerical
 // settings that leave the state's layout as it is).
 nlohmann::json branchRecord(nlohmann::json resolved) {
@@ -207,7 +208,7 @@ nlohmann::json branchRecord(nlohmann::json resolved) {
   for (const char* key : {"time_step", "time_step_auto"}) resolved["run"].erase(key);
   for (auto& [name, component] : resolved["components"].items())
     for (const char* key : {"time_step_fraction", "stiffness_ratio", "skin_ratio", "skin_lookahead_steps",
-                            "resample_period", "fluid_time_step", "average_start"})
+                            "reorder_interval", "resample_period", "fluid_time_step", "average_start"})
       component["params"].erase(key);
   return resolved;
 }
@@ -584,7 +585,7 @@ std::string branchProblem(const Workflow& workflow, const CheckpointFile& checkp
   const std::string problem = stateProblem(workflow, checkpoint, branchRecord,
                                            "a branch may change only the time step (run.time_step, "
                                            "time_step_fraction), the contact stiffness (stiffness_ratio), the Verlet "
-                                           "skin (skin_ratio, skin_lookahead_steps), the fluid forces' "
+                                           "skin (skin_ratio, skin_lookahead_steps), the grains' memory order (reorder_interval), the fluid forces' "
                                            "sampling period (resample_period), the fluid's step (fluid_time_step), "
                                            "the end time and the averaging start (average_start)");
   if (!problem.empty()) return problem;

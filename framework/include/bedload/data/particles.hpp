@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <string>
 #include <string_view>
@@ -53,6 +54,41 @@ struct BEDLOAD_API PeriodicBox {
   double length_y = 0.0;
   double area() const { return length_x * length_y; }
 };
+
+// Per-particle arrays held outside Particles (a force stage's, say) follow
+// its reorders through a listener: called with the order, new index k taking
+// the particle that was at order[k]. Not copied with the particles (a copy
+// has no one holding arrays of its order).
+using ParticleOrder = std::vector<std::int32_t>;
+class BEDLOAD_API ReorderListeners {
+ public:
+  ReorderListeners() = default;
+  ReorderListeners(const ReorderListeners&) {}
+  ReorderListeners& operator=(const ReorderListeners&) { return *this; }
+  void add(std::function<void(const ParticleOrder&)> listener) { listeners_.push_back(std::move(listener)); }
+  void notify(const ParticleOrder& order) const {
+    for (const auto& listener : listeners_) listener(order);
+  }
+
+ private:
+  std::vector<std::function<void(const ParticleOrder&)>> listeners_;
+};
+
+// values[order[k]] to place k, for k < order.size() (a gather: a permutation,
+// or the entries kept of a longer array); of columns for a matrix.
+template <class T, class Index>
+void permuteByOrder(std::vector<T>& values, const std::vector<Index>& order) {
+  std::vector<T> permuted(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) permuted[k] = values[static_cast<std::size_t>(order[k])];
+  values = std::move(permuted);
+}
+template <class Derived, class Index>
+void permuteColumnsByOrder(Eigen::PlainObjectBase<Derived>& values, const std::vector<Index>& order) {
+  Derived permuted(values.rows(), static_cast<Eigen::Index>(order.size()));
+  for (std::size_t k = 0; k < order.size(); ++k)
+    permuted.col(static_cast<Eigen::Index>(k)) = values.col(static_cast<Eigen::Index>(order[k]));
+  values.derived().swap(permuted);
+}
 
 class BEDLOAD_API Particles : public PortData {
  public:
@@ -97,6 +133,12 @@ class BEDLOAD_API Particles : public PortData {
   void wrapIntoBox();
   // Lowest centre of a fixed particle (+infinity without any).
   double lowestFixedHeight() const;
+  // Puts the particles in `order` (new index k: the particle at order[k]),
+  // every per-particle array and those of the listeners; ids stay with their
+  // particles. The DEM reorders its grains in space so that neighbours sit
+  // close in memory; a stage that keeps its own per-particle arrays listens.
+  void reorder(const ParticleOrder& order);
+  ReorderListeners reorder_listeners;
   // Bytes held by the per-particle arrays.
   std::size_t memoryBytes() const;
   // Every per-particle array; restoring checks the particle count against this scene's.

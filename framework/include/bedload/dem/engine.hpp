@@ -25,6 +25,14 @@
 // Cut by pair count, the thread with the bed's bottom had a third more to do
 // on the bidisperse bed.
 //
+// Every `reorder_interval` rebuilds of the neighbour list the particles are
+// put in the order of the cells along a space-filling curve
+// (NeighbourList::spatialOrder): the grains of a flowing bed drift away from
+// the neighbours they were stored beside, and the pair loops' reads of the two
+// spheres of a pair then miss the cache (on the bidisperse bed after 160 s of
+// flow, the median |i - j| of a listed pair had grown from 620 to 2,389 and
+// the contact phase had slowed by 10 %). Ids stay with their particles.
+//
 // The run stops (SimulationError), naming the step, the particle, its
 // position and the quantity, on: a non-finite state (checked also before the
 // step, so that a value broken by another stage is blamed on its particle,
@@ -53,6 +61,7 @@ struct BEDLOAD_API DemSettings {
   double skin_lookahead = 0.0;      // s: a sphere's margin grows by its speed times this (NeighbourList)
   double max_overlap_ratio = 0.25;  // stop above this overlap / diameter
   double max_step_displacement_ratio = 0.1;  // stop when a particle moves more than this of its diameter in one step
+  std::int64_t reorder_interval = 0;  // rebuilds of the neighbour list between reorders of the particles in space (0: never)
 };
 
 // g = magnitude (sin a, 0, -cos a), a = atan(slope).
@@ -98,6 +107,7 @@ class BEDLOAD_API DemEngine {
  private:
   bool advance(double dt);
   void evaluateContacts(double dt);
+  void reorderInSpace();
   void cutPairBlocks();
   void describeBlocks();
   void reserveBaseForces();

@@ -43,8 +43,9 @@
 // thread count.
 //
 // History (the contact law's, e.g. the tangential spring, of touching pairs)
-// is carried across rebuilds by the pair's particle indices, which never
-// change (particles are only appended): each new pair looks for its partner
+// is carried across rebuilds by the pair's particle indices, which change only
+// when the particles are reordered, and the list follows that (followReorder)
+// before the next rebuild: each new pair looks for its partner
 // among the old list's pairs of its first sphere (the lists are grouped by
 // first sphere, the wall contacts by sphere too); new pairs start at 0.
 #pragma once
@@ -86,6 +87,15 @@ class BEDLOAD_API NeighbourList {
   std::int64_t rebuildCount() const { return rebuilds_; }
   // m_i of each particle, from the last rebuild (m).
   const std::vector<double>& margins() const { return margin_; }
+  // The particles cell by cell, the cells along a Z-order (Morton) curve of
+  // their (x, y, z) indices, each cell's members in their search order, from
+  // the last rebuild's cells: for Particles::reorder, so that grains close in
+  // space sit close in memory.
+  ParticleOrder spatialOrder() const;
+  // After Particles::reorder(order): the lists' particle indices renamed (each
+  // pair keeps its history and its first sphere), grouped by first sphere
+  // again, and the per-particle arrays (reference positions, margins, cells) reordered.
+  void followReorder(const ParticleOrder& order);
   // Bytes held by the pair and wall lists (with their history), the cells and the reference positions.
   std::size_t memoryBytes() const;
   // Checkpoint: the lists with their history, the positions of the last build
