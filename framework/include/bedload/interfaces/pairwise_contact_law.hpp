@@ -15,8 +15,11 @@
 // lever arm at the wall plane.
 //
 // Vectorised: pairs go through in batches of 128. (1) The branch vectors and
-// the list of the touching pairs (scalar: with gathers for the positions this
-// pass was slower; no branch on which pair touches); (2) their forces, one
+// the list of the touching pairs, compressed into lanes without a branch on
+// which pair touches: with AVX-512 8 pairs per instruction (gathered
+// positions, compress stores; the compiler does not vectorise a compaction),
+// elsewhere a scalar loop (the compiler's own vector version, with gathers,
+// was slower than it); (2) their forces, one
 // contact per SIMD lane, the lanes padded to a multiple of 8: the particle data
 // are gathered, the force function runs on all lanes at once, and every result
 // goes to contiguous lane arrays (the compiler has no scatter store on this
@@ -33,7 +36,8 @@
 // Measured (monodisperse reference, flowing, TSC cycles at 2.6 GHz per listed
 // pair, 28 % of them touching): (1) 17, (2) 55-79 per touching contact, (3) 25-31
 // per touching contact; the contact phase 10-12 % shorter than the scalar loop's
-// (alternated runs).
+// (alternated runs). The AVX-512 listing of (1) shortened the bidisperse bed's
+// contact phase by another 4-7 % (7.76-7.79 s against 8.13-8.39 s, 0.2 s branch).
 //
 // The law supplies:
 //     static constexpr int history_size;          doubles of history per contact (0: none)
@@ -230,9 +234,9 @@ class PairwiseContactLaw : public ContactLaw {
   // dashpot acts from first contact) into the batch's lanes with their offset,
   // particles, b = x_j + shift - x_i, |b|^2 and r_i + r_j, listed without a
   // branch (which pair touches is unpredictable: every pair is written at the
-  // next free lane, which only a touching one keeps). A pair that has just separated has its history
-  // and force cleared (the rare branch). Scalar: with gathers for the
-  // positions this loop was slower. Returns the count touching.
+  // next free lane, which only a touching one keeps). A pair that has just
+  // separated has its history and force cleared (the rare branch). Returns
+  // the count touching. Scalar; listTouchingPairs below is its AVX-512 form.
   static std::size_t listTouching(const Particles& p, ContactPairs& pairs, std::size_t first, std::size_t count,
                                   PairBatch& batch) {
     const double* x = p.position.data();
