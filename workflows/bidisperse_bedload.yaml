@@ -32,7 +32,7 @@ parameters:
   spinup_time: {default: 20.0, unit: s, doc: simulated time before the averages start}
   average_time: {default: 280.0, unit: s, doc: simulated time of the averages}
   n_cells: {default: 300, unit: "1", doc: cells of the fluid grid and slices of the profiles}
-  sample_steps: {default: 200, unit: "1", doc: DEM steps between profile samples}
+  sample_steps: {default: 1000, unit: "1", doc: "DEM steps between profile samples (every 5th of the samples at 200 steps moves Q_s* by under 1e-4, a thirtieth of its error over 140 s; docs/performance.md, \"Profile sampling\")"}
   snapshot_interval: {default: 1.0, unit: s, doc: simulated time between particle snapshots}
   seed: {default: 1, unit: "1", doc: random seed of the bed}
   drag_constant: {default: 0.4, unit: "1", doc: "a of the drag closure, C_D = (a + b / Re_p) (1 - phi)^-3.1 (the paper's 0.4; YADE's code has 0.44)"}
