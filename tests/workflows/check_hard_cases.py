@@ -63,7 +63,7 @@ def main():
     try:
         out = root / case
         command = [bedload, "run", str(workflows / "bidisperse_bedload.yaml"), "--threads", "2", "--out", str(out),
-                   "--set", "snapshot_interval=10"] + [a for s in settings for a in ("--set", s)]
+                   "--set", "snapshot_interval=10", "--set", "sample_steps=200"] + [a for s in settings for a in ("--set", s)]
         start = time.time()
         result = subprocess.run(command, capture_output=True, text=True)
         wall = time.time() - start

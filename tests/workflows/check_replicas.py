@@ -35,7 +35,7 @@ os.environ["HDF5_USE_FILE_LOCKING"] = "FALSE"
 import h5py  # noqa: E402
 import numpy as np  # noqa: E402
 
-SHORT = ["--set", "spinup_time=0.05", "--set", "average_time=0.1", "--set", "domain_length=9"]
+SHORT = ["--set", "spinup_time=0.05", "--set", "average_time=0.1", "--set", "domain_length=9", "--set", "sample_steps=200"]
 GRAIN_AVERAGES = {"vx", "vz", "d_mean", "shear_rate", "mu_p", "inertial_number"}
 failures = []
 
