@@ -81,13 +81,7 @@ void FluidForces::initialize(RunContext&) {
 // The DEM reordered the spheres: every per-sphere array in the new order (those
 // not sized yet stay empty), so that a sample in progress carries on unchanged.
 void FluidForces::followReorder(const ParticleOrder& order) {
-  const auto follow = [&](auto& values) {
-    if constexpr (requires { values.cols(); }) {
-      if (values.cols() == static_cast<Eigen::Index>(order.size())) permuteColumnsByOrder(values, order);
-    } else if (values.size() == order.size()) {
-      permuteByOrder(values, order);
-    }
-  };
+  const auto follow = [&](auto& values) { followOrder(values, order); };
   follow(placement_), follow(sampled_height_), follow(speed_), follow(diameter_), follow(phi_);
   follow(fluid_velocity_), follow(beta_), follow(held_momentum_), follow(wet_volume_), follow(seen_velocity_);
   follow(owed_drag_), follow(eddy_velocity_), follow(eddy_expiry_), follow(eddy_draws_);

@@ -143,12 +143,7 @@ void Particles::reorder(const ParticleOrder& order) {
   if (order.size() != size())
     throw std::logic_error("Particles::reorder: an order of " + std::to_string(order.size()) + " for " +
                            std::to_string(size()) + " particles");
-  forEachArray(*this, [&order](const char*, auto& values) {
-    if constexpr (requires { values.cols(); })
-      permuteColumnsByOrder(values, order);
-    else
-      permuteByOrder(values, order);
-  });
+  forEachArray(*this, [&order](const char*, auto& values) { followOrder(values, order); });
   reorder_listeners.notify(order);
 }
 

@@ -195,11 +195,9 @@ void DemEngine::reorderInSpace() {
   const ParticleOrder order = neighbours_.spatialOrder();
   particles_.reorder(order);
   neighbours_.followReorder(order);
-  permuteColumnsByOrder(half_velocity_, order);
-  permuteColumnsByOrder(half_angular_velocity_, order);
   ContactAccumulator& base = thread_forces_.front();
-  permuteColumnsByOrder(base.force, order);
-  permuteColumnsByOrder(base.torque, order);
+  followOrder(half_velocity_, order), followOrder(half_angular_velocity_, order);
+  followOrder(base.force, order), followOrder(base.torque, order);
 }
 
 // Each block of the pair and wall lists into its own buffer (one block per

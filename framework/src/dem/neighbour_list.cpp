@@ -539,10 +539,7 @@ void NeighbourList::followReorder(const ParticleOrder& order) {
   };
   rename(pairs_.first), rename(pairs_.second), rename(walls_.particle), rename(grid_.members);
   groupByFirst();
-  if (reference_position_.cols() == static_cast<Eigen::Index>(order.size()))
-    permuteColumnsByOrder(reference_position_, order);
-  if (margin_.size() == order.size()) permuteByOrder(margin_, order);
-  if (grid_.cell_of.size() == order.size()) permuteByOrder(grid_.cell_of, order);
+  followOrder(reference_position_, order), followOrder(margin_, order), followOrder(grid_.cell_of, order);
   grid_.by_radius.clear();  // sorted again at the next rebuild, ties by the new indices
 }
 

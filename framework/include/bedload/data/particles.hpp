@@ -89,6 +89,16 @@ void permuteColumnsByOrder(Eigen::PlainObjectBase<Derived>& values, const std::v
     permuted.col(static_cast<Eigen::Index>(k)) = values.col(static_cast<Eigen::Index>(order[k]));
   values.derived().swap(permuted);
 }
+// A per-particle array (an entry or a column per particle) put in `order`
+// like the particles; one of another length (not sized yet) is left as it is.
+template <class Values>
+void followOrder(Values& values, const ParticleOrder& order) {
+  if constexpr (requires { values.cols(); }) {
+    if (values.cols() == static_cast<Eigen::Index>(order.size())) permuteColumnsByOrder(values, order);
+  } else if (values.size() == order.size()) {
+    permuteByOrder(values, order);
+  }
+}
 
 class BEDLOAD_API Particles : public PortData {
  public:
