@@ -14,6 +14,7 @@ set(BEDLOAD_UNIT_TESTS
   framework/core/test_registry.cpp
   framework/core/test_plugin_loader.cpp
   framework/core/test_port_access.cpp
+  framework/dem/test_touching_pairs.cpp
   framework/io/test_process_lock.cpp
   framework/workflow/test_workflow.cpp
   plugins/bed_common/test_regime_map.cpp

@@ -15,11 +15,9 @@
 // lever arm at the wall plane.
 //
 // Vectorised: pairs go through in batches of 128. (1) The branch vectors and
-// the list of the touching pairs, compressed into lanes without a branch on
-// which pair touches: with AVX-512 8 pairs per instruction (gathered
-// positions, compress stores; the compiler does not vectorise a compaction),
-// elsewhere a scalar loop (the compiler's own vector version, with gathers,
-// was slower than it); (2) their forces, one
+// the list of the touching pairs, compressed into lanes (touching_pairs.hpp:
+// with AVX-512 8 pairs per instruction, elsewhere a scalar loop with the same
+// bits); (2) their forces, one
 // contact per SIMD lane, the lanes padded to a multiple of 8: the particle data
 // are gathered, the force function runs on all lanes at once, and every result
 // goes to contiguous lane arrays (the compiler has no scatter store on this
@@ -65,15 +63,9 @@
 #include <string>
 #include <vector>
 
-#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__)
-#include <immintrin.h>
-#define BEDLOAD_AVX512_LISTING 1
-#else
-#define BEDLOAD_AVX512_LISTING 0
-#endif
-
 #include "bedload/core/vec3.hpp"
 #include "bedload/interfaces/contact_law.hpp"
+#include "bedload/interfaces/touching_pairs.hpp"
 
 namespace bedload {
 
@@ -212,118 +204,19 @@ class PairwiseContactLaw : public ContactLaw {
   }
 
  private:
-  static constexpr std::size_t kBatch = 128;
+  static constexpr std::size_t kBatch = TouchingPairs::kBatch;
   static constexpr std::size_t kLanes = 8;  // doubles in a 512-bit vector: lanes are padded to a multiple
   static constexpr int kHistoryRows = Law::history_size > 0 ? Law::history_size : 1;
 
-  // A batch's scratch, on the stack, per touching contact (lane): its offset in
-  // the batch, its particles, branch vector, |b|^2 and r_i + r_j (listed
-  // contiguously, so that the force pass loads them without gathers), then
-  // the force on i, the torques on i and j, the new history, delta,
-  // delta / min(d_i, d_j) and the stored energy.
-  struct PairBatch {
-    alignas(64) std::int32_t offset[kBatch], i[kBatch], j[kBatch];
-    alignas(64) double bx[kBatch], by[kBatch], bz[kBatch], distance_squared[kBatch], reach[kBatch];
+  // A batch's scratch, on the stack, per touching contact (lane): what the
+  // listing gives (TouchingPairs), then the force on i, the torques on i and
+  // j, the new history, delta, delta / min(d_i, d_j) and the stored energy.
+  struct PairBatch : TouchingPairs {
     alignas(64) double fx[kBatch], fy[kBatch], fz[kBatch];
     alignas(64) double tix[kBatch], tiy[kBatch], tiz[kBatch], tjx[kBatch], tjy[kBatch], tjz[kBatch];
     alignas(64) double history[kHistoryRows][kBatch];
     alignas(64) double overlap[kBatch], overlap_ratio[kBatch], energy[kBatch];
   };
-
-  // Pairs [first, first + count): the touching ones (delta = 0 counts: a
-  // dashpot acts from first contact) into the batch's lanes with their offset,
-  // particles, b = x_j + shift - x_i, |b|^2 and r_i + r_j, listed without a
-  // branch (which pair touches is unpredictable: every pair is written at the
-  // next free lane, which only a touching one keeps). A pair that has just
-  // separated has its history and force cleared (the rare branch). Returns
-  // the count touching. Scalar; listTouchingPairs below is its AVX-512 form.
-  static std::size_t listTouching(const Particles& p, ContactPairs& pairs, std::size_t first, std::size_t count,
-                                  PairBatch& batch) {
-    const double* x = p.position.data();
-    const double* radius = p.radius.data();
-    const double lx = p.box.length_x, ly = p.box.length_y;
-    std::size_t touching = 0;
-    for (std::size_t k = 0; k < count; ++k) {
-      const std::size_t c = first + k;
-      const std::ptrdiff_t i = pairs.first[c], j = pairs.second[c];
-      const Vec3 branch = Vec3::at(x, j) + Vec3{pairs.shift_x[c] * lx, pairs.shift_y[c] * ly, 0.0} - Vec3::at(x, i);
-      const double distance_squared = squaredNorm(branch), reach = radius[i] + radius[j];
-      batch.offset[touching] = static_cast<std::int32_t>(k);
-      batch.i[touching] = static_cast<std::int32_t>(i);
-      batch.j[touching] = static_cast<std::int32_t>(j);
-      batch.bx[touching] = branch.x;
-      batch.by[touching] = branch.y;
-      batch.bz[touching] = branch.z;
-      batch.distance_squared[touching] = distance_squared;
-      batch.reach[touching] = reach;
-      const bool touches = distance_squared <= reach * reach;
-      touching += touches ? 1 : 0;
-      const bool separated = !touches & (pairs.loaded[c] != 0);
-      pairs.loaded[c] = touches ? 1 : 0;
-      if (separated) clearPair(pairs, c);
-    }
-    return touching;
-  }
-
-#if BEDLOAD_AVX512_LISTING
-  // listTouching on 8 pairs per instruction (AVX-512F/VL/BW): the positions
-  // and radii gathered, the touching lanes compressed into the batch. Its
-  // arithmetic is the scalar loop's as GCC 12 compiles it, operation for
-  // operation (b_x, b_y with one fused multiply-add each, |b|^2 as
-  // fma(b_z, b_z, fma(b_x, b_x, b_y b_y))), so both give the same bits.
-  static std::size_t listTouchingPairs(const Particles& p, ContactPairs& pairs, std::size_t first, std::size_t count,
-                                       PairBatch& batch) {
-    const double* x = p.position.data();
-    const double* radius = p.radius.data();
-    const __m512d lx = _mm512_set1_pd(p.box.length_x), ly = _mm512_set1_pd(p.box.length_y);
-    const __m256i lane_index = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-    std::size_t touching = 0;
-    for (std::size_t k = 0; k < count; k += 8) {
-      const std::size_t c = first + k;
-      const auto valid = static_cast<__mmask8>(count - k >= 8 ? 0xFF : (1u << (count - k)) - 1u);
-      const __m256i i = _mm256_maskz_loadu_epi32(valid, pairs.first.data() + c);
-      const __m256i j = _mm256_maskz_loadu_epi32(valid, pairs.second.data() + c);
-      const __m256i i3 = _mm256_add_epi32(_mm256_slli_epi32(i, 1), i), j3 = _mm256_add_epi32(_mm256_slli_epi32(j, 1), j);
-      const __m512d sx = _mm512_cvtepi32_pd(_mm256_cvtepi8_epi32(_mm_maskz_loadu_epi8(valid, pairs.shift_x.data() + c)));
-      const __m512d sy = _mm512_cvtepi32_pd(_mm256_cvtepi8_epi32(_mm_maskz_loadu_epi8(valid, pairs.shift_y.data() + c)));
-      const __m512d bx = _mm512_sub_pd(_mm512_fmadd_pd(sx, lx, _mm512_i32gather_pd(j3, x, 8)), _mm512_i32gather_pd(i3, x, 8));
-      const __m512d by =
-          _mm512_sub_pd(_mm512_fmadd_pd(sy, ly, _mm512_i32gather_pd(j3, x + 1, 8)), _mm512_i32gather_pd(i3, x + 1, 8));
-      const __m512d bz = _mm512_sub_pd(_mm512_i32gather_pd(j3, x + 2, 8), _mm512_i32gather_pd(i3, x + 2, 8));
-      const __m512d distance_squared = _mm512_fmadd_pd(bz, bz, _mm512_fmadd_pd(bx, bx, _mm512_mul_pd(by, by)));
-      const __m512d reach = _mm512_add_pd(_mm512_i32gather_pd(i, radius, 8), _mm512_i32gather_pd(j, radius, 8));
-      const __mmask8 touches =
-          _mm512_mask_cmp_pd_mask(valid, distance_squared, _mm512_mul_pd(reach, reach), _CMP_LE_OQ);
-      // Lanes [touching, touching + 8) are written; touching <= k keeps them inside the batch.
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(batch.offset + touching),
-                          _mm256_maskz_compress_epi32(touches, _mm256_add_epi32(lane_index, _mm256_set1_epi32(static_cast<int>(k)))));
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(batch.i + touching), _mm256_maskz_compress_epi32(touches, i));
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(batch.j + touching), _mm256_maskz_compress_epi32(touches, j));
-      _mm512_storeu_pd(batch.bx + touching, _mm512_maskz_compress_pd(touches, bx));
-      _mm512_storeu_pd(batch.by + touching, _mm512_maskz_compress_pd(touches, by));
-      _mm512_storeu_pd(batch.bz + touching, _mm512_maskz_compress_pd(touches, bz));
-      _mm512_storeu_pd(batch.distance_squared + touching, _mm512_maskz_compress_pd(touches, distance_squared));
-      _mm512_storeu_pd(batch.reach + touching, _mm512_maskz_compress_pd(touches, reach));
-      touching += static_cast<std::size_t>(__builtin_popcount(touches));
-      const __m128i was_loaded = _mm_maskz_loadu_epi8(valid, pairs.loaded.data() + c);
-      _mm_mask_storeu_epi8(pairs.loaded.data() + c, valid, _mm_maskz_set1_epi8(touches, 1));
-      unsigned separated = _mm_test_epi8_mask(was_loaded, was_loaded) & valid & ~static_cast<unsigned>(touches);
-      for (; separated != 0; separated &= separated - 1) clearPair(pairs, c + static_cast<std::size_t>(__builtin_ctz(separated)));
-    }
-    return touching;
-  }
-#else
-  static std::size_t listTouchingPairs(const Particles& p, ContactPairs& pairs, std::size_t first, std::size_t count,
-                                       PairBatch& batch) {
-    return listTouching(p, pairs, first, count, batch);
-  }
-#endif
-
-  // A pair that has just separated: no history, no force.
-  static void clearPair(ContactPairs& pairs, std::size_t c) {
-    pairs.history.col(static_cast<Eigen::Index>(c)).setZero();
-    pairs.force.col(static_cast<Eigen::Index>(c)).setZero();
-  }
 
   // The forces of the batch's touching contacts, one per SIMD lane: reads the
   // particles and the pair list, writes only the batch's lane arrays.
