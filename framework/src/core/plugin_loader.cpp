@@ -15,6 +15,11 @@ namespace bedload {
 namespace fs = std::filesystem;
 
 namespace {
+// Whether `file` exists; a name the file system cannot hold (too long, say) does not.
+bool isFile(const fs::path& file) {
+  std::error_code error;
+  return fs::exists(file, error);
+}
 
 constexpr const char* kPrefix = "libbedload_";
 constexpr const char* kSuffix = ".so";
@@ -100,13 +105,13 @@ fs::path PluginLoader::locate(const std::string& name_or_path) const {
   if (is_path) {
     fs::path file = name_or_path;
     if (file.is_relative() && !workflow_dir_.empty()) file = workflow_dir_ / file;
-    if (fs::exists(file)) return file;
+    if (isFile(file)) return file;
     throw PluginError("plugin library '" + file.string() + "' does not exist");
   }
   const std::string file_name = fileNameFor(name_or_path);
   for (const auto& folder : search_path_) {
     const fs::path candidate = folder / file_name;
-    if (fs::exists(candidate)) return candidate;
+    if (isFile(candidate)) return candidate;
   }
   throw PluginError("plugin '" + name_or_path + "' not found: no " + file_name + " in " + searchedText(search_path_) +
                     " (set BEDLOAD_PLUGIN_PATH or list the library's path)");
