@@ -78,4 +78,13 @@ Particles randomGas(std::size_t count, double size_ratio, std::size_t large_ever
   return particles;
 }
 
+Particles jitteredListedGas(NeighbourList& neighbours, std::mt19937_64& generator) {
+  Particles particles = randomGas(400, 2.0, 4, 0.04, 0.03, 0.1, generator);
+  neighbours.update(particles, 0.0, true);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(particles.size()); ++i)
+    particles.position.col(i) += 0.4 * kDiameter * Eigen::Vector3d(unit(generator), unit(generator), unit(generator));
+  return particles;
+}
+
 }  // namespace bedload::test

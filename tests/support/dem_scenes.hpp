@@ -6,6 +6,7 @@
 
 #include "bedload/data/particles.hpp"
 #include "bedload/dem/engine.hpp"
+#include "bedload/dem/neighbour_list.hpp"
 #include "contact_spring_dashpot/linear_spring_dashpot.hpp"
 
 namespace bedload::test {
@@ -30,5 +31,11 @@ DemSettings settingsWithGravity(const Eigen::Vector3d& gravity, double skin = 0.
 // z = height, with random velocities of scale `speed`.
 Particles randomGas(std::size_t count, double size_ratio, std::size_t large_every, double box_length, double height,
                     double speed, std::mt19937_64& generator);
+
+// The contact kernels' test gas: 400 spheres of 3 and 6 mm (one in four large)
+// in a 40 mm box 30 mm high, listed by `neighbours` (its skin must be wide),
+// then each moved by up to 0.4 d along each axis, so that many listed pairs
+// overlap and some separate. Velocities are left at randomGas's.
+Particles jitteredListedGas(NeighbourList& neighbours, std::mt19937_64& generator);
 
 }  // namespace bedload::test

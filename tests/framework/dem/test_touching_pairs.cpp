@@ -72,11 +72,7 @@ struct Gas {
 
 void prepareGas(Gas& gas) {
   std::mt19937_64 generator(7);
-  gas.particles = test::randomGas(400, 2.0, 4, 0.04, 0.03, 0.1, generator);
-  gas.neighbours.update(gas.particles, 0.0, true);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(gas.particles.size()); ++i)
-    gas.particles.position.col(i) += 0.4 * test::kDiameter * Eigen::Vector3d(unit(generator), unit(generator), unit(generator));
+  gas.particles = test::jitteredListedGas(gas.neighbours, generator);
   ContactPairs& pairs = gas.neighbours.pairs();
   pairs.history.setRandom();
   pairs.force.setRandom();

@@ -27,14 +27,12 @@ struct KernelScene {
 // A gas of 3 and 6 mm spheres, listed, then jittered so that many listed pairs
 // overlap, with random velocities, spins and tangential springs.
 void prepareScene(KernelScene& scene, std::mt19937_64& generator) {
-  scene.particles = test::randomGas(400, 2.0, 4, 0.04, 0.03, 0.1, generator);
-  scene.neighbours.update(scene.particles, 0.0, true);
+  scene.particles = test::jitteredListedGas(scene.neighbours, generator);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const auto random = [&](double scale) -> Eigen::Vector3d {
     return scale * Eigen::Vector3d(unit(generator), unit(generator), unit(generator));
   };
   const auto n = static_cast<Eigen::Index>(scene.particles.size());
-  for (Eigen::Index i = 0; i < n; ++i) scene.particles.position.col(i) += random(0.4 * test::kDiameter);
   scene.velocity.resize(3, n);
   scene.angular_velocity.resize(3, n);
   scene.step_velocity.resize(3, n);
