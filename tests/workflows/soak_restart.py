@@ -16,8 +16,8 @@ bit (compare_runs.py). Prints each kill and the losses.
 
     soak_restart.py BEDLOAD WORKFLOW_DIR [--simulated S] [--kills N] [--threads T] [--seed K]
 
-The default (--simulated 120 on 2 threads) takes about an hour per run, two
-in all: ctest --test-dir build -L slow -R soak."""
+The default (--simulated 120 on 2 threads) takes about 12 minutes per run,
+28 minutes in all: ctest --test-dir build -L slow -R soak."""
 import argparse
 import random
 import shutil
