@@ -15,8 +15,9 @@ namespace bedload {
 namespace fs = std::filesystem;
 
 namespace {
-// Whether `file` exists; a name the file system cannot hold (too long, say) does not.
-bool isFile(const fs::path& file) {
+// Whether `file` exists (as fs::exists), without throwing: a name the file system
+// cannot hold (too long, say) does not exist.
+bool pathExists(const fs::path& file) {
   std::error_code error;
   return fs::exists(file, error);
 }
@@ -105,13 +106,13 @@ fs::path PluginLoader::locate(const std::string& name_or_path) const {
   if (is_path) {
     fs::path file = name_or_path;
     if (file.is_relative() && !workflow_dir_.empty()) file = workflow_dir_ / file;
-    if (isFile(file)) return file;
+    if (pathExists(file)) return file;
     throw PluginError("plugin library '" + file.string() + "' does not exist");
   }
   const std::string file_name = fileNameFor(name_or_path);
   for (const auto& folder : search_path_) {
     const fs::path candidate = folder / file_name;
-    if (isFile(candidate)) return candidate;
+    if (pathExists(candidate)) return candidate;
   }
   throw PluginError("plugin '" + name_or_path + "' not found: no " + file_name + " in " + searchedText(search_path_) +
                     " (set BEDLOAD_PLUGIN_PATH or list the library's path)");
