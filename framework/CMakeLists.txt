@@ -1,5 +1,5 @@
 # The bedload framework library (runtime, data, workflow, io) and the program.
-set(BEDLOAD_FRAMEWORK_ABI 1)
+set(BEDLOAD_FRAMEWORK_ABI 2)
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/bedload/version.hpp @ONLY)
 # The git revision, taken at every build (not at configure time).
 set(BEDLOAD_GIT_REVISION_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/generated/git_revision.cpp)

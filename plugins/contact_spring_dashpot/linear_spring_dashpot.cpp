@@ -14,6 +14,10 @@ ParamDecl LinearSpringDashpot::validParams() {
                  "tangential spring with Coulomb friction (Chassagne et al. 2020)");
   decl.addDouble("restitution", "normal restitution coefficient e_n of a binary collision").unit("1")
       .defaultValue(0.5).greaterThan(0.0).atMost(1.0);
+  decl.addChoice("damping_calibration", {"time_step", "continuous"},
+                 "time_step: the damping whose collisions at the run's step restitute e_n on average over impact "
+                 "phases; continuous: the continuous-time damping (e_n falls with the step: 0.45 at 0.2 t_c for 0.5)")
+      .defaultValue(std::string("time_step"));
   decl.addDouble("friction", "Coulomb friction coefficient mu_g").unit("1").defaultValue(0.4).atLeast(0.0);
   decl.addChoice("stiffness_rule", {"rigid_grain", "constant"},
                  "rigid_grain: k_n = stiffness_ratio * P_max * d_ij; constant: k_n = normal_stiffness")
@@ -35,10 +39,12 @@ ParamDecl LinearSpringDashpot::validParams() {
 }
 
 LinearSpringDashpot::LinearSpringDashpot(const ParamSet& params)
-    : damping_ratio_(dampingRatioForRestitution(params.getDouble("restitution"))),
+    : restitution_(params.getDouble("restitution")),
+      damping_ratio_(dampingRatioForRestitution(restitution_)),
       friction_(params.getDouble("friction")),
       tangential_ratio_(params.getDouble("tangential_ratio")),
       rigid_grain_rule_(params.getString("stiffness_rule") == "rigid_grain"),
+      damping_at_step_(params.getString("damping_calibration") == "time_step"),
       stiffness_ratio_(params.getDouble("stiffness_ratio")),
       given_max_pressure_(params.getDouble("max_pressure")),
       normal_gravity_(params.getDouble("gravity") * std::cos(std::atan(params.getDouble("slope")))),
@@ -77,7 +83,13 @@ std::vector<std::pair<std::string, double>> LinearSpringDashpot::resolvedConstan
 LinearSpringDashpot::Constants LinearSpringDashpot::constantsOf(const ClassPair& pair) const {
   Constants k;
   k.stiffness = normalStiffness(pair.radius_i, pair.radius_j);
-  k.damping = pair.inverse_mass > 0.0 ? 2.0 * damping_ratio_ * std::sqrt(k.stiffness / pair.inverse_mass) : 0.0;
+  if (pair.inverse_mass > 0.0) {
+    const double w0 = std::sqrt(k.stiffness * pair.inverse_mass);
+    const double zeta = damping_at_step_ && pair.time_step > 0.0
+                            ? dampingRatioForRestitutionAtStep(restitution_, w0 * pair.time_step)
+                            : damping_ratio_;
+    k.damping = 2.0 * zeta * std::sqrt(k.stiffness / pair.inverse_mass);
+  }
   k.shear_stiffness = tangential_ratio_ * k.stiffness;
   return k;
 }

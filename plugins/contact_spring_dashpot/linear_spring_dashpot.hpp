@@ -3,7 +3,11 @@
 // Normal:      f_n = max(0, k_n delta + c_n d(delta)/dt),  F_n = -f_n n  (never pulls)
 //              c_n = 2 zeta sqrt(k_n m_eff), m_eff = m_i m_j / (m_i + m_j),
 //              zeta chosen so that the clipped collision has restitution e_n
-//              exactly (Schwager & Poschel 2007; see restitution.hpp).
+//              (Schwager & Poschel 2007; see restitution.hpp): by default at
+//              the run's step, on average over the impact phases, for each
+//              pair of classes at its own w0 dt (`damping_calibration:
+//              time_step`); `continuous` takes the continuous-time zeta, whose
+//              collisions at 0.2 t_c restitute 0.45 on average for e_n = 0.5.
 // Tangential:  s += v_t dt (v_t from the step's displacement), s kept in the
 //              contact plane (projected onto it and rescaled each step as the
 //              normal turns), F_t = -k_s s, capped |F_t| <= mu_g f_n by
@@ -52,7 +56,6 @@ class LinearSpringDashpot : public PairwiseContactLaw<LinearSpringDashpot, Sprin
   // The duration does not depend on the impact velocity.
   double binaryContactTime(double radius_i, double mass_i, double radius_j, double mass_j,
                            double impact_velocity) const override;
-  double dampingRatio() const { return damping_ratio_; }
   // P_max of the rigid-grain rule once prepared (Pa); 0 for the constant rule.
   double maxPressure() const { return max_pressure_; }
   std::vector<std::pair<std::string, double>> resolvedConstants() const override;
@@ -68,8 +71,8 @@ class LinearSpringDashpot : public PairwiseContactLaw<LinearSpringDashpot, Sprin
                     double& elastic_energy) const;
 
  private:
-  double damping_ratio_, friction_, tangential_ratio_;
-  bool rigid_grain_rule_;
+  double restitution_, damping_ratio_, friction_, tangential_ratio_;  // damping_ratio_: continuous time
+  bool rigid_grain_rule_, damping_at_step_;
   double stiffness_ratio_, given_max_pressure_;
   double normal_gravity_, fluid_density_;  // |g| cos(a), rho_f: to weigh the grains
   double max_pressure_ = 0.0;

@@ -13,6 +13,7 @@ ParamSet lawParams(double restitution, double friction, const std::string& rule)
   ParamSet params;
   params.set("restitution", restitution);
   params.set("friction", friction);
+  params.set("damping_calibration", std::string("time_step"));
   params.set("stiffness_rule", rule);
   params.set("stiffness_ratio", 1.0e4);
   params.set("max_pressure", 0.0);

@@ -123,7 +123,7 @@ double smallestContactTime(const Particles& scene, const ContactLaw& law, double
   return smallest;
 }
 
-DemEngine::DemEngine(Particles& particles, std::shared_ptr<const ContactLaw> law, DemSettings settings)
+DemEngine::DemEngine(Particles& particles, std::shared_ptr<ContactLaw> law, DemSettings settings)
     : particles_(particles), law_(std::move(law)), settings_(settings), neighbours_(settings.skin, settings.skin_lookahead, law_->historySize()) {}
 
 void DemEngine::initialize() {
@@ -145,6 +145,7 @@ void DemEngine::step(double dt, std::int64_t step_index) {
     cutPairBlocks();
   }
   const auto search_end = Clock::now();
+  law_->setTimeStep(dt);
   evaluateContacts(dt);
   const auto forces_end = Clock::now();
   const bool any_wrong = finishStep(dt);
@@ -318,6 +319,7 @@ void DemEngine::addOtherBlocks(Eigen::Index b, Eigen::Index m) {
 void DemEngine::evaluateForces() {
   reserveBaseForces();
   forEachBlock(particles_.position.cols(), [&](Eigen::Index b, Eigen::Index m) { startForces(b, m); });
+  law_->setTimeStep(0.0);  // no step yet: the law's continuous-time constants
   evaluateContacts(0.0);
   takeBaseForces();
   forEachBlock(particles_.position.cols(), [&](Eigen::Index b, Eigen::Index m) { addOtherBlocks(b, m); });

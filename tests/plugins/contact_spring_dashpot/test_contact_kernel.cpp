@@ -87,7 +87,7 @@ Expected pairByPair(const KernelScene& scene, const plugins::LinearSpringDashpot
                                relative(scene.step_velocity, scene.step_angular_velocity)};
     const auto& ci = p.classes[static_cast<std::size_t>(p.class_index[static_cast<std::size_t>(i)])];
     const auto& cj = p.classes[static_cast<std::size_t>(p.class_index[static_cast<std::size_t>(j)])];
-    const auto constants = law.constantsOf({ri, rj, ci.inverseMass() + cj.inverseMass()});
+    const auto constants = law.constantsOf({ri, rj, ci.inverseMass() + cj.inverseMass(), dt});
     ContactHistory<3> history;
     history.setVector(vec(out.history.col(col)));
     double energy = 0.0;
@@ -117,6 +117,7 @@ TEST(ContactKernel, BatchedLanesGiveThePairByPairForces) {
   auto law = test::springDashpot(0.5, 0.4, 2.0e4);
   law->prepare(scene.particles);
   const double dt = 1.0e-6;
+  law->setTimeStep(dt);
   const Expected expected = pairByPair(scene, *law, dt);
   const auto pair_count = static_cast<Eigen::Index>(scene.neighbours.pairs().size());
   ASSERT_GT(pair_count, 5 * 64);

@@ -76,6 +76,35 @@ TEST(ClippedRestitution, NaiveDampingMeasuresAboutFiftyFivePercent) {
   EXPECT_NEAR(integrateContactOde(naive_zeta).restitution, 0.55, 0.01);
 }
 
+// The engine's discrete collision restitutes e on average over the impact
+// phases with the damping calibrated for its step (w0 dt = 0.543 is 0.2 t_c at
+// e = 0.5); the continuous-time damping gives 0.450 there, the bias the
+// calibration removes (workflows.restitution_phases runs the engine itself).
+TEST(DiscreteRestitution, TheCalibratedDampingRestitutesEOnAverageAtTheStep) {
+  for (const double h : {0.05, 0.3, 0.2 * clippedCollision(dampingRatioForRestitution(0.5)).duration_times_w0}) {
+    for (const double e : {0.3, 0.5, 0.8}) {
+      const double zeta = plugins::dampingRatioForRestitutionAtStep(e, h);
+      EXPECT_NEAR(plugins::meanDiscreteRestitution(zeta, h), e, 1e-9) << "w0 dt = " << h << ", e = " << e;
+    }
+  }
+  const double h = 0.2 * clippedCollision(dampingRatioForRestitution(0.5)).duration_times_w0;
+  EXPECT_NEAR(plugins::meanDiscreteRestitution(dampingRatioForRestitution(0.5), h), 0.450, 1e-3);
+}
+
+TEST(DiscreteRestitution, AVanishingStepGivesTheContinuousCollision) {
+  for (const double e : {0.3, 0.5, 0.8}) {
+    const double zeta = dampingRatioForRestitution(e);
+    EXPECT_NEAR(plugins::meanDiscreteRestitution(zeta, 1.0e-3), e, 1e-4) << "e = " << e;
+    EXPECT_NEAR(plugins::dampingRatioForRestitutionAtStep(e, 1.0e-3), zeta, 1e-3 * zeta) << "e = " << e;
+    EXPECT_EQ(plugins::dampingRatioForRestitutionAtStep(e, 0.0), zeta);
+  }
+}
+
+TEST(DiscreteRestitution, AStepBeyondTheDashpotsStableRangeIsRefused) {
+  EXPECT_THROW(plugins::dampingRatioForRestitutionAtStep(0.5, 1.5), std::invalid_argument);
+  EXPECT_EQ(plugins::dampingRatioForRestitutionAtStep(1.0, 1.5), 0.0);  // no dashpot to calibrate
+}
+
 // The paper's law (e_n, mu 0.4, k_n = 1e4 P_max d at P_max = 460 Pa), 0.5 m/s.
 test::Collision collide(double e, const std::string& partner, double angle_deg = 0.0, double fraction = 0.01) {
   test::CollisionSetup setup;

@@ -135,7 +135,8 @@ double settle(double d, const std::string& hindrance, double phi, double resampl
   params.set("imposed_solid_fraction", phi);
   params.set("resample_period", resample_period);
   const auto forces = connectedForces(params, particles, fluid, context);
-  auto law = test::springDashpot(0.5, 0.4, 1.0e4);
+  // Soft enough that a contact would last several steps of dt (the law calibrates its damping for the step).
+  auto law = test::springDashpot(0.5, 0.4, 1.0e3);
   law->prepare(*particles);
   DemEngine engine(*particles, law, test::settingsWithGravity(Eigen::Vector3d(0.0, 0.0, -kG), 0.3 * d));
   engine.initialize();

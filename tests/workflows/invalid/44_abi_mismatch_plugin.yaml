@@ -1,6 +1,6 @@
 # what: a plugin built for another framework ABI
 # expect: 5:11: plugins[0]: plugin library
-# contains: was built for another framework: framework ABI 2 (host 1)
+# contains: was built for another framework: framework ABI 3 (host 2)
 format: bedload-workflow/1
 plugins: [abi_mismatch]
 components: {}

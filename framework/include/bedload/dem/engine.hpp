@@ -81,7 +81,7 @@ struct BEDLOAD_API DemPhaseTimes {
 
 class BEDLOAD_API DemEngine {
  public:
-  DemEngine(Particles& particles, std::shared_ptr<const ContactLaw> law, DemSettings settings);
+  DemEngine(Particles& particles, std::shared_ptr<ContactLaw> law, DemSettings settings);
 
   // Builds the neighbour list and evaluates the forces of the initial state.
   void initialize();
@@ -137,7 +137,7 @@ class BEDLOAD_API DemEngine {
   [[noreturn]] void fail(std::int64_t step_index, Eigen::Index particle, const std::string& what) const;
 
   Particles& particles_;
-  std::shared_ptr<const ContactLaw> law_;
+  std::shared_ptr<ContactLaw> law_;  // told the step before each evaluation (setTimeStep)
   DemSettings settings_;
   NeighbourList neighbours_;
   Eigen::Matrix3Xd half_velocity_, half_angular_velocity_;

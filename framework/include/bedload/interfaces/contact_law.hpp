@@ -116,6 +116,11 @@ class BEDLOAD_API ContactLaw : public Closure {
   // that weighs the planned grains) and fixes scene-dependent constants.
   // Throws std::invalid_argument with the reason when it cannot.
   virtual void prepare(const Particles& scene) = 0;
+  // The step the forces will be evaluated at, before the first evaluation and
+  // whenever it changes (the DEM engine calls it each step): a law whose
+  // constants depend on it tabulates them again. Forces asked at another step
+  // than the last one set are refused (std::logic_error).
+  virtual void setTimeStep(double dt) = 0;
   // The scene-dependent constants prepare() fixed, as (name, value in SI units), for the
   // run's summary (e.g. the rigid-grain rule's {"max_pressure", P_max}).
   virtual std::vector<std::pair<std::string, double>> resolvedConstants() const { return {}; }

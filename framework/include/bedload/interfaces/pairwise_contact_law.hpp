@@ -42,7 +42,8 @@
 //     Constants (the template's second argument)  what its force needs of one pair of classes
 //     void prepareScene(const Particles&);        scene-dependent constants; throws
 //                                                 std::invalid_argument when the scene does not allow the law
-//     Constants constantsOf(const ClassPair& pair) const;
+//     Constants constantsOf(const ClassPair& pair) const;   pair.time_step: the step (0 before one is set);
+//                                                 a damping calibrated for the discrete step reads it
 //     Vec3 contactForce(const ContactPoint&, const Constants&, double dt,
 //                       ContactHistory<history_size>& history, double& elastic_energy) const;
 //                                                 the force on i; updates the history in place
@@ -81,6 +82,7 @@ struct ContactPoint {
 struct ClassPair {
   double radius_i, radius_j;  // radius_j infinite: a wall
   double inverse_mass;        // 1/m_i + 1/m_j, with 1/m = 0 for a fixed sphere or a wall
+  double time_step = 0.0;     // the step the forces are evaluated at (0: not known, continuous time)
 };
 
 // A contact's history: `size` doubles kept in the pair list between steps.
@@ -129,19 +131,25 @@ class PairwiseContactLaw : public ContactLaw {
   void prepare(const Particles& scene) final {
     law().prepareScene(scene);
     class_count_ = scene.classes.size();
-    pair_constants_.clear();
-    wall_constants_.clear();
+    pair_shapes_.clear();
+    wall_shapes_.clear();
     pair_inverse_min_diameter_.clear();
     wall_inverse_diameter_.clear();
     for (const auto& a : scene.classes) {
       for (const auto& b : scene.classes) {
-        pair_constants_.push_back(law().constantsOf({0.5 * a.diameter, 0.5 * b.diameter, a.inverseMass() + b.inverseMass()}));
+        pair_shapes_.push_back({0.5 * a.diameter, 0.5 * b.diameter, a.inverseMass() + b.inverseMass()});
         pair_inverse_min_diameter_.push_back(1.0 / std::min(a.diameter, b.diameter));
       }
-      wall_constants_.push_back(
-          law().constantsOf({0.5 * a.diameter, std::numeric_limits<double>::infinity(), a.inverseMass()}));
+      wall_shapes_.push_back({0.5 * a.diameter, std::numeric_limits<double>::infinity(), a.inverseMass()});
       wall_inverse_diameter_.push_back(1.0 / a.diameter);
     }
+    tabulate();
+  }
+
+  void setTimeStep(double dt) final {
+    if (dt == time_step_) return;
+    time_step_ = dt;
+    tabulate();
   }
 
   // Pairs are evaluated in batches of kBatch (see PairBatch): the touching test
@@ -149,7 +157,7 @@ class PairwiseContactLaw : public ContactLaw {
   // the forces added to the particles in pair order.
   void addPairForces(const ContactKinematics& state, ContactPairs& pairs, std::size_t begin, std::size_t end,
                      ContactAccumulator& out) const final {
-    requirePrepared(state.particles, pairs.history.rows());
+    requirePrepared(state, pairs.history.rows());
     ContactStatistics stats;  // local: no cache line shared with other threads in the loop
     PairBatch batch;
     for (std::size_t first = begin; first < end; first += kBatch) {
@@ -165,7 +173,7 @@ class PairwiseContactLaw : public ContactLaw {
   void addWallForces(const ContactKinematics& state, WallContacts& contacts, std::size_t begin, std::size_t end,
                      ContactAccumulator& out) const final {
     const Particles& p = state.particles;
-    requirePrepared(p, contacts.history.rows());
+    requirePrepared(state, contacts.history.rows());
     ContactStatistics stats;
     for (std::size_t c = begin; c < end; ++c) {
       const std::ptrdiff_t i = contacts.particle[c];
@@ -328,7 +336,24 @@ class PairwiseContactLaw : public ContactLaw {
     }
   }
 
-  void requirePrepared(const Particles& scene, Eigen::Index history_rows) const {
+  // The law's constants of every pair of classes at the current step.
+  void tabulate() {
+    const auto at_step = [&](ClassPair pair) {
+      pair.time_step = time_step_;
+      return law().constantsOf(pair);
+    };
+    pair_constants_.clear();
+    wall_constants_.clear();
+    for (const ClassPair& pair : pair_shapes_) pair_constants_.push_back(at_step(pair));
+    for (const ClassPair& pair : wall_shapes_) wall_constants_.push_back(at_step(pair));
+  }
+
+  void requirePrepared(const ContactKinematics& state, Eigen::Index history_rows) const {
+    const Particles& scene = state.particles;
+    if (state.time_step != time_step_)
+      throw std::logic_error("contact law '" + name() + "': its constants are those of the step " +
+                             std::to_string(time_step_) + " s, and the forces are asked at " +
+                             std::to_string(state.time_step) + " s (call setTimeStep first)");
     if (scene.classes.size() != class_count_)
       throw std::logic_error("contact law '" + name() + "': prepare() was not called for this scene (" +
                              std::to_string(scene.classes.size()) + " classes, prepared for " +
@@ -339,6 +364,8 @@ class PairwiseContactLaw : public ContactLaw {
   }
 
   std::size_t class_count_ = 0;
+  double time_step_ = 0.0;
+  std::vector<ClassPair> pair_shapes_, wall_shapes_;  // the classes' radii and masses, indexed as below
   std::vector<Constants> pair_constants_;  // [class_i * class_count_ + class_j]
   std::vector<Constants> wall_constants_;  // [class]
   std::vector<double> pair_inverse_min_diameter_;        // 1 / min(d_i, d_j), same index
