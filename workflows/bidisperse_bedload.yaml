@@ -21,6 +21,7 @@ name: bidisperse_bedload
 description: the paper's bidisperse bedload scene, large grains over small under a turbulent flow
 parameters:
   theta: {default: 0.45, unit: "1", doc: Shields number on d_large (sets the water depth h_w)}
+  water_depth_from: {default: measured_top, doc: "where h_w is measured from: measured_top (the settled bed's top, z = 0) or nominal_top (the top the layer rule promises, as the authors' YADE scripts; docs/scene.md, \"The water depth\")"}
   n_large_layers: {default: 2.0, unit: "1", doc: layers of large grains over the small ones (N_l)}
   mixture: {default: bidisperse, doc: "bidisperse, or monodisperse: the reference, all large with the same H"}
   d_small: {default: 3.0e-3, unit: m, doc: small diameter}
@@ -84,6 +85,7 @@ components:
       contact_law: "${contact_law}"
       mixture: ${mixture}
       theta: ${theta}
+      water_depth_from: ${water_depth_from}
       n_large_layers: ${n_large_layers}
       d_small: ${d_small}
       d_large: ${d_large}

@@ -78,6 +78,11 @@ ParamDecl BedloadBed::validParams() {
       .atLeast(0.0);
   decl.addDouble("theta", "Shields number on d_l (sets H by the paper's rule)").unit("1").defaultValue(0.45)
       .greaterThan(0.0);
+  decl.addChoice("water_depth_from", {"measured_top", "nominal_top"},
+                 "where the water depth h_w is measured from: measured_top, the settled bed's top (z = 0, where phi "
+                 "falls to half its bulk value); nominal_top, the authors' scripts' mean fixed-sphere centre + d_f/2 + "
+                 "N_s d_s + N_l d_l")
+      .defaultValue(std::string("measured_top"));
   decl.addDouble("bed_height", "H in d_l; 0 applies the rule 8.5 / 10.5 / 16.5 by theta").unit("1").defaultValue(0.0)
       .atLeast(0.0);
   decl.addDouble("bottom_diameter", "diameter of the rough bottom's fixed spheres; 0: that of the grains resting on it "
@@ -117,7 +122,8 @@ BedloadBed::BedloadBed(const ParamSet& params)
       slope_(params.getDouble("slope")),
       settle_energy_(params.getDouble("settle_energy")),
       settle_time_max_(params.getDouble("settle_time_max")),
-      cache_folder_(params.getString("cache_folder")) {
+      cache_folder_(params.getString("cache_folder")),
+      depth_from_nominal_top_(params.getString("water_depth_from") == "nominal_top") {
   bed_.d_small = params.getDouble("d_small");
   bed_.d_large = params.getDouble("d_large");
   const bool monodisperse = params.getString("mixture") == "monodisperse";
@@ -186,18 +192,32 @@ void BedloadBed::initialize(RunContext& context) {
     particles_->position.row(2).array() -= bed_top_;
     if (!file.empty()) save(file);
   }
-  stateFixedBottom();
+  stateGeometry();
 }
 
-void BedloadBed::stateFixedBottom() {
+double BedloadBed::nominalTop() const {
+  const Particles& p = *particles_;
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.class_index[i] == classes_.bottom) sum += p.position(2, static_cast<Eigen::Index>(i)), ++count;
+  return sum / static_cast<double>(count) + 0.5 * bottomDiameter() + bed_.n_small_layers * bed_.d_small +
+         bed_.n_large_layers * bed_.d_large;
+}
+
+void BedloadBed::stateGeometry() {
   const double lowest = particles_->lowestFixedHeight();
   scene_->fixed_bottom = lowest;
+  scene_->nominal_top = nominalTop();
+  scene_->free_surface = (depth_from_nominal_top_ ? scene_->nominal_top : 0.0) + scene_->water_depth;
   scene_->settled = true;
-  // A grain below the rough bottom fell through it; one at twice the water depth left the flow.
+  // A grain below the rough bottom fell through it; one a water depth above the free surface left the flow.
   particles_->floor = lowest - bed_.d_large;
-  particles_->ceiling = 2.0 * scene_->water_depth;
-  log().info("theta = {:.4g}: h_w = {:.4g} m above the bed top; fixed bottom at z = {:.4g} m, interface z_i = {:.4g} m",
-             scene_->theta, scene_->water_depth, lowest, scene_->interface_depth);
+  particles_->ceiling = scene_->free_surface + scene_->water_depth;
+  log().info("theta = {:.4g}: h_w = {:.4g} m above the {} bed top, free surface at z = {:.4g} m (the nominal top at z = "
+             "{:.4g} m); fixed bottom at z = {:.4g} m, interface z_i = {:.4g} m",
+             scene_->theta, scene_->water_depth, depth_from_nominal_top_ ? "nominal" : "measured",
+             scene_->free_surface, scene_->nominal_top, lowest, scene_->interface_depth);
 }
 
 double BedloadBed::settlingGravity() const {
@@ -322,6 +342,9 @@ void BedloadBed::finalize(RunContext& context) {
   summary["settle_time"] = settle_seconds_;
   summary["theta"] = scene_->theta;
   summary["h_w"] = scene_->water_depth;
+  summary["water_depth_from"] = depth_from_nominal_top_ ? "nominal_top" : "measured_top";
+  summary["nominal_bed_top"] = scene_->nominal_top;  // z of the layer rule's top; z = 0 is the measured one
+  summary["free_surface"] = scene_->free_surface;
   summary["z_i"] = scene_->interface_depth;
   summary["d_small"] = bed_.d_small;
   summary["d_large"] = bed_.d_large;

@@ -20,10 +20,16 @@
 //    (process_lock.hpp); another run wanting the same bed meanwhile (the cases
 //    of a sweep at other theta, say) waits for it and reuses it, so a bed is
 //    settled once and never written by two runs at once.
-//  - Shields forcing: `theta` (on d_l) sets the water depth above z = 0,
+//  - Shields forcing: `theta` (on d_l) sets the water depth
 //    h_w = theta (rho_p / rho_f - 1) d_l / sin(a), stated on the `scene` output
 //    with the fixed bottom (the lowest centre of the rough bottom: the fluid's
-//    no-slip wall), H and the interface z_i = -N_l d_l.
+//    no-slip wall), H and the interface z_i = -N_l d_l. `water_depth_from`
+//    says what h_w is measured from: `measured_top`, the free surface at
+//    z = h_w above the settled bed's top; or `nominal_top`, as the authors'
+//    YADE scripts place it, h_w above the top the layer rule promises,
+//        z_nominal = <z of the fixed spheres' centres> + d_f / 2 + N_s d_s + N_l d_l
+//    (d_f the fixed spheres' diameter), which a bed settled looser than
+//    phi_max lies below (YADE's rain: 0.68 d_l below the settled top).
 // Scene facts: the classes, each with its planned count (a rigid-grain contact law weighs them).
 #pragma once
 
@@ -63,7 +69,8 @@ class BedloadBed : public Node {
   double settlingGravity() const;         // buoyant bed-normal gravity of the rain (m/s^2)
   double settlingImpactVelocity() const;  // sqrt(2 g' H): sizes the settling time step
   double bedTop() const;
-  void stateFixedBottom();
+  void stateGeometry();
+  double nominalTop() const;  // z_nominal of the layer rule (see above)
   bool load(const std::filesystem::path& file);
   ProcessLock lockBed(const std::filesystem::path& file, const RunContext& context) const;
   void save(const std::filesystem::path& file) const;
@@ -77,6 +84,7 @@ class BedloadBed : public Node {
   std::string cache_folder_;
   double bed_top_ = 0.0, settle_seconds_ = 0.0;
   bool reused_ = false;
+  bool depth_from_nominal_top_;  // water_depth_from: nominal_top
 };
 
 void registerBedloadBed(Registrar& registrar);

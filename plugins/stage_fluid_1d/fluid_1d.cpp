@@ -307,8 +307,8 @@ void Fluid1D::initialize(RunContext&) {
   if (!hasInput("scene")) return;
   scene_ = &input<BedScene>("scene");
   if (!scene_->settled) throw std::logic_error("fluid_1d '" + name() + "': schedule the bed stage before the fluid");
-  buildGrid(scene_->fixed_bottom, scene_->water_depth);
-  log().info("fluid domain [{:.4g}, {:.4g}] m, {} cells", scene_->fixed_bottom, scene_->water_depth, cells_);
+  buildGrid(scene_->fixed_bottom, scene_->free_surface);
+  log().info("fluid domain [{:.4g}, {:.4g}] m, {} cells", scene_->fixed_bottom, scene_->free_surface, cells_);
 }
 
 void Fluid1D::beginCouplingPeriod() {

@@ -2,12 +2,13 @@
 // by the stage that prepares the bed (Chassagne et al. 2020, sec. II):
 //
 //   z = 0 is the top of the settled bed at rest; the rough fixed bottom lies
-//   at z = fixed_bottom (about -H); the free surface at z = h_w, with
-//   h_w = theta (rho_p / rho_f - 1) d_l / sin(a) for the Shields number theta
-//   on d_l; the interface between the large and the small grains at rest at
-//   z_i = -N_l d_l.
+//   at z = fixed_bottom (about -H); the free surface at z = free_surface, the
+//   water depth h_w = theta (rho_p / rho_f - 1) d_l / sin(a) (the Shields number
+//   theta on d_l) above the bed top it is measured from: z = 0, or the nominal
+//   top of the layer rule (z = nominal_top); the interface between the large
+//   and the small grains at rest at z_i = -N_l d_l.
 //
-// The fluid spans [fixed_bottom, h_w]; profiles and the dimensionless numbers
+// The fluid spans [fixed_bottom, free_surface]; profiles and the dimensionless numbers
 // read d_l and the densities from here. The geometry is known once the bed
 // has settled (the producer's initialize), so consumers read it in theirs.
 #pragma once
@@ -25,7 +26,9 @@ class BedScene : public PortData {
   std::string_view typeName() const override { return type_name; }
 
   double theta = 0.0;            // Shields number on d_l
-  double water_depth = 0.0;      // h_w above z = 0 (m)
+  double water_depth = 0.0;      // h_w, from theta (m)
+  double free_surface = 0.0;     // z of the free surface: h_w above the top it is measured from (m)
+  double nominal_top = 0.0;      // z of the bed top the layer rule promises (m)
   double fixed_bottom = 0.0;     // z of the base of the rough fixed bottom (m)
   double bed_height = 0.0;       // H = N_s d_s + N_l d_l (m)
   double interface_depth = 0.0;  // z_i = -N_l d_l (m)
