@@ -76,8 +76,9 @@ void LinearSpringDashpot::prepareScene(const Particles& scene) {
 }
 
 std::vector<std::pair<std::string, double>> LinearSpringDashpot::resolvedConstants() const {
-  if (!rigid_grain_rule_) return {};
-  return {{"max_pressure", max_pressure_}};
+  std::vector<std::pair<std::string, double>> constants{{"damping_calibrated_for_step", damping_at_step_ ? 1.0 : 0.0}};
+  if (rigid_grain_rule_) constants.emplace_back("max_pressure", max_pressure_);
+  return constants;
 }
 
 LinearSpringDashpot::Constants LinearSpringDashpot::constantsOf(const ClassPair& pair) const {

@@ -164,6 +164,7 @@ std::string BedloadBed::cacheKey(std::uint64_t seed) const {
       << bed_.n_large_layers << ' ' << bed_.density << ' ' << bed_.packing_fraction << ' ' << particles_->box.length_x
       << ' ' << fluid_density_ << ' ' << gravity_ << ' ' << slope_ << ' ' << settle_energy_ << ' ' << settle_time_max_
       << ' ' << bottomDiameter();
+  for (const auto& [constant, value] : law_->resolvedConstants()) key << ' ' << constant << ' ' << value;
   for (const auto& a : particles_->classes)
     for (const auto& b : particles_->classes)
       key << ' ' << law_->binaryContactTime(0.5 * a.diameter, a.mass(), 0.5 * b.diameter, b.fixed ? kInfiniteMass : b.mass(),

@@ -15,7 +15,8 @@
 //    (the height where phi falls to half its bulk value).
 //  - The settled bed is saved under `cache_folder` (relative to the run folder's
 //    parent, so the runs of a sweep share it) with a key from the bed parameters,
-//    the seed and the contact law's binary contact times; a later run with the
+//    the seed, the contact law's binary contact times and its resolved constants
+//    (P_max, whether its damping is calibrated for the step); a later run with the
 //    same key reuses it bit for bit. A run settling a bed holds KEY.bin.lock
 //    (process_lock.hpp); another run wanting the same bed meanwhile (the cases
 //    of a sweep at other theta, say) waits for it and reuses it, so a bed is

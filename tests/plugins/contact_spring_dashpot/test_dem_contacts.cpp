@@ -283,8 +283,10 @@ TEST(RigidGrainRule, MaxPressureIsTheBuoyantWeightOfThePlannedGrainsPerArea) {
                           g_normal / scene.box.area();
   EXPECT_NEAR(law->maxPressure(), expected, 1e-12 * expected);
   EXPECT_NEAR(law->normalStiffness(1.5e-3, 1.5e-3), 1.0e4 * expected * 3.0e-3, 1e-9 * 1.0e4 * expected * 3.0e-3);
-  ASSERT_EQ(law->resolvedConstants().size(), 1u);
-  EXPECT_EQ(law->resolvedConstants()[0].second, law->maxPressure());
+  const auto constants = law->resolvedConstants();
+  ASSERT_EQ(constants.size(), 2u);
+  EXPECT_EQ(constants[0], std::make_pair(std::string("damping_calibrated_for_step"), 1.0));
+  EXPECT_EQ(constants[1], std::make_pair(std::string("max_pressure"), law->maxPressure()));
 }
 
 TEST(RigidGrainRule, ABedOfTheLayerRuleGivesThePapersMaxPressure) {

@@ -121,8 +121,9 @@ class BEDLOAD_API ContactLaw : public Closure {
   // constants depend on it tabulates them again. Forces asked at another step
   // than the last one set are refused (std::logic_error).
   virtual void setTimeStep(double dt) = 0;
-  // The scene-dependent constants prepare() fixed, as (name, value in SI units), for the
-  // run's summary (e.g. the rigid-grain rule's {"max_pressure", P_max}).
+  // The scene-dependent constants prepare() fixed and the choices that shape the
+  // forces beyond the parameters' values, as (name, value in SI units), for the run's
+  // summary and the bed cache's key (e.g. the rigid-grain rule's {"max_pressure", P_max}).
   virtual std::vector<std::pair<std::string, double>> resolvedConstants() const { return {}; }
   // Doubles of history the law keeps per contact (the rows of ContactPairs::history).
   virtual int historySize() const = 0;
