@@ -26,7 +26,7 @@ namespace bedload::plugins {
 
 namespace {
 
-constexpr char kMagic[16] = "bedload-bed/1";
+constexpr char kMagic[16] = "bedload-bed/2";  // 2: the top interpolated within a slice
 
 double bedHeightOf(const ParamSet& params) {
   const double layers = params.getDouble("bed_height");
@@ -103,6 +103,9 @@ ParamDecl BedloadBed::validParams() {
   decl.addDouble("settle_energy", "settled when the kinetic energy per grain < this m_s g d_s").unit("1")
       .defaultValue(1.0e-6).greaterThan(0.0);
   decl.addDouble("settle_time_max", "longest settling").unit("s").defaultValue(3.0).greaterThan(0.0);
+  decl.addDouble("settle_damping", "numerical damping of the rain, lambda: each force and torque component f "
+                 "is reduced by lambda |f| against the velocity (YADE's NewtonIntegrator damping; the authors' "
+                 "scripts rain with 0.2); 0: none").unit("1").defaultValue(0.0).atLeast(0.0).lessThan(1.0);
   decl.addString("cache_folder", "folder of settled beds, relative to the run folder's parent ('' : no cache)")
       .defaultValue(std::string("bed_cache"));
   decl.addCrossCheck(checkBed);
@@ -122,6 +125,7 @@ BedloadBed::BedloadBed(const ParamSet& params)
       slope_(params.getDouble("slope")),
       settle_energy_(params.getDouble("settle_energy")),
       settle_time_max_(params.getDouble("settle_time_max")),
+      settle_damping_(params.getDouble("settle_damping")),
       cache_folder_(params.getString("cache_folder")),
       depth_from_nominal_top_(params.getString("water_depth_from") == "nominal_top") {
   bed_.d_small = params.getDouble("d_small");
@@ -163,7 +167,7 @@ std::string BedloadBed::cacheKey(std::uint64_t seed) const {
   key << kVersion << ' ' << seed << ' ' << bed_.d_small << ' ' << bed_.d_large << ' ' << bed_.n_small_layers << ' '
       << bed_.n_large_layers << ' ' << bed_.density << ' ' << bed_.packing_fraction << ' ' << particles_->box.length_x
       << ' ' << fluid_density_ << ' ' << gravity_ << ' ' << slope_ << ' ' << settle_energy_ << ' ' << settle_time_max_
-      << ' ' << bottomDiameter();
+      << ' ' << bottomDiameter() << ' ' << settle_damping_;
   for (const auto& [constant, value] : law_->resolvedConstants()) key << ' ' << constant << ' ' << value;
   for (const auto& a : particles_->classes)
     for (const auto& b : particles_->classes)
@@ -244,6 +248,7 @@ void BedloadBed::settle(const RunContext& context) {
   while (time < settle_time_max_ && (time < 0.2 || particles_->kineticEnergy() > threshold)) {
     if (context.stopRequested())
       throw StopRequested(fmt::format("while settling the bed, at {:.3g} s of its settling; nothing was cached", time));
+    if (settle_damping_ > 0.0) dampRain();
     engine.step(dt, ++step);
     time += dt;
   }
@@ -254,7 +259,22 @@ void BedloadBed::settle(const RunContext& context) {
   particles_->angular_velocity.setZero();
 }
 
-// Height where phi falls to half its bulk value, from slices of d_s / 4.
+// YADE's numerical damping, f_k <- f_k (1 - lambda sign(f_k v_k)) for each component of each
+// mobile grain's force and torque, as an external load -lambda |f_k| sign(v_k) from the last
+// evaluation's totals (the engine adds it to the next step's and clears it).
+void BedloadBed::dampRain() {
+  Particles& p = *particles_;
+  const auto damping = [&](const Eigen::Matrix3Xd& load, const Eigen::Matrix3Xd& velocity) {
+    return (-settle_damping_ * load.array().abs() * velocity.array().sign()).matrix();
+  };
+  p.external_force = damping(p.force, p.velocity);
+  p.external_torque = damping(p.torque, p.angular_velocity);
+}
+
+// Height where phi falls to half its bulk value, from slices of d_s / 4: between the
+// centres of the highest slice above half and the one over it, by linear
+// interpolation (the slice centre alone would move the top, and with it h_w, in
+// steps of d_s / 4).
 double BedloadBed::bedTop() const {
   const Particles& p = *particles_;
   const double bottom = p.position.row(2).minCoeff() - bed_.d_large, thickness = 0.25 * bed_.d_small;
@@ -266,10 +286,13 @@ double BedloadBed::bedTop() const {
     forEachCellOfSphere(grid, p.position(2, static_cast<Eigen::Index>(i)), p.radius[i],
                         [&](std::size_t k, double volume) { phi[k] += volume / (p.box.area() * thickness); });
   const double bulk = *std::max_element(phi.begin(), phi.end());
+  const double half = 0.5 * bulk;
   std::size_t top = 0;
   for (std::size_t k = 0; k < phi.size(); ++k)
-    if (phi[k] > 0.5 * bulk) top = k;
-  return grid.centres()[top];
+    if (phi[k] > half) top = k;
+  const double centre = grid.centres()[top];
+  if (top + 1 == phi.size()) return centre;
+  return centre + thickness * (phi[top] - half) / (phi[top] - phi[top + 1]);
 }
 
 // The lock of the cached bed `file`, waiting while another run settles it.

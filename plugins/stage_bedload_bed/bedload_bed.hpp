@@ -11,7 +11,8 @@
 //    lattices, rained and settled with the workflow's contact law under the
 //    buoyant bed-normal gravity (1 - rho_f / rho_p) g cos(a)
 //    until the kinetic energy per grain is below `settle_energy` m_s g d_s (or
-//    `settle_time_max`); then shifted so that z = 0 is the top of the bed at rest
+//    `settle_time_max`), with YADE's numerical damping `settle_damping` when set
+//    (the authors' scripts rain with 0.2, which leaves a looser bed); then shifted so that z = 0 is the top of the bed at rest
 //    (the height where phi falls to half its bulk value).
 //  - The settled bed is saved under `cache_folder` (relative to the run folder's
 //    parent, so the runs of a sweep share it) with a key from the bed parameters,
@@ -67,6 +68,7 @@ class BedloadBed : public Node {
   std::string cacheKey(std::uint64_t seed) const;
   double bottomDiameter() const;  // of the rough bottom's fixed spheres
   void settle(const RunContext& context);
+  void dampRain();  // settle_damping's loads for the next step
   double settlingGravity() const;         // buoyant bed-normal gravity of the rain (m/s^2)
   double settlingImpactVelocity() const;  // sqrt(2 g' H): sizes the settling time step
   double bedTop() const;
@@ -81,7 +83,7 @@ class BedloadBed : public Node {
   std::shared_ptr<BedScene> scene_;
   BedLayers bed_;
   BedClasses classes_;
-  double fluid_density_, gravity_, slope_, settle_energy_, settle_time_max_;
+  double fluid_density_, gravity_, slope_, settle_energy_, settle_time_max_, settle_damping_;
   std::string cache_folder_;
   double bed_top_ = 0.0, settle_seconds_ = 0.0;
   bool reused_ = false;

@@ -100,10 +100,15 @@ def check_profiles(out):
                         np.abs(ensemble["/profiles_stderr"][name][:] - error).max() / scale)
         expect(worst < 1e-12, f"every profile and its stderr match the replicas' (phi-weighted for grain averages) "
                               f"mean (worst {worst:.2g} of the scale)")
-        top = z[(phi > 0).any(axis=0)].max()
+        # At the highest grain the ensemble's v_x is the replicas' phi-weighted one (a replica with fewer
+        # or no grains there does not pull it towards 0), and not 0 (the bed may still creep backwards there).
+        top = int(np.flatnonzero((phi > 0).any(axis=0)).max())
+        velocities = np.array([replica("vx")[top] for replica in on_z])
+        weighted = (phi[:, top] * velocities).sum() / phi[:, top].sum()
         vx = ensemble["/profiles/vx"][:]
-        expect(vx[np.searchsorted(z, top)] > 0, "v_x at the highest grain is a grain velocity, not pulled to 0 by an "
-                                               "empty replica")
+        expect(vx[top] != 0 and close(vx[top], weighted),
+               f"v_x at the highest grain ({vx[top]:.3g} m/s) is the replicas' phi-weighted grain velocity "
+               f"({weighted:.3g}), not pulled to 0 by an emptier replica")
         expect(json.loads(ensemble["/meta/seeds"][()]) == [1, 2] and "run" in json.loads(ensemble["/meta/workflow"][()]),
                "profiles.h5 records the seeds and the resolved workflow")
     for f in files:

@@ -8,6 +8,11 @@
 //    bit-identical particles.
 //  - The size the stage plans before building (the scene-size guard's figure)
 //    is the built bed's to within the rounding of the two classes' counts.
+//  - The nominal top is the fixed spheres' mean centre + d_f/2 + N_s d_s + N_l d_l
+//    to the last digits, and the free surface lies h_w above the top that
+//    water_depth_from names.
+//  - The authors' damped rain (settle_damping 0.2) leaves a looser bed: its
+//    measured top lies further above the nominal one than the undamped rain's.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -26,13 +31,13 @@ struct BedRun {
   nlohmann::json summary;
 };
 
-BedRun prepare(const test::TempDir& dir, const std::string& run_name) {
+BedRun prepare(const test::TempDir& dir, const std::string& run_name, const std::string& bed_params = "") {
   const std::string text = R"(format: bedload-workflow/1
 physics: {slope: 0.1}
 components:
   contacts: {kind: contact_law, type: linear_spring_dashpot}
   bed: {kind: stage, type: bedload_bed, params: {contact_law: contacts, n_large_layers: 1.0, bed_height: 3.0,
-        domain_length: 9.0}}
+        domain_length: 9.0)" + bed_params + R"(}}
 schedule:
   - {at: start, run: [bed]}
 run: {time_step: 1.0e-3, end_time: 1.0e-3, seed: 4}
@@ -80,6 +85,35 @@ TEST(BedPreparation, CountsHeightAndReuse) {
   const BedRun second = prepare(dir, "second");
   EXPECT_TRUE(second.summary.at("bed_reused").get<bool>());
   EXPECT_EQ(second.particles.position, bed.position);  // bit-identical
+}
+
+TEST(BedPreparation, TheFreeSurfaceLiesTheWaterDepthAboveTheNamedTop) {
+  test::TempDir dir;
+  const BedRun measured = prepare(dir, "measured");
+  const BedRun nominal = prepare(dir, "nominal", ", water_depth_from: nominal_top");
+  EXPECT_TRUE(nominal.summary.at("bed_reused").get<bool>()) << "the convention does not change the bed";
+  const Particles& bed = measured.particles;
+  const double d_s = 3.0e-3, d_l = 6.0e-3;
+  double centres = 0.0;
+  std::size_t fixed = 0;
+  for (std::size_t i = 0; i < bed.size(); ++i)
+    if (bed.fixed[i]) centres += bed.position(2, static_cast<Eigen::Index>(i)), ++fixed;
+  const double expected_top = centres / static_cast<double>(fixed) + 0.5 * d_s + (3.0 * d_l - d_l) + d_l;
+  const double top = measured.summary.at("nominal_bed_top").get<double>();
+  EXPECT_NEAR(top, expected_top, 1e-12);
+  const double depth = measured.summary.at("h_w").get<double>();
+  EXPECT_NEAR(measured.summary.at("free_surface").get<double>(), depth, 1e-15);
+  EXPECT_NEAR(nominal.summary.at("free_surface").get<double>(), top + depth, 1e-15);
+  EXPECT_EQ(nominal.summary.at("water_depth_from"), "nominal_top");
+}
+
+TEST(BedPreparation, TheAuthorsDampedRainLeavesALooserBed) {
+  test::TempDir dir;
+  const double d_l = 6.0e-3;
+  const double undamped = -prepare(dir, "undamped").summary.at("nominal_bed_top").get<double>() / d_l;
+  const double damped = -prepare(dir, "damped", ", settle_damping: 0.2").summary.at("nominal_bed_top").get<double>() / d_l;
+  EXPECT_GT(damped, undamped + 0.05) << "measured top above the nominal one, in d_l: " << damped << " damped, "
+                                     << undamped << " undamped";
 }
 
 TEST(BedPreparation, HeightRuleOfThePaper) {
