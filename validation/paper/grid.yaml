@@ -8,7 +8,7 @@ format: bedload-campaign/1
 name: paper_grid
 workflow: ../../workflows/bidisperse_bedload.yaml
 set: {spinup_time: 20.0, average_time: 15.0, water_depth_from: measured_top, snapshot_interval: 100.0,
-      domain_length: 20.0, n_cells: 500}
+      domain_length: 20.0, n_cells: 800}
 grid:
   theta: [0.45, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 1.0]
   n_large_layers: [1, 2, 3, 4]

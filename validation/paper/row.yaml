@@ -10,7 +10,7 @@ format: bedload-campaign/1
 name: paper_row
 workflow: ../../workflows/bidisperse_bedload.yaml
 set: {spinup_time: 20.0, average_time: 15.0, water_depth_from: measured_top, snapshot_interval: 100.0,
-      n_cells: 500}
+      n_cells: 800}
 grid:
   theta: [0.45]
   n_large_layers: [0.5, 1, 2, 3, 4]
