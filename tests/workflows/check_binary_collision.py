@@ -17,6 +17,7 @@ KEYS = ["measured_restitution", "contact_duration", "max_overlap", "rebound_angu
 
 
 def run(bedload, workflow, out, settings):
+    """summary.json of `bedload run WORKFLOW --out OUT --set S...`; stops the check if the run fails."""
     arguments = [bedload, "run", workflow, "--out", str(out)]
     for setting in settings:
         arguments += ["--set", setting]
@@ -43,4 +44,5 @@ def main():
         raise SystemExit("\n".join(failures))
 
 
-main()
+if __name__ == "__main__":
+    main()

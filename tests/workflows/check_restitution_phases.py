@@ -12,11 +12,11 @@ It fails a perturbed model: with the continuous-time damping
 10 % low, and the check asserts that this stays outside the 1 % bound.
 
 usage: check_restitution_phases.py BEDLOAD WORKFLOW"""
-import json
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
+
+from check_binary_collision import run as run_collision
 
 FRACTION = 0.2
 PHASES = 20
@@ -24,13 +24,7 @@ IMPACT_VELOCITY = 0.5  # the workflow's default (m/s)
 
 
 def run(bedload, workflow, out, settings):
-    arguments = [bedload, "run", workflow, "--out", str(out), "--set", f"dem.time_step_fraction={FRACTION}"]
-    for setting in settings:
-        arguments += ["--set", setting]
-    result = subprocess.run(arguments, capture_output=True, text=True)
-    if result.returncode != 0:
-        raise SystemExit(f"{' '.join(arguments)} failed ({result.returncode}):\n{result.stderr}")
-    return json.loads((out / "summary.json").read_text())
+    return run_collision(bedload, workflow, out, [f"dem.time_step_fraction={FRACTION}"] + settings)
 
 
 def phase_sweep(bedload, workflow, folder, settings):
