@@ -10,6 +10,7 @@
 #include <numbers>
 #include <random>
 #include <sstream>
+#include <string_view>
 
 #include <unistd.h>
 
@@ -26,7 +27,7 @@ namespace bedload::plugins {
 
 namespace {
 
-constexpr char kMagic[16] = "bedload-bed/2";  // 2: the top interpolated within a slice
+constexpr char kMagic[16] = "bedload-bed/3";  // 3: the top interpolated within a slice, a checksum
 
 double bedHeightOf(const ParamSet& params) {
   const double layers = params.getDouble("bed_height");
@@ -55,11 +56,17 @@ void checkBed(const ParamSet& params, std::vector<ParamIssue>& issues) {
                                            water_depth, d_l)});
 }
 
-// FNV-1a, 64 bits.
-std::uint64_t hashOf(const std::string& text) {
-  std::uint64_t hash = 1469598103934665603ull;
-  for (const unsigned char c : text) hash = (hash ^ c) * 1099511628211ull;
+// FNV-1a, 64 bits, continuing from `hash`.
+std::uint64_t hashOf(const void* data, std::size_t bytes, std::uint64_t hash = 1469598103934665603ull) {
+  for (const unsigned char c : std::string_view(static_cast<const char*>(data), bytes)) hash = (hash ^ c) * 1099511628211ull;
   return hash;
+}
+
+std::uint64_t hashOf(const std::string& text) { return hashOf(text.data(), text.size()); }
+
+// The checksum a cached bed carries: of its positions and its top.
+std::uint64_t bedChecksum(const Eigen::Matrix3Xd& positions, double top) {
+  return hashOf(&top, sizeof(top), hashOf(positions.data(), sizeof(double) * static_cast<std::size_t>(positions.size())));
 }
 
 }  // namespace
@@ -326,9 +333,18 @@ bool BedloadBed::load(const std::filesystem::path& file) {
     return false;
   }
   Eigen::Matrix3Xd positions(3, static_cast<Eigen::Index>(count));
+  double top = 0.0;
+  std::uint64_t checksum = 0;
   in.read(reinterpret_cast<char*>(positions.data()), static_cast<std::streamsize>(sizeof(double) * 3 * count));
-  in.read(reinterpret_cast<char*>(&bed_top_), sizeof(bed_top_));
-  if (!in) return false;
+  in.read(reinterpret_cast<char*>(&top), sizeof(top));
+  in.read(reinterpret_cast<char*>(&checksum), sizeof(checksum));
+  const bool whole = in && in.peek() == std::ifstream::traits_type::eof();
+  if (!whole || checksum != bedChecksum(positions, top) || !positions.allFinite() || !std::isfinite(top)) {
+    log().warn("the bed cache {} is damaged ({}): settling the bed again", file.string(),
+               whole ? "its checksum does not match its contents" : "truncated or too long");
+    return false;
+  }
+  bed_top_ = top;
   particles_->position = positions;
   return true;
 }
@@ -348,6 +364,8 @@ void BedloadBed::save(const std::filesystem::path& file) const {
     out.write(reinterpret_cast<const char*>(particles_->position.data()),
               static_cast<std::streamsize>(sizeof(double) * 3 * count));
     out.write(reinterpret_cast<const char*>(&bed_top_), sizeof(bed_top_));
+    const std::uint64_t checksum = bedChecksum(particles_->position, bed_top_);
+    out.write(reinterpret_cast<const char*>(&checksum), sizeof(checksum));
     out.close();
     if (!out) {  // a full disk: never rename half a bed into the cache
       std::error_code ignored;

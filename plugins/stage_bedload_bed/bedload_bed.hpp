@@ -21,7 +21,9 @@
 //    same key reuses it bit for bit. A run settling a bed holds KEY.bin.lock
 //    (process_lock.hpp); another run wanting the same bed meanwhile (the cases
 //    of a sweep at other theta, say) waits for it and reuses it, so a bed is
-//    settled once and never written by two runs at once.
+//    settled once and never written by two runs at once. The file carries a
+//    checksum of its positions and top (FNV-1a); a file that is truncated, fails
+//    it or holds a non-finite value is reported, settled again and replaced.
 //  - Shields forcing: `theta` (on d_l) sets the water depth
 //    h_w = theta (rho_p / rho_f - 1) d_l / sin(a), stated on the `scene` output
 //    with the fixed bottom (the lowest centre of the rough bottom: the fluid's

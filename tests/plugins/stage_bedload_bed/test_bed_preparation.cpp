@@ -11,11 +11,15 @@
 //  - The nominal top is the fixed spheres' mean centre + d_f/2 + N_s d_s + N_l d_l
 //    to the last digits, and the free surface lies h_w above the top that
 //    water_depth_from names.
+//  - A cached bed with a flipped byte or cut short is settled again (the same
+//    bed, bit for bit) and replaced, not reused.
 //  - The authors' damped rain (settle_damping 0.2) leaves a looser bed: its
 //    measured top lies further above the nominal one than the undamped rain's.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 
 #include "bedload/runtime/simulation.hpp"
@@ -114,6 +118,40 @@ TEST(BedPreparation, TheAuthorsDampedRainLeavesALooserBed) {
   const double damped = -prepare(dir, "damped", ", settle_damping: 0.2").summary.at("nominal_bed_top").get<double>() / d_l;
   EXPECT_GT(damped, undamped + 0.05) << "measured top above the nominal one, in d_l: " << damped << " damped, "
                                      << undamped << " undamped";
+}
+
+TEST(BedPreparation, ADamagedCachedBedIsSettledAgain) {
+  test::TempDir dir;
+  const BedRun original = prepare(dir, "original");
+  const auto cached = [&] {
+    std::vector<std::filesystem::path> files;
+    for (const auto& entry : std::filesystem::directory_iterator(dir.path() / "runs" / "bed_cache"))
+      if (entry.path().extension() == ".bin") files.push_back(entry.path());
+    EXPECT_EQ(files.size(), 1u);
+    return files.front();
+  }();
+  const auto size = std::filesystem::file_size(cached);
+  const auto damage = [&](const std::string& how) {
+    if (how == "flip") {
+      std::fstream file(cached, std::ios::in | std::ios::out | std::ios::binary);
+      file.seekg(static_cast<std::streamoff>(size / 2));
+      char byte = 0;
+      file.read(&byte, 1);
+      byte = static_cast<char>(byte ^ 0x10);
+      file.seekp(static_cast<std::streamoff>(size / 2));
+      file.write(&byte, 1);
+    } else {
+      std::filesystem::resize_file(cached, size - 8);
+    }
+  };
+  for (const std::string how : {"flip", "cut"}) {
+    damage(how);
+    const BedRun again = prepare(dir, "after_" + how);
+    EXPECT_FALSE(again.summary.at("bed_reused").get<bool>()) << how;
+    EXPECT_EQ(again.particles.position, original.particles.position) << how << ": the same bed, settled again";
+    EXPECT_EQ(std::filesystem::file_size(cached), size) << how << ": the cache entry is replaced";
+    EXPECT_TRUE(prepare(dir, "reuse_" + how).summary.at("bed_reused").get<bool>()) << how;
+  }
 }
 
 TEST(BedPreparation, HeightRuleOfThePaper) {
