@@ -32,8 +32,7 @@ int campaignStopSignal() { return g_stop_signal.load(); }
 void installCampaignStopHandlers() {
   struct sigaction action {};
   action.sa_handler = onCampaignStop;
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
+  for (const int signal : {SIGINT, SIGTERM, SIGHUP, SIGUSR1}) sigaction(signal, &action, nullptr);
 }
 
 LocalCaseSource::LocalCaseSource(std::vector<std::size_t> pending, Report started, Report finished)

@@ -6,7 +6,8 @@ outputs, final state and snapshots bit for bit (compare_runs.py).
 
 - stopped by --until twice and continued each time (three pieces: --restart
   of the checkpoint file, then --resume of the folder);
-- stopped by SIGTERM mid-run: exit 0 after writing a checkpoint, then restarted;
+- stopped by SIGTERM, and by SIGHUP (a closed terminal), mid-run: exit 0
+  after writing a checkpoint, then restarted;
 - killed with SIGKILL again and again while it writes a checkpoint every few
   steps: each time the last checkpoint loads and the run goes on;
 - a truncated checkpoint, one of another program version, one of another
@@ -105,20 +106,21 @@ def resume_of_another_build_refused(bedload, workflow, root, good):
     print("--resume: another build's intact checkpoint refused, left as it was")
 
 
-def stopped_by_sigterm(bedload, workflow, root):
-    stopped = root / "sigterm"
+def stopped_by_signal(bedload, workflow, root, stop=signal.SIGTERM):
+    name = stop.name
+    stopped = root / name.lower()
     command = [bedload, "run", str(workflow), *SHORT, "--threads", "2", "--out", str(stopped), "--checkpoint-every", "0.02"]
     process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     while not (stopped / "checkpoint.h5").exists():  # the first, at t = 0.02 s: the run is in its time loop
         time.sleep(0.01)
-    process.send_signal(signal.SIGTERM)
+    process.send_signal(stop)
     output, _ = process.communicate()
     if process.returncode != 0 or "checkpoint written" not in output:
-        sys.exit(f"FAIL: SIGTERM mid-run gave exit {process.returncode}:\n{output[-1500:]}")
+        sys.exit(f"FAIL: {name} mid-run gave exit {process.returncode}:\n{output[-1500:]}")
     stopped_at = checkpoint_time(stopped)
     if not 0.0 < stopped_at < END_TIME:
-        sys.exit(f"FAIL: the SIGTERM checkpoint is at t = {stopped_at}, not inside the run")
-    print(f"SIGTERM: exit 0, checkpoint at t = {stopped_at:.4g} s")
+        sys.exit(f"FAIL: the {name} checkpoint is at t = {stopped_at}, not inside the run")
+    print(f"{name}: exit 0, checkpoint at t = {stopped_at:.4g} s")
     run(bedload, workflow, "--restart", stopped)
     return stopped
 
@@ -178,7 +180,8 @@ def main():
         whole = root / "whole"
         run(bedload, workflow, "--out", whole)
         identical(whole, pieces_by_until(bedload, workflow, root), "3 pieces (--until, --restart twice)")
-        identical(whole, stopped_by_sigterm(bedload, workflow, root), "SIGTERM + restart")
+        identical(whole, stopped_by_signal(bedload, workflow, root), "SIGTERM + restart")
+        identical(whole, stopped_by_signal(bedload, workflow, root, signal.SIGHUP), "SIGHUP + restart")
         identical(whole, killed_while_writing(bedload, workflow, root), "SIGKILLs + restarts")
         refusals(bedload, workflow, root, whole)
         resume_of_another_build_refused(bedload, workflow, root, whole)

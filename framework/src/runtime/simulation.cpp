@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -34,21 +35,23 @@ std::atomic<int> g_stop_signal{0};
 
 extern "C" void requestStop(int signal) { g_stop_signal = signal; }
 
+// The signals that checkpoint and stop a run: ^C, kill and schedulers' time
+// limits, a closed terminal or lost SSH session (SIGHUP), and the warning signal
+// some schedulers send before the limit (SIGUSR1).
+constexpr std::array<int, 4> kStopSignals = {SIGINT, SIGTERM, SIGHUP, SIGUSR1};
+
 class SignalGuard {
  public:
   SignalGuard() {
     g_stop_signal = 0;
-    previous_int_ = std::signal(SIGINT, requestStop);
-    previous_term_ = std::signal(SIGTERM, requestStop);
+    for (std::size_t k = 0; k < kStopSignals.size(); ++k) previous_[k] = std::signal(kStopSignals[k], requestStop);
   }
   ~SignalGuard() {
-    std::signal(SIGINT, previous_int_);
-    std::signal(SIGTERM, previous_term_);
+    for (std::size_t k = 0; k < kStopSignals.size(); ++k) std::signal(kStopSignals[k], previous_[k]);
   }
 
  private:
-  void (*previous_int_)(int);
-  void (*previous_term_)(int);
+  std::array<void (*)(int), kStopSignals.size()> previous_{};
 };
 
 using Clock = std::chrono::steady_clock;
