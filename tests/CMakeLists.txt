@@ -96,6 +96,9 @@ add_test(NAME schemas.up_to_date
 add_test(NAME workflows.binary_collision
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_binary_collision.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows/binary_collision.yaml)
+add_test(NAME workflows.numeric_options
+         COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_numeric_options.py ${BEDLOAD_EXE}
+                 ${PROJECT_SOURCE_DIR}/workflows)
 add_test(NAME workflows.restitution_phases
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_restitution_phases.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows/binary_collision.yaml)
@@ -146,7 +149,7 @@ add_test(NAME workflows.monodisperse_time_step
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_time_step.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows/monodisperse_reference.yaml)
 set_tests_properties(workflows.invalid_corpus workflows.swap_closure workflows.shipped_run_check schemas.up_to_date
-                     workflows.binary_collision workflows.restitution_phases workflows.coupled_balance workflows.transport_rate
+                     workflows.binary_collision workflows.restitution_phases workflows.numeric_options workflows.coupled_balance workflows.transport_rate
                      workflows.additional_transport workflows.campaign workflows.restart workflows.branch workflows.failures
                      workflows.monodisperse_time_step workflows.replicas workflows.physics workflows.locks
                      workflows.disk_full PROPERTIES LABELS workflows)

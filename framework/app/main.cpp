@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -13,13 +14,26 @@
 
 namespace {
 
+// A finite number above 0 (CLI11's PositiveNumber lets nan and inf through, and
+// prints its range with 309 digits): `what` says what the number is.
+CLI::Validator finitePositive(const std::string& what) {
+  return CLI::Validator(
+      [what](std::string& text) -> std::string {
+        double value = 0.0;
+        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value) || !(value > 0.0))
+          return "expected " + what + ", a finite number > 0, got '" + text + "'";
+        return {};
+      },
+      "NUMBER > 0");
+}
+
 void addRunOptions(CLI::App& command, bedload::app::RunArguments& arguments) {
   command.add_option("workflow", arguments.workflow, "workflow YAML file")->required()->check(CLI::ExistingFile);
   command.add_option("--set", arguments.overrides,
                      "override a workflow parameter (NAME=VALUE) or a component parameter (COMPONENT.PARAM=VALUE)");
   command.add_option("--max-memory", arguments.max_memory_gb,
                      "refuse a scene whose estimated memory exceeds this many GB (default: the machine's memory)")
-      ->check(CLI::PositiveNumber);
+      ->check(finitePositive("a memory in GB"));
 }
 
 // The exit code; after an HDF5 file failed to close (a full disk), the process ends
@@ -43,10 +57,12 @@ int main(int argc, char** argv) {
   addRunOptions(*run, run_arguments);
   run->add_option("--out", run_arguments.out_dir, "run folder (default runs/<workflow name>/)");
   run->add_option("--threads", run_arguments.threads, "threads to use")->check(CLI::Range(1, 1024));
-  run->add_option("--until", run_arguments.until, "stop at this simulated time (s)")->check(CLI::PositiveNumber);
+  run->add_option("--until", run_arguments.until, "stop at this simulated time (s)")
+      ->check(finitePositive("a simulated time in s"));
   run->add_option("--checkpoint-every", run_arguments.checkpoint_every,
-                  "write checkpoint.h5 every this many simulated seconds (also written at the end and on SIGINT/SIGTERM)")
-      ->check(CLI::PositiveNumber);
+                  "write checkpoint.h5 every this many simulated seconds (also written at the end and on SIGINT/SIGTERM/"
+                  "SIGHUP/SIGUSR1)")
+      ->check(finitePositive("a simulated time in s"));
   auto* restart = run->add_option("--restart", run_arguments.restart, "continue from a checkpoint: a run folder or a checkpoint file")
       ->check(CLI::ExistingPath);
   auto* resume = run->add_flag("--resume", run_arguments.resume,
