@@ -33,6 +33,7 @@ class SpecReader {
       throw InputError({name_, e.mark.line + 1, e.mark.column + 1}, "", "YAML: " + e.msg);
     }
     if (!root.IsMap()) throw InputError({name_, 1, 1}, "", "a campaign must be a mapping");
+    reportDuplicateKeys(root, name_, diagnostics_);
     checkKeys(root, "", kCampaignKeys);
     if (!root["format"] || root["format"].Scalar() != kCampaignFormat)
       error(root["format"] ? root["format"] : root, "format", std::string("expected ") + kCampaignFormat);

@@ -14,7 +14,7 @@ size ratios, and their references), shortened to 0.15 s a case with --set:
   for that case; `--collect` rebuilds the same table from the case folders;
 - `size_ratio.box_length` gives every size-ratio case and its reference the same
   box in metres (domain_length = box_length / d_small, the grid's cases keep
-  theirs), and a misspelled key of `size_ratio` is refused at its line.
+  theirs), and a misspelled key of `size_ratio`, or one given twice, is refused at its line.
 
 usage: check_campaign.py BEDLOAD WORKFLOW_DIR CAMPAIGN_DIR [MPIEXEC]"""
 import csv
@@ -153,6 +153,12 @@ def check_box_length(bedload, spec, folder, problems):
                              capture_output=True, text=True)
     if refused.returncode != 2 or "size_ratio.box_lenght: unknown key (did you mean 'box_length'?)" not in refused.stderr:
         problems.append(f"a misspelled size_ratio key: exit {refused.returncode}\n{refused.stderr}")
+    twice = Path(folder) / "box_twice.yaml"
+    twice.write_text(fixed.read_text().replace("  box_length:", "  box_length: 0.03\n  box_length:", 1))
+    refused = subprocess.run([bedload, "campaign", str(twice), "--emit-slurm", str(Path(folder) / "never")],
+                             capture_output=True, text=True)
+    if refused.returncode != 2 or "size_ratio.box_length: the key is given twice" not in refused.stderr:
+        problems.append(f"a size_ratio key given twice: exit {refused.returncode}\n{refused.stderr}")
 
 
 def main():

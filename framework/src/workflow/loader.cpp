@@ -114,7 +114,9 @@ std::optional<YAML::Node> parseDocument(LoaderContext& context) {
   std::stringstream text;
   text << in.rdbuf();
   try {
-    return YAML::Load(text.str());
+    YAML::Node document = YAML::Load(text.str());
+    reportDuplicateKeys(document, context.fileName(), context.diagnostics());
+    return document;
   } catch (const YAML::ParserException& e) {
     context.diagnostics().add({context.fileName(), e.mark.line + 1, e.mark.column + 1}, "",
                               "YAML syntax error: " + e.msg);

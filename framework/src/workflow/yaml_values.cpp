@@ -2,6 +2,8 @@
 
 #include <cerrno>
 #include <cstdlib>
+#include <map>
+#include <set>
 
 namespace bedload {
 
@@ -139,6 +141,38 @@ nlohmann::json toJson(const ParamValue& value) {
         }
       },
       value);
+}
+
+namespace {
+
+void walkForDuplicates(const YAML::Node& node, const std::string& path, const std::string& file,
+                       Diagnostics& diagnostics, std::set<std::size_t>& walked) {
+  if (!node.IsMap() && !node.IsSequence()) return;
+  if (!walked.insert(node.Mark().pos).second) return;  // an alias of a node already walked
+  const auto child = [&](const std::string& key) { return path.empty() ? key : path + "." + key; };
+  if (node.IsSequence()) {
+    for (std::size_t k = 0; k < node.size(); ++k)
+      walkForDuplicates(node[k], path + "[" + std::to_string(k) + "]", file, diagnostics, walked);
+    return;
+  }
+  std::map<std::string, YAML::Mark> seen;
+  for (const auto& entry : node) {
+    if (!entry.first.IsScalar()) continue;
+    const std::string& key = entry.first.Scalar();
+    const auto [first, fresh] = seen.emplace(key, entry.first.Mark());
+    if (!fresh)
+      diagnostics.add(locationOf(entry.first, file), child(key),
+                      "the key is given twice (first at line " + std::to_string(first->second.line + 1) +
+                          "): a later value would be ignored; keep one");
+    walkForDuplicates(entry.second, child(key), file, diagnostics, walked);
+  }
+}
+
+}  // namespace
+
+void reportDuplicateKeys(const YAML::Node& document, const std::string& file, Diagnostics& diagnostics) {
+  std::set<std::size_t> walked;
+  walkForDuplicates(document, "", file, diagnostics, walked);
 }
 
 }  // namespace bedload

@@ -25,5 +25,9 @@ BEDLOAD_API std::optional<ParamValue> convertValue(const ParamSpec& spec, const 
 // A typed JSON value for a YAML node (numbers, booleans, strings, lists, maps).
 BEDLOAD_API nlohmann::json toJson(const YAML::Node& node);
 BEDLOAD_API nlohmann::json toJson(const ParamValue& value);
+// Adds a diagnostic for every key that a mapping of the document holds twice
+// (yaml-cpp keeps both and a lookup takes the first), naming both lines. A node
+// reached again through an alias is walked once.
+BEDLOAD_API void reportDuplicateKeys(const YAML::Node& document, const std::string& file, Diagnostics& diagnostics);
 
 }  // namespace bedload
