@@ -18,7 +18,9 @@ set(BEDLOAD_UNIT_TESTS
   framework/io/test_process_lock.cpp
   framework/workflow/test_workflow.cpp
   plugins/bed_common/test_regime_map.cpp
-  plugins/post_transport_rate/test_transient.cpp)
+  plugins/post_transport_rate/test_transient.cpp
+  plugins/post_transport_rate/test_mean_error.cpp
+  plugins/post_transport_rate/test_averaging_window.cpp)
 set(BEDLOAD_VERIFICATION_TESTS
   framework/data/test_grid_1d.cpp
   framework/dem/test_column_integrals.cpp

@@ -30,8 +30,11 @@ parameters:
   grain_density: {default: 2500.0, unit: kg/m^3, doc: grain density rho_p}
   fluid_density: {default: 1000.0, unit: kg/m^3, doc: fluid density rho_f}
   domain_length: {default: 30.0, unit: "1", doc: box length in x and y in units of d_small}
-  spinup_time: {default: 20.0, unit: s, doc: simulated time before the averages start}
-  average_time: {default: 280.0, unit: s, doc: simulated time of the averages}
+  spinup_time: {default: 20.0, unit: s, doc: "simulated time before the averages start (with start_after_transient: the longest spin-up)"}
+  average_time: {default: 280.0, unit: s, doc: "simulated time of the averages (with target_error: the longest)"}
+  start_after_transient: {default: false, doc: "start the averages when Q_s*'s transient has ended, detected as the run goes (MSER), between spinup_floor and spinup_time (docs/averaging.md)"}
+  spinup_floor: {default: 5.0, unit: s, doc: earliest start of the averages with start_after_transient}
+  target_error: {default: 0.0, unit: "1", doc: "relative standard error of the mean Q_s* at which the run ends (0: average for average_time; docs/averaging.md)"}
   n_cells: {default: 300, unit: "1", doc: cells of the fluid grid and slices of the profiles}
   sample_steps: {default: 1000, unit: "1", doc: "DEM steps between profile samples (every 5th of the samples at 200 steps moves Q_s* by under 1e-4, a thirtieth of its error over 140 s; docs/performance.md, \"Profile sampling\")"}
   snapshot_interval: {default: 1.0, unit: s, doc: simulated time between particle snapshots}
@@ -116,7 +119,8 @@ components:
   transport:
     kind: post_processor
     type: transport_rate
-    params: {d_large: "${d_large}", average_start: "${spinup_time}"}
+    params: {d_large: "${d_large}", average_start: "${spinup_time}", start_after_transient: "${start_after_transient}",
+             transient_floor: "${spinup_floor}", average_time: "${average_time}", target_error: "${target_error}"}
   surface:
     kind: post_processor
     type: surface_diameter

@@ -164,7 +164,7 @@ void SliceAverager::sumOverParticles(Body&& body) {
 void SliceAverager::execute(RunContext& context) {
   for (std::size_t c = 0; c < profiles_->columns().size(); ++c) std::fill(profiles_->values(c).begin(), profiles_->values(c).end(), 0.0);
   sample();
-  if (context.time() + 1e-12 >= average_start_) average_.add(*profiles_);
+  if (context.averagesOpen(context.time(), average_start_)) average_.add(*profiles_);
 }
 
 void SliceAverager::saveState(const StateWriter& out) const { average_.save(out.group("average")); }

@@ -122,7 +122,7 @@ void BedStructure::execute(RunContext& context) {
   const BedStructureSample sample =
       sampleBedStructure(input<Particles>("particles"), window_layers_ * scene.d_large, scene.packing_fraction);
   series_->appendRow({context.time(), sample.layering_order, sample.basal_slip_velocity, sample.surface_velocity});
-  if (context.time() + 1e-12 >= average_start_) averaged_.add(sample);
+  if (context.averagesOpen(context.time(), average_start_)) averaged_.add(sample);
   if (window_start_ < 0.0) first_median_ = sample.median_height;
   checkWindow(context, sample, scene);
 }

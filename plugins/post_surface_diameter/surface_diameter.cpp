@@ -49,7 +49,7 @@ SurfaceDiameter::SurfaceDiameter(const ParamSet& params)
       large_column_("phi_" + params.getString("large_class")) {}
 
 void SurfaceDiameter::execute(RunContext& context) {
-  if (context.time() + 1e-12 < average_start_) return;
+  if (!context.averagesOpen(context.time(), average_start_)) return;
   const Profiles& profiles = input<Profiles>("profiles");
   small_integral_ += integralAboveZero(profiles, profiles.find(small_column_));
   large_integral_ += integralAboveZero(profiles, profiles.find(large_column_));

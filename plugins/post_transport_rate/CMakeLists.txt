@@ -1,1 +1,1 @@
-bedload_add_plugin(post_transport_rate SOURCES transport_rate.cpp transient.cpp ENTRY entry.cpp)
+bedload_add_plugin(post_transport_rate SOURCES transport_rate.cpp transient.cpp mean_error.cpp ENTRY entry.cpp)

@@ -382,7 +382,7 @@ void Fluid1D::execute(RunContext& context) {
   endCouplingPeriod();
   const double time = context.callEnd();
   series_->appendRow({time, profile_->velocity.back(), bedShearStress(), static_cast<double>(last_iterations_)});
-  if (time + 1e-12 >= average_start_)
+  if (context.averagesOpen(time, average_start_))
     average_.add({&profile_->velocity, &profile_->solid_fraction, &profile_->eddy_viscosity, &profile_->reynolds_stress,
                   &profile_->shear_stress, &mixing_length_});
 }

@@ -380,7 +380,7 @@ class Runner {
     const auto loop_start = Clock::now();
     CheckpointClock checkpoints(options_.checkpoint_every, context_.time());
     const double dt = workflow_.run.time_step;
-    for (; step < total_steps && g_stop_signal == 0; ++step) {
+    for (; step < total_steps && g_stop_signal == 0 && context_.endReason().empty(); ++step) {
       context_.advanceTo(step);
       clocks_.advance(step, dt);
       for (const auto& scheduled : every) {
@@ -397,6 +397,11 @@ class Runner {
     stepping_seconds_ = secondsSince(loop_start);
     context_.advanceTo(step);
     steps_done_ = step;
+    if (!context_.endReason().empty()) {
+      log_->info("ended at t = {:.6g} s before the end time {:.6g} s: {}", context_.time(), end_time,
+                 context_.endReason());
+      context_.summary()["ended_early"] = context_.endReason();
+    }
     saveCheckpoint(step);
     if (g_stop_signal == 0) runOnce(nodesAt(workflow_, ScheduleEntry::When::End), "at end");
   }

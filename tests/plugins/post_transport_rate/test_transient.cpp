@@ -45,8 +45,11 @@ nlohmann::json transportSummary(double average_start) {
   params.set("density_ratio", 2.5);
   params.set("gravity", 9.81);
   params.set("average_start", average_start);
-  params.set("blocks", std::int64_t{10});
   params.set("transient_batch", std::int64_t{5});
+  params.set("start_after_transient", false);
+  params.set("transient_floor", 0.0);
+  params.set("target_error", 0.0);
+  params.set("average_time", 0.0);
   plugins::TransportRate node(params);
   node.setName("transport");
   node.connectInput("profiles", profiles);

@@ -3,9 +3,11 @@
 #pragma once
 
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <stdexcept>
+#include <string>
 #include <nlohmann/json.hpp>
 
 #include "bedload/core/export.hpp"
@@ -42,6 +44,27 @@ class BEDLOAD_API RunContext {
   // Whether the run was asked to stop (a signal); long calls check it and throw StopRequested.
   bool stopRequested() const { return stop_signal_ != nullptr && stop_signal_->load() != 0; }
   void watchStopSignal(const std::atomic<int>* signal) { stop_signal_ = signal; }
+  // The run's averaging window. A sample at `time` enters an average whose own
+  // start is `average_start` when averagesOpen(time, average_start). Without a
+  // node that decides when the steady state begins that is time >= average_start;
+  // a node that decides it (transport_rate's start_after_transient) holds every
+  // average closed, then opens them to the samples after a time, overriding
+  // their own starts, so that all of them cover the same window.
+  bool averagesOpen(double time, double average_start) const {
+    return held_ ? time > opened_after_ : time + 1e-12 >= average_start;
+  }
+  void holdAverages() {
+    held_ = true;
+    opened_after_ = HUGE_VAL;
+  }
+  void openAveragesAfter(double time) { opened_after_ = time; }
+  bool averagesHeld() const { return held_; }
+  // Asks the run to end after the current step as completed (a node whose
+  // result has reached its target error); the reason goes to the log and summary.
+  void requestEnd(std::string reason) {
+    if (end_reason_.empty()) end_reason_ = std::move(reason);
+  }
+  const std::string& endReason() const { return end_reason_; }
   // Scalar results for summary.json (SI units).
   nlohmann::json& summary() { return summary_; }
   const nlohmann::json& summary() const { return summary_; }
@@ -66,6 +89,9 @@ class BEDLOAD_API RunContext {
   std::filesystem::path run_directory_;
   OutputStore& output_;
   const std::atomic<int>* stop_signal_ = nullptr;
+  bool held_ = false;
+  double opened_after_ = HUGE_VAL;
+  std::string end_reason_;
   nlohmann::json summary_ = nlohmann::json::object();
 };
 
