@@ -69,7 +69,7 @@ target_link_libraries(bedload_framework
   PRIVATE HDF5::HDF5)
 bedload_set_warnings(bedload_framework)
 
-add_executable(bedload app/main.cpp app/commands.cpp app/schema.cpp app/plugin_docs.cpp app/campaign.cpp app/campaign_spec.cpp
+add_executable(bedload app/main.cpp app/commands.cpp app/schema.cpp app/plugin_docs.cpp app/campaign.cpp app/campaign_estimate.cpp app/campaign_spec.cpp
                        app/campaign_slurm.cpp app/campaign_mpi.cpp app/case_pool.cpp
                        app/ensemble.cpp app/replicas.cpp)
 target_link_libraries(bedload PRIVATE bedload_framework bedload::beds CLI11::CLI11)

@@ -9,6 +9,7 @@
 #include "bedload/core/diagnostics.hpp"
 #include "bedload/core/logging.hpp"
 #include "bedload/io/output_store.hpp"
+#include "campaign_estimate.hpp"
 #include "campaign_mpi.hpp"
 #include "campaign_slurm.hpp"
 #include "campaign_spec.hpp"
@@ -201,6 +202,7 @@ int campaignCommand(const CampaignArguments& arguments) {
     spec.common_sets.insert(spec.common_sets.end(), arguments.overrides.begin(), arguments.overrides.end());
     const auto out = arguments.out_dir.empty() ? std::filesystem::path("runs") / spec.name : arguments.out_dir;
     if (!arguments.slurm_dir.empty()) return emitSlurm(spec, arguments, out);
+    if (arguments.estimate) return estimateCampaign(spec, out, arguments.threads);
     std::optional<ProcessLock> lock;  // the ranks of one campaign share it: rank 0 holds it
     if (speaks) lock.emplace(lockFolder(out, "bedload campaign " + arguments.file.string()));
     CampaignRunner runner(std::move(spec), out, arguments.threads);

@@ -107,9 +107,13 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1024));
   auto* emit_slurm = campaign->add_option("--emit-slurm", campaign_arguments.slurm_dir,
                                           "write a SLURM job array (one task per case) and the case workflows to DIR; run nothing");
-  campaign->add_flag("--collect", campaign_arguments.collect,
-                     "analyse the cases finished so far and write the table; run nothing")
-      ->excludes(emit_slurm);
+  auto* collect = campaign->add_flag("--collect", campaign_arguments.collect,
+                                     "analyse the cases finished so far and write the table; run nothing")
+                      ->excludes(emit_slurm);
+  campaign->add_flag("--estimate", campaign_arguments.estimate,
+                     "print what the runs still to do will cost (core-hours, wall hours on --threads); run nothing")
+      ->excludes(emit_slurm)
+      ->excludes(collect);
 
   try {
     cli.parse(argc, argv);

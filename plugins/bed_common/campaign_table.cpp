@@ -17,6 +17,11 @@ double numberOr(const nlohmann::json& summary, const char* key, double fallback 
                                                                                    : fallback;
 }
 
+// What a run cost: its wall time times its threads, in hours (NaN without them, as for an ensemble).
+double coreHours(const nlohmann::json& summary) {
+  return numberOr(summary, "wall_seconds") * numberOr(summary, "threads") / 3600.0;
+}
+
 std::string csvField(const std::string& text) {
   if (text.find_first_of(",\"\n") == std::string::npos) return text;
   std::string quoted = "\"";
@@ -54,7 +59,8 @@ CampaignTable buildTable(const std::vector<CaseOutcome>& cases, const RegimeThre
   table.numeric_columns = {"theta", "n_large_layers", "size_ratio", "qs_star", "qs_star_stderr", "qs_star_reference",
                            "increase_percent", "dsurf_bar", "delta_q_star_measured", "delta_q_star_profiles",
                            "delta_q_star_model", "error_profiles_percent", "error_model_percent",
-                           "delta_v_measured_over_sqrt_g_dl", "delta_v_model_over_sqrt_g_dl", "z_1", "z_i"};
+                           "delta_v_measured_over_sqrt_g_dl", "delta_v_model_over_sqrt_g_dl", "z_1", "z_i",
+                           "core_hours", "core_hours_reference"};
   table.numbers.assign(table.numeric_columns.size(), {});
   for (const CaseOutcome& c : cases) {
     const auto& a = c.analysis;
@@ -69,7 +75,8 @@ CampaignTable buildTable(const std::vector<CaseOutcome>& cases, const RegimeThre
                                      numberOr(a, "delta_q_star_measured"), numberOr(a, "delta_q_profiles") * scale,
                                      numberOr(a, "delta_q_model") * scale, numberOr(a, "error_profiles_percent"),
                                      numberOr(a, "error_model_percent"), numberOr(a, "delta_v_measured_over_sqrt_g_dl"),
-                                     numberOr(a, "delta_v_model_over_sqrt_g_dl"), z_1, z_i};
+                                     numberOr(a, "delta_v_model_over_sqrt_g_dl"), z_1, z_i,
+                                     coreHours(c.mixture), coreHours(c.reference)};
     for (std::size_t k = 0; k < row.size(); ++k) table.numbers[k].push_back(row[k]);
     table.names.push_back(c.name);
     table.statuses.push_back(c.status);

@@ -2,7 +2,8 @@
 """`bedload campaign` on workflows/campaign_quick.yaml (two theta at N_l = 2, two
 size ratios, and their references), shortened to 0.15 s a case with --set:
 - every case completes and the table has a row per mixture; tools/plot_campaign draws it;
-- with MPI (MPIEXEC given): `mpirun -n 2` gives the same table, byte for byte;
+- with MPI (MPIEXEC given): `mpirun -n 2` gives the same table, byte for byte
+  but for the cost columns (core_hours*, which time this machine);
   the MPI job stopped (SIGTERM to mpirun, as scancel does) once a case has
   completed, then launched again, runs only the unfinished cases, continues the
   interrupted ones from their checkpoints and gives the same table (without
@@ -14,7 +15,10 @@ size ratios, and their references), shortened to 0.15 s a case with --set:
   for that case; `--collect` rebuilds the same table from the case folders;
 - `size_ratio.box_length` gives every size-ratio case and its reference the same
   box in metres (domain_length = box_length / d_small, the grid's cases keep
-  theirs), and a misspelled key of `size_ratio`, or one given twice, is refused at its line.
+  theirs), and a misspelled key of `size_ratio`, or one given twice, is refused at its line;
+- `--estimate` prints a line per run to do and the total, from the built-in
+  figures before the campaign, and after it no run to do, its finished runs
+  measured; the table records each case's core-hours.
 
 usage: check_campaign.py BEDLOAD WORKFLOW_DIR CAMPAIGN_DIR [MPIEXEC]"""
 import csv
@@ -35,6 +39,14 @@ TOOLS = Path(__file__).resolve().parents[2] / "tools"
 SHORT = ["--set", "spinup_time=0.05", "--set", "average_time=0.1"]
 BEDS = tempfile.mkdtemp(prefix="bedload_campaign_beds_")  # one bed cache for the three campaigns (absolute path)
 SHARED_BEDS = ["--set", f"bed.cache_folder={BEDS}"]
+
+
+def results(table):
+    """The rows of a campaign table (its text or its file) less the cost columns, which time this machine."""
+    text = table.read_text() if isinstance(table, Path) else table
+    rows = list(csv.reader(text.splitlines()))
+    kept = [k for k, name in enumerate(rows[0]) if not name.startswith("core_hours")] if rows else []
+    return [[row[k] for k in kept] for row in rows]
 
 
 def launcher(mpiexec):
@@ -87,7 +99,7 @@ def check_resume(bedload, spec, folder, table, mpiexec, problems):
                  if "restarted_at_step" in json.loads((stopped / "cases" / name / "summary.json").read_text())]
     if not resumed or restarted != resumed:
         problems.append(f"no interrupted case continued from its checkpoint (resumed {resumed}, restarted {restarted})")
-    if code_again != 0 or (stopped / "campaign.csv").read_text() != table:
+    if code_again != 0 or results(stopped / "campaign.csv") != results(table):
         problems.append("the stopped and relaunched campaign gives another table than the uninterrupted one")
 
 
@@ -126,7 +138,7 @@ def check_slurm(bedload, spec, out, folder, table, problems):
     shutil.copytree(out / "cases", collected / "cases", symlinks=True)
     code = subprocess.run([bedload, "campaign", str(spec), "--out", str(collected), "--collect"],
                           capture_output=True, text=True).returncode
-    if code != 0 or (collected / "campaign.csv").read_text() != table:
+    if code != 0 or results(collected / "campaign.csv") != results(table):
         problems.append(f"--collect (exit {code}) gives another table than the campaign")
 
 
@@ -161,6 +173,29 @@ def check_box_length(bedload, spec, folder, problems):
         problems.append(f"a size_ratio key given twice: exit {refused.returncode}\n{refused.stderr}")
 
 
+def estimate(bedload, spec, out, settings):
+    result = subprocess.run([bedload, "campaign", str(spec), "--out", str(out), "--estimate", "--threads", "2",
+                             *settings], capture_output=True, text=True)
+    return result.returncode, result.stdout + result.stderr
+
+
+def check_estimate_before(bedload, spec, out, problems):
+    code, text = estimate(bedload, spec, out, SHORT + SHARED_BEDS)
+    print(text.splitlines()[-1] if text else "(no estimate)")
+    runs = re.search(r"(\d+) runs \(0 finished, (\d+) to do\)", text)
+    if code != 0 or not runs or runs[1] != runs[2] or "built-in figures" not in text or "core-hours" not in text \
+            or len(re.findall(r"^\S+ +\d+ +[0-9.e+]+ +[0-9.e+-]+$", text, re.M)) != int(runs[1]):
+        problems.append(f"--estimate before the campaign: exit {code}\n{text}")
+
+
+def check_estimate_after(bedload, spec, out, rows, problems):
+    code, text = estimate(bedload, spec, out, SHORT + SHARED_BEDS)
+    if code != 0 or "finished, 0 to do" not in text or "finished run(s) of this build" not in text:
+        problems.append(f"--estimate after the campaign: exit {code}\n{text}")
+    if any(not row["core_hours"] or float(row["core_hours"]) <= 0.0 for row in rows):
+        problems.append(f"the table's core_hours: {[row['core_hours'] for row in rows]}")
+
+
 def main():
     bedload, workflows, campaigns = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])
     mpiexec = sys.argv[4] if len(sys.argv) > 4 and sys.argv[4] else None
@@ -168,18 +203,20 @@ def main():
     problems = []
     with tempfile.TemporaryDirectory() as folder:
         out = Path(folder) / "quick"
+        check_estimate_before(bedload, spec, out, problems)
         code, log = campaign(bedload, spec, out, SHORT + SHARED_BEDS)
         table = (out / "campaign.csv").read_text()
         rows = list(csv.DictReader(table.splitlines()))
         print(table)
         if code != 0 or [row["status"] for row in rows] != ["completed"] * 4:
             problems.append(f"first call: exit {code}, statuses {[row['status'] for row in rows]}\n{log}")
+        check_estimate_after(bedload, spec, out, rows, problems)
         plots = subprocess.run([sys.executable, str(TOOLS / "plot_campaign"), str(out)], capture_output=True, text=True)
         if plots.returncode != 0 or not (out / "plots" / "size_ratio.png").exists():
             problems.append(f"plot_campaign failed: {plots.stderr}")
         if mpiexec:
             code, log = campaign(bedload, spec, Path(folder) / "mpi", SHORT + SHARED_BEDS, mpiexec)
-            if code != 0 or (Path(folder) / "mpi" / "campaign.csv").read_text() != table:
+            if code != 0 or results(Path(folder) / "mpi" / "campaign.csv") != results(table):
                 problems.append(f"mpirun -n 2 (exit {code}) gives another table than the campaign on one machine\n{log}")
         check_resume(bedload, spec, folder, table, mpiexec, problems)
         check_slurm(bedload, spec, out, folder, table, problems)

@@ -14,7 +14,8 @@ namespace {
 constexpr double kBaseBytes = 24.0e6;
 constexpr double kBytesPerParticle = 2.0e3;
 constexpr double kBytesPerParticleAndExtraThread = 0.5e3;
-constexpr double kParticleStepsPerSecondPerThread = 3.0e6;
+constexpr double kParticleStepsPerSecondPerThread = 1.3e7;
+constexpr double kSecondsPerStep = 1.85e-4;
 
 std::string formatDuration(double seconds) {
   if (seconds < 120.0) return fmt::format("{:.0f} s", seconds);
@@ -35,7 +36,11 @@ std::string SceneEstimate::describe(int threads) const {
                      fluid_cells, formatBytes(bytes), steps, formatDuration(wall_seconds), threads);
 }
 
-SceneEstimate estimateScene(const Workflow& workflow, int threads, double end_time) {
+double wallSecondsPerStep(double particles, int threads) {
+  return kSecondsPerStep + particles / (kParticleStepsPerSecondPerThread * std::max(1, threads));
+}
+
+SceneEstimate estimateScene(const Workflow& workflow, int threads, double end_time, double speed_factor) {
   SceneEstimate estimate;
   double most = 0.0;
   for (const auto& instance : workflow.components) {
@@ -53,8 +58,7 @@ SceneEstimate estimateScene(const Workflow& workflow, int threads, double end_ti
   estimate.bytes =
       kBaseBytes + estimate.particles * (kBytesPerParticle + kBytesPerParticleAndExtraThread * extra_threads);
   estimate.steps = static_cast<double>(stepCount(end_time, workflow.run.time_step));
-  estimate.wall_seconds =
-      estimate.particles * estimate.steps / (kParticleStepsPerSecondPerThread * std::max(1, threads));
+  estimate.wall_seconds = estimate.steps * wallSecondsPerStep(estimate.particles, threads) / speed_factor;
   return estimate;
 }
 

@@ -4,8 +4,10 @@
 //     memory = 24 MB + particles * (2.0 kB + 0.5 kB per thread beyond the first)
 //              (peak RSS: 25 MB for 1,573 grains and 50 MB for 14,155 on one
 //              thread, 56 MB for 14,155 on two)
-//     wall   = particles * steps / (3.0e6 particle-steps per second per thread)
-//              (2.7e6 - 3.7e6 measured on the bidisperse and monodisperse scenes)
+//     wall   = steps * (1.85e-4 s + particles / (1.3e7 per second per thread))
+//              (the line through the time loops of the monodisperse reference,
+//              2,228 grains at 0.36 ms a step, and the N_l = 0.5 bed, 17,807
+//              grains at 1.57 ms, of validation/paper/row: 30 d_s box, 800 cells)
 // `check` prints the estimate; `check` and `run` refuse a scene whose memory
 // exceeds the machine's (or --max-memory), naming the figures.
 #pragma once
@@ -28,7 +30,11 @@ struct BEDLOAD_API SceneEstimate {
   std::string describe(int threads) const;
 };
 
-BEDLOAD_API SceneEstimate estimateScene(const Workflow& workflow, int threads, double end_time);
+// `speed_factor`: how much faster than the figures above this build runs here (measured runs over the estimate).
+BEDLOAD_API SceneEstimate estimateScene(const Workflow& workflow, int threads, double end_time,
+                                        double speed_factor = 1.0);
+// The figures' wall time of one step of `particles` grains on `threads` threads.
+BEDLOAD_API double wallSecondsPerStep(double particles, int threads);
 // Physical memory of this machine (bytes).
 BEDLOAD_API double physicalMemoryBytes();
 // "31 MB", "1.8 GB", "370 GB".
