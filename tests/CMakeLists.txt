@@ -117,6 +117,9 @@ add_test(NAME workflows.campaign
 add_test(NAME workflows.restart
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_restart.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows)
+add_test(NAME workflows.damaged_files
+         COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_damaged_files.py ${BEDLOAD_EXE}
+                 ${PROJECT_SOURCE_DIR}/workflows)
 add_test(NAME workflows.physics
          COMMAND ${BEDLOAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflows/check_physics.py ${BEDLOAD_EXE}
                  ${PROJECT_SOURCE_DIR}/workflows)
@@ -154,7 +157,7 @@ set_tests_properties(workflows.invalid_corpus workflows.swap_closure workflows.s
                      workflows.binary_collision workflows.restitution_phases workflows.numeric_options workflows.coupled_balance workflows.transport_rate
                      workflows.additional_transport workflows.campaign workflows.restart workflows.branch workflows.failures
                      workflows.monodisperse_time_step workflows.replicas workflows.physics workflows.locks
-                     workflows.disk_full PROPERTIES LABELS workflows)
+                     workflows.disk_full workflows.damaged_files PROPERTIES LABELS workflows)
 # These run their cases on 2 threads (or 2 processes): ctest -j 2 gives them the machine.
 set_tests_properties(workflows.coupled_balance workflows.campaign workflows.restart workflows.branch workflows.shipped_run_check
                      workflows.replicas workflows.locks PROPERTIES PROCESSORS 2)

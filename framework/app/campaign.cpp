@@ -177,7 +177,7 @@ class CampaignRunner {
       rows.push_back({{"case", table.names[row]}, {"status", table.statuses[row]}, {"regime", table.regimes[row]},
                       {"message", table.messages[row]}});
     store.writeString("/campaign/cases", rows.dump());
-    store.flush();
+    store.publish();
   }
 
   CampaignSpec spec_;

@@ -142,8 +142,8 @@ enum class ResumePoint { Start, Checkpoint, AlreadyCompleted };
 
 // `--resume`: a run folder whose checkpoint this build and workflow can
 // continue goes on from it (options.restart); a completed run that reached the
-// end is left as it is; a damaged checkpoint, or one at the end of an
-// unfinished run, starts afresh in the folder, saying why. An intact
+// end is left as it is; a damaged checkpoint (set aside as checkpoint.h5.damaged),
+// or one at the end of an unfinished run, starts afresh in the folder, saying why. An intact
 // checkpoint of another build or workflow is refused (CheckpointError): starting
 // afresh would overwrite a run that its own build can still continue.
 ResumePoint resumePoint(const Workflow& workflow, RunOptions& options) {
@@ -157,8 +157,11 @@ ResumePoint resumePoint(const Workflow& workflow, RunOptions& options) {
   std::optional<CheckpointFile> checkpoint;
   try {
     checkpoint.emplace(file, BuildMatch::Any);
-  } catch (const CheckpointError& e) {
-    return start_afresh(e.what());
+  } catch (const CheckpointError& e) {  // set aside for inspection, so that the fresh run's first checkpoint keeps it
+    const auto aside = std::filesystem::path(file.string() + ".damaged");
+    std::error_code ignored;
+    std::filesystem::rename(file, aside, ignored);
+    return start_afresh(std::string(e.what()) + " (set aside as " + aside.filename().string() + ")");
   }
   RunOptions without_end = options;  // the end time is checked last, so a problem found here is the problem
   without_end.until = std::numeric_limits<double>::infinity();

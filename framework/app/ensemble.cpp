@@ -171,7 +171,7 @@ void writeEnsembleProfiles(const std::filesystem::path& folder, const std::vecto
   nlohmann::json seeds = nlohmann::json::array();
   for (const auto& r : replicas) seeds.push_back(r.seed);
   store.writeString("/meta/seeds", seeds.dump());
-  store.flush();
+  store.publish();
 }
 
 }  // namespace

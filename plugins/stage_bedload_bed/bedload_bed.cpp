@@ -18,6 +18,7 @@
 #include <optional>
 #include <thread>
 
+#include "bedload/core/checksum.hpp"
 #include "bedload/dem/engine.hpp"
 #include "bedload/dem/slice_volumes.hpp"
 #include "bedload/runtime/run_context.hpp"
@@ -56,17 +57,9 @@ void checkBed(const ParamSet& params, std::vector<ParamIssue>& issues) {
                                            water_depth, d_l)});
 }
 
-// FNV-1a, 64 bits, continuing from `hash`.
-std::uint64_t hashOf(const void* data, std::size_t bytes, std::uint64_t hash = 1469598103934665603ull) {
-  for (const unsigned char c : std::string_view(static_cast<const char*>(data), bytes)) hash = (hash ^ c) * 1099511628211ull;
-  return hash;
-}
-
-std::uint64_t hashOf(const std::string& text) { return hashOf(text.data(), text.size()); }
-
 // The checksum a cached bed carries: of its positions and its top.
 std::uint64_t bedChecksum(const Eigen::Matrix3Xd& positions, double top) {
-  return hashOf(&top, sizeof(top), hashOf(positions.data(), sizeof(double) * static_cast<std::size_t>(positions.size())));
+  return checksumOf(&top, sizeof(top), checksumOf(positions.data(), sizeof(double) * static_cast<std::size_t>(positions.size())));
 }
 
 }  // namespace
@@ -180,7 +173,7 @@ std::string BedloadBed::cacheKey(std::uint64_t seed) const {
     for (const auto& b : particles_->classes)
       key << ' ' << law_->binaryContactTime(0.5 * a.diameter, a.mass(), 0.5 * b.diameter, b.fixed ? kInfiniteMass : b.mass(),
                                             settlingImpactVelocity());
-  return fmt::format("{:016x}", hashOf(key.str()));
+  return fmt::format("{:016x}", checksumOf(key.str()));
 }
 
 void BedloadBed::initialize(RunContext& context) {

@@ -29,6 +29,8 @@ from pathlib import Path
 import h5py
 import numpy
 
+from checkpoint_edits import rechecksum
+
 HERE = Path(__file__).resolve().parent
 SHORT = ["--set", "spinup_time=0.05", "--set", "average_time=0.1", "--set", "snapshot_interval=0.02",
          "--set", "sample_steps=50", "--set", "domain_length=9", "--set", "velocity_fluctuation=yade_fluctuation"]
@@ -97,6 +99,7 @@ def resume_of_another_build_refused(bedload, workflow, root, good):
         header = checkpoint["checkpoint"]
         del header["git_revision"]
         header["git_revision"] = numpy.frombuffer(b"0000000", dtype=numpy.int8)
+    rechecksum(other / "checkpoint.h5")
     before = (other / "checkpoint.h5").read_bytes()
     message = run(bedload, workflow, "--resume", "--out", other, expect=2)
     if "cannot continue" not in message or "0000000" not in message:
@@ -166,6 +169,7 @@ def refusals(bedload, workflow, root, good):
     with h5py.File(other_version, "r+") as h5:
         del h5["checkpoint/version"]
         h5["checkpoint/version"] = list(b"0.0.0-old")
+    rechecksum(other_version)
     refused(bedload, workflow, ["written by bedload 0.0.0-old", "same build"], "--restart", other_version.parent)
     refused(bedload, workflow, ["workflow differs", "/components/dem/params/sample_interval"],
             "--restart", good, "--until", 0.2, "--set", "dem.sample_interval=0.02")

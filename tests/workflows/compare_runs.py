@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Compares two run folders bit for bit: every dataset of profiles.h5 outside
-/meta/, every dataset of the final checkpoint.h5 outside /checkpoint/, the
+/meta/, every dataset of the final checkpoint.h5 outside /checkpoint/ and its
+/checksum (which covers the header too), the
 particle snapshots, and the summary's results (not the wall-clock facts).
 Prints the first differences and exits 1 when there are any. --no-snapshots
 leaves the snapshots out (a branch's folder holds only those after its start).
@@ -65,7 +66,7 @@ def main():
     a, b = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2])
     with_snapshots = "--no-snapshots" not in sys.argv[3:]
     problems, outputs = compare_h5(a / "profiles.h5", b / "profiles.h5", "meta", "profiles.h5")
-    state_skip = ("checkpoint",) if with_snapshots else ("checkpoint", "nodes/snapshots/state")
+    state_skip = ("checkpoint", "checksum") if with_snapshots else ("checkpoint", "checksum", "nodes/snapshots/state")
     more, states = compare_h5(a / "checkpoint.h5", b / "checkpoint.h5", state_skip, "checkpoint.h5")
     problems += more
     problems += compare_summaries(a, b, set() if with_snapshots else {"snapshot_count"})

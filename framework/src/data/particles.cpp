@@ -134,9 +134,30 @@ void Particles::saveState(const StateWriter& out) const {
   forEachArray(*this, [&out](const char* name, const auto& values) { out.put(name, values); });
 }
 
+namespace {
+
+std::size_t entries(const std::vector<int>& values) { return values.size(); }
+template <class T>
+std::size_t entries(const std::vector<T>& values) { return values.size(); }
+std::size_t entries(const Eigen::Matrix3Xd& values) { return static_cast<std::size_t>(values.cols()); }
+
+}  // namespace
+
+// Every array holds one entry per particle and every class index names a class, before any stage indexes by them.
 void Particles::restoreState(const StateReader& in) {
-  in.expectLength("id", "particles", size());
-  forEachArray(*this, [&in](const char* name, auto& values) { in.get(name, values); });
+  const std::size_t n = size();
+  in.expectLength("id", "particles", n);
+  forEachArray(*this, [&in, n](const char* name, auto& values) {
+    in.get(name, values);
+    if (entries(values) != n)
+      throw CheckpointError("checkpoint particles: " + std::string(name) + " holds " + std::to_string(entries(values)) +
+                            " entries for " + std::to_string(n) + " particles (damaged)");
+  });
+  for (std::size_t i = 0; i < n; ++i)
+    if (class_index[i] < 0 || static_cast<std::size_t>(class_index[i]) >= classes.size())
+      throw CheckpointError("checkpoint particles: particle " + std::to_string(i) + " has class index " +
+                            std::to_string(class_index[i]) + ", the scene has " + std::to_string(classes.size()) +
+                            " classes (damaged)");
 }
 
 void Particles::reorder(const ParticleOrder& order) {

@@ -414,7 +414,7 @@ void DemEngine::restore(const StateReader& in) {
   // Checkpoints before the external loads accumulated held the last ones set.
   particles_.external_force.setZero();
   particles_.external_torque.setZero();
-  neighbours_.restore(in.group("neighbours"));
+  neighbours_.restore(in.group("neighbours"), particles_);
   // The blocks were cut from the history at the last rebuild, which the steps since have changed.
   const bool saved_cuts = in.has("pair_cuts");
   if (saved_cuts) in.get("pair_cuts", pair_cuts_);

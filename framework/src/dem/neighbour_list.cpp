@@ -485,7 +485,7 @@ void NeighbourList::save(const StateWriter& out) const {
   out.put("rebuilds", rebuilds_);
 }
 
-void NeighbourList::restore(const StateReader& in) {
+void NeighbourList::restore(const StateReader& in, const Particles& particles) {
   const StateReader pairs = in.group("pairs");
   pairs.get("first", pairs_.first);
   pairs.get("second", pairs_.second);
@@ -499,6 +499,7 @@ void NeighbourList::restore(const StateReader& in) {
   walls.get("wall", walls_.wall);
   restoreHistory(walls, walls_.history);
   walls.get("force", walls_.force);
+  checkRestored(particles);
   groupByFirst();
   in.get("reference_position", reference_position_);
   // A list built with other margins (a branch that changes the skin or the
@@ -509,6 +510,29 @@ void NeighbourList::restore(const StateReader& in) {
   else
     margin_.clear();
   rebuilds_ = in.getInt("rebuilds");
+}
+
+// The restored lists index spheres and walls of this scene and hold one history and force per contact.
+void NeighbourList::checkRestored(const Particles& particles) const {
+  const auto fail = [](const std::string& what) {
+    throw CheckpointError("checkpoint neighbour list: " + what + " (damaged)");
+  };
+  const std::size_t n = particles.size(), pairs = pairs_.first.size(), walls = walls_.particle.size();
+  if (pairs_.second.size() != pairs || pairs_.shift_x.size() != pairs || pairs_.shift_y.size() != pairs ||
+      static_cast<std::size_t>(pairs_.history.cols()) != pairs || static_cast<std::size_t>(pairs_.force.cols()) != pairs)
+    fail("the pair arrays differ in length");
+  if (walls_.wall.size() != walls || static_cast<std::size_t>(walls_.history.cols()) != walls ||
+      static_cast<std::size_t>(walls_.force.cols()) != walls)
+    fail("the wall-contact arrays differ in length");
+  const auto sphere = [n](std::int32_t i) { return i >= 0 && static_cast<std::size_t>(i) < n; };
+  for (std::size_t k = 0; k < pairs; ++k)
+    if (!sphere(pairs_.first[k]) || !sphere(pairs_.second[k]))
+      fail("pair " + std::to_string(k) + " names spheres " + std::to_string(pairs_.first[k]) + " and " +
+           std::to_string(pairs_.second[k]) + " of " + std::to_string(n));
+  for (std::size_t k = 0; k < walls; ++k)
+    if (!sphere(walls_.particle[k]) || walls_.wall[k] < 0 || static_cast<std::size_t>(walls_.wall[k]) >= particles.walls.size())
+      fail("wall contact " + std::to_string(k) + " names sphere " + std::to_string(walls_.particle[k]) + " and wall " +
+           std::to_string(walls_.wall[k]));
 }
 
 ParticleOrder NeighbourList::spatialOrder() const {

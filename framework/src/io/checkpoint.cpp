@@ -4,6 +4,10 @@
 #include <hdf5.h>
 #include <unistd.h>
 
+#include <map>
+#include <vector>
+
+#include "bedload/core/checksum.hpp"
 #include "bedload/version.hpp"
 #include "hdf5_handles.hpp"
 
@@ -46,6 +50,44 @@ CheckpointHeader readHeader(const StateReader& root, const std::filesystem::path
   return header;
 }
 
+constexpr const char* kChecksumPath = "/checksum";
+
+// The checksum of every dataset of the file but the checksum itself: each
+// dataset's path and bytes (in its stored type), in the order of their paths.
+// Nullopt when a dataset cannot be read (a damaged file).
+std::optional<std::uint64_t> contentChecksum(hid_t file) {
+  struct Visit {
+    std::map<std::string, std::uint64_t> datasets;
+    bool readable = true;
+  } visit;
+  const auto each = [](hid_t root, const char* name, const H5O_info_t* info, void* data) -> herr_t {
+    auto& v = *static_cast<Visit*>(data);
+    if (info->type != H5O_TYPE_DATASET || "/" + std::string(name) == kChecksumPath) return 0;
+    const hdf5::Handle dataset(H5Dopen2(root, name, H5P_DEFAULT), H5Dclose);
+    const hdf5::Handle type(H5Dget_type(dataset.get()), H5Tclose);
+    const hdf5::Handle space(H5Dget_space(dataset.get()), H5Sclose);
+    const hssize_t count = H5Sget_simple_extent_npoints(space.get());
+    const std::size_t size = H5Tget_size(type.get());
+    if (dataset.get() < 0 || type.get() < 0 || count < 0 || size == 0 ||
+        static_cast<double>(count) * static_cast<double>(size) > 1.0e11) {
+      v.readable = false;
+      return -1;
+    }
+    std::vector<char> bytes(static_cast<std::size_t>(count) * size);
+    if (count > 0 && H5Dread(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()) < 0) {
+      v.readable = false;
+      return -1;
+    }
+    v.datasets[name] = checksumOf(bytes.data(), bytes.size(), checksumOf(name));
+    return 0;
+  };
+  if (H5Ovisit2(file, H5_INDEX_NAME, H5_ITER_INC, each, &visit, H5O_INFO_BASIC) < 0 || !visit.readable)
+    return std::nullopt;
+  std::uint64_t hash = kChecksumSeed;
+  for (const auto& [name, dataset_hash] : visit.datasets) hash = checksumOf(&dataset_hash, sizeof(dataset_hash), hash);
+  return hash;
+}
+
 // Forces the file's data to the disk before it replaces the old checkpoint.
 void syncToDisk(const std::filesystem::path& file) {
   const int descriptor = ::open(file.c_str(), O_RDONLY);
@@ -67,6 +109,9 @@ void writeCheckpoint(const std::filesystem::path& file, const CheckpointHeader& 
     const StateWriter root(hdf5::sharedId(id, H5Fclose), temporary, "/");
     writeHeader(root, header);
     body(root);
+    const auto checksum = contentChecksum(id);  // written last, of everything before it
+    if (!checksum) throw CheckpointError("cannot read back " + temporary.string() + " for its checksum");
+    root.put("checksum", static_cast<std::int64_t>(*checksum));
     if (H5Fflush(id, H5F_SCOPE_GLOBAL) < 0) throw CheckpointError("cannot flush " + temporary.string());
   } catch (...) {  // a half-written file would hold the space of a full disk
     std::error_code ignored;
@@ -91,6 +136,11 @@ CheckpointFile::CheckpointFile(const std::filesystem::path& file, BuildMatch bui
   if (format != kCheckpointFormat)
     throw CheckpointError("checkpoint " + file.string() + " has format " + std::to_string(format) +
                           "; this program reads format " + std::to_string(kCheckpointFormat));
+  const auto checksum = contentChecksum(id);
+  if (!checksum || !top.has("checksum") || static_cast<std::uint64_t>(top.getInt("checksum")) != *checksum)
+    throw CheckpointError("checkpoint " + file.string() + " is damaged: " +
+                          (checksum ? "its contents do not match the checksum written with them"
+                                    : "a dataset cannot be read"));
   header_ = readHeader(top, file);
   if (build == BuildMatch::Required && !sameBuild())
     throw CheckpointError("checkpoint " + file.string() + " was written by bedload " + header_.version + " (" +

@@ -48,14 +48,28 @@ herr_t closeRemembering(hid_t id, herr_t (*close)(hid_t)) {
 
 bool hdf5CloseFailed() { return hdf5::g_close_failed; }
 
-OutputStore::OutputStore(const std::filesystem::path& file) : file_(file) {
+OutputStore::OutputStore(const std::filesystem::path& file) : file_(file), working_(file.string() + ".partial") {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  handle_ = checkId(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "create " + file.string());
+  handle_ = checkId(H5Fcreate(working_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "create " + working_.string());
 }
 
 OutputStore::~OutputStore() {
   for (auto& [path, dataset] : growing_) hdf5::closeRemembering(dataset, H5Dclose);
   if (handle_ >= 0) hdf5::closeRemembering(handle_, H5Fclose);
+  std::error_code ignored;
+  std::filesystem::remove(working_, ignored);
+}
+
+void OutputStore::publish() {
+  flush();
+  const std::filesystem::path temporary = file_.string() + ".tmp";
+  std::error_code error;
+  std::filesystem::copy_file(working_, temporary, std::filesystem::copy_options::overwrite_existing, error);
+  if (!error) std::filesystem::rename(temporary, file_, error);
+  if (error) {
+    std::filesystem::remove(temporary, error);
+    throw std::runtime_error("cannot write " + file_.string() + ": " + error.message() + " (the last whole copy stays)");
+  }
 }
 
 void OutputStore::createParentGroups(const std::string& path) {

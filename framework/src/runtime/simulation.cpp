@@ -322,6 +322,9 @@ class Runner {
                          std::to_string(context_.step()) + ", t = " + std::to_string(context_.time()) +
                          " s; checkpoint written to " + checkpointFile().string();
       }
+    } catch (const CheckpointError& e) {
+      if (!state_loaded_) throw;  // the checkpoint's state is refused: nothing was run, no output touched
+      fail(result, e.what());
     } catch (const StopRequested& e) {  // before the first step: no state worth a checkpoint
       fail(result, fmt::format("interrupted by signal {} {}; start the run again", g_stop_signal.load(), e.what()));
     } catch (const SimulationError& e) {
@@ -333,6 +336,7 @@ class Runner {
       fail(result, full ? fmt::format("{}: {}; {}", e.what(), *full, kFreeSpaceAdvice) : std::string(e.what()));
     }
     finalizeAll(result);
+    publishOutputs(result);
     result.summary = summary(result, secondsSince(start));
     writeSummary(result.summary);
     return result;
@@ -353,11 +357,26 @@ class Runner {
       saveFailedCheckpoint(result.message);
   }
 
-  // summary.json and the last of profiles.h5, on a disk that may be full: a failure is logged, the run's status stands.
+  // The last of profiles.h5; when it cannot be written (a full disk) the run fails and the file stays as of the
+  // last checkpoint.
+  void publishOutputs(RunResult& result) {
+    try {
+      output_.publish();
+    } catch (const std::exception& e) {
+      const auto full = diskFullReason(options_.out_dir);
+      const std::string reason = full ? fmt::format("{}; {}", *full, kFreeSpaceAdvice) : std::string(e.what());
+      log_->error("could not finish {}: {}", output_.file().string(), reason);
+      if (result.status == RunStatus::Failed) return;
+      result.status = RunStatus::Failed;
+      result.message = fmt::format("step {}, t = {:.6g} s: {} could not be written ({}); it holds the run as of the "
+                                   "last checkpoint", context_.step(), context_.time(), output_.file().string(), reason);
+    }
+  }
+
+  // summary.json, on a disk that may be full: a failure is logged, the run's status stands.
   void writeSummary(const nlohmann::json& summary) {
     try {
       writeJsonAtomically(options_.out_dir / "summary.json", summary);
-      output_.flush();
     } catch (const std::exception& e) {
       log_->error("could not finish the outputs: {}", e.what());
     }
@@ -371,7 +390,9 @@ class Runner {
     std::int64_t step = 0;
     if (source_ != nullptr) {
       step = restoreAll(*source_);
+      state_loaded_ = true;
     } else {
+      state_loaded_ = true;
       runOnce(nodesAt(workflow_, ScheduleEntry::When::Start), "at start");
     }
     first_step_ = step;
@@ -443,6 +464,7 @@ class Runner {
   void saveCheckpoint(std::int64_t step) {
     try {
       writeCheckpoint(checkpointFile(), checkpointHeader(step), [this](const StateWriter& root) { saveState(root); });
+      output_.publish();
       log_->info("checkpoint at step {}, t = {:.6g} s: {}", step, static_cast<double>(step) * workflow_.run.time_step,
                  checkpointFile().string());
     } catch (const std::exception& e) {
@@ -563,6 +585,7 @@ class Runner {
   RunContext context_;
   ScheduleClocks clocks_;
   std::size_t initialized_ = 0;  // nodes whose initialize has returned, in graph order
+  bool state_loaded_ = false;    // the checkpoint's state restored and checked, or a new run's start
   std::shared_ptr<spdlog::logger> log_;
   std::int64_t first_step_ = 0;
   std::int64_t steps_done_ = 0;

@@ -101,9 +101,10 @@ class BEDLOAD_API NeighbourList {
   // Checkpoint: the lists with their history, the positions of the last build
   // and the margins (which decide the next rebuild) and the skin and lookahead
   // (a list restored with others is rebuilt at the next update); the cells are
-  // rebuilt with the list.
+  // rebuilt with the list. Restoring checks every index against `particles`
+  // (CheckpointError when one is out of range or the arrays differ in length).
   void save(const StateWriter& out) const;
-  void restore(const StateReader& in);
+  void restore(const StateReader& in, const Particles& particles);
 
  private:
   bool needsRebuild(const Particles& particles) const;
@@ -130,6 +131,7 @@ class BEDLOAD_API NeighbourList {
   void groupByFirst();
   void findWallContacts(const Particles& particles, WallContacts& out) const;
   void restoreHistory(const StateReader& list, Eigen::MatrixXd& history) const;
+  void checkRestored(const Particles& particles) const;
 
   struct CellGrid {
     int nx = 1, ny = 1, nz = 1;

@@ -5,8 +5,11 @@
 // Layout: /checkpoint/ (format, version, git revision, status, message,
 // step, time, threads, seed, resolved workflow and summary as JSON) and
 // /nodes/<node>/state, /nodes/<node>/ports/<port> written by the nodes and
-// the data they provide. Opening checks the format and the program version
-// and refuses a damaged file, each with a CheckpointError naming the file.
+// the data they provide; /checksum, written last, is the FNV-1a
+// checksum of every other dataset's path and bytes (core/checksum.hpp).
+// Opening checks the format, the checksum (reading the whole file) and the
+// program version, and refuses a damaged file, each with a CheckpointError
+// naming the file.
 // A restart needs the build that wrote the file; a branch (a new run from
 // the state) reads the state of another build too.
 #pragma once
@@ -23,7 +26,7 @@
 
 namespace bedload {
 
-inline constexpr std::int64_t kCheckpointFormat = 1;
+inline constexpr std::int64_t kCheckpointFormat = 2;
 
 struct BEDLOAD_API CheckpointHeader {
   std::string version, git_revision;

@@ -1,7 +1,11 @@
 // The run's HDF5 file (profiles.h5): `/meta/` (resolved workflow, versions,
 // seed, threads), `/series/` time series that grow as the run goes, and
-// `/profiles/` datasets. Every write is flushed so that the file stays valid
-// and readable when the run stops early.
+// `/profiles/` datasets. The writes go to FILE.partial; publish() flushes it
+// and copies it over FILE atomically (FILE.tmp, renamed), so FILE is always a
+// whole file as of the last publish: a run publishes at each checkpoint and at
+// its end, and a failure, a kill or a full disk after that leaves it readable.
+// A store that never publishes (a restart refused while its state is read)
+// leaves FILE as it was. The partial file is removed when the store closes.
 #pragma once
 
 #include <cstdint>
@@ -16,7 +20,7 @@ namespace bedload {
 
 class BEDLOAD_API OutputStore {
  public:
-  explicit OutputStore(const std::filesystem::path& file);  // creates or truncates
+  explicit OutputStore(const std::filesystem::path& file);  // creates or truncates FILE.partial
   ~OutputStore();
   OutputStore(const OutputStore&) = delete;
   OutputStore& operator=(const OutputStore&) = delete;
@@ -28,12 +32,14 @@ class BEDLOAD_API OutputStore {
   // Appends to a growing 1-D dataset, creating it on first use.
   void appendDoubles(const std::string& path, const std::vector<double>& values, const std::string& unit = "");
   void flush();
+  // Flushes and makes FILE this store's contents; throws std::runtime_error when it cannot.
+  void publish();
 
  private:
   void createParentGroups(const std::string& path);
   void setUnit(std::int64_t dataset, const std::string& unit);
 
-  std::filesystem::path file_;
+  std::filesystem::path file_, working_;
   std::int64_t handle_ = -1;
   std::map<std::string, std::int64_t> growing_;  // open appendable datasets
 };
