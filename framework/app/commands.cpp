@@ -58,6 +58,9 @@ constexpr double kLongRunSeconds = 86400.0;
 // memory exceeds the limit, told when the run would last more than a day.
 SceneEstimate guardSceneSize(const Workflow& workflow, const RunArguments& arguments) {
   const double end_time = arguments.until.value_or(workflow.run.end_time);
+  if (const std::string problem = stepCountProblem(end_time, workflow.run.time_step);
+      !problem.empty() && arguments.until)
+    throw InputError({Diagnostic{{"<command line>", 1, 1}, "--until", problem}});
   const SceneEstimate estimate = estimateScene(workflow, arguments.threads, end_time);
   const double limit = arguments.max_memory_gb ? *arguments.max_memory_gb * 1.0e9 : physicalMemoryBytes();
   if (estimate.bytes > limit) {
@@ -243,6 +246,31 @@ nlohmann::json describeTypes(const Registry& registry) {
   return types;
 }
 
+namespace {
+
+// `word` as the shell reads it back: as it is when it holds only safe characters, else in single quotes.
+std::string shellWord(const std::string& word) {
+  const bool safe = !word.empty() && word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                                            "0123456789_./=:+-,@%") == std::string::npos;
+  if (safe) return word;
+  std::string quoted = "'";
+  for (const char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+// The command that continues an interrupted run as it was started: its overrides, threads, end and checkpoints.
+std::string continuation(const RunArguments& arguments, const std::filesystem::path& out_dir) {
+  std::string command = "bedload run " + shellWord(arguments.workflow.string());
+  for (const auto& set : arguments.overrides) command += " --set " + shellWord(set);
+  command += " --threads " + std::to_string(arguments.threads);
+  if (arguments.until) command += fmt::format(" --until {}", *arguments.until);
+  if (arguments.checkpoint_every) command += fmt::format(" --checkpoint-every {}", *arguments.checkpoint_every);
+  if (arguments.max_memory_gb) command += fmt::format(" --max-memory {}", *arguments.max_memory_gb);
+  return command + " --restart " + shellWord(out_dir.string());
+}
+
+}  // namespace
+
 int runCommand(const RunArguments& arguments) {
   if (arguments.replicas > 1) return replicasCommand(arguments);
   return guardedCommand([&] {
@@ -271,8 +299,8 @@ int runCommand(const RunArguments& arguments) {
       return static_cast<int>(kSimulationFailed);
     }
     if (result.status == RunStatus::Interrupted) {  // a clean stop: continue it with --restart
-      std::cerr << result.message << "; outputs so far are in " << options.out_dir.string() << "; continue with: bedload run "
-                << arguments.workflow.string() << " --restart " << options.out_dir.string() << '\n';
+      std::cerr << result.message << "; outputs so far are in " << options.out_dir.string()
+                << "; continue with: " << continuation(arguments, options.out_dir) << '\n';
       return static_cast<int>(kSuccess);
     }
     log->info("done: {} steps in {:.3g} s wall; results in {}", result.summary["steps"].get<std::int64_t>(),

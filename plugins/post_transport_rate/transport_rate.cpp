@@ -169,7 +169,15 @@ void TransportRate::checkSteadyState(RunContext& context, double mean) const {
 }
 
 void TransportRate::finalize(RunContext& context) {
-  if (averaged_.empty()) return;
+  if (averaged_.empty()) {
+    const std::string warning = fmt::format(
+        "no sample of Q_s* entered the average: the run ended at t = {:.4g} s, before the averages {} (average_start "
+        "= {:.4g} s); give it an average_time > 0", context.time(),
+        context.averagesHeld() ? "opened" : "started", average_start_);
+    log().warn("{}", warning);
+    context.summary()["warnings"].push_back(warning);
+    return;
+  }
   const double mean = meanOf(averaged_);
   auto& summary = context.summary();
   summary["qs"] = mean;

@@ -18,6 +18,8 @@ outputs, final state and snapshots bit for bit (compare_runs.py).
 
 usage: check_restart.py BEDLOAD WORKFLOW_DIR"""
 import random
+import re
+import shlex
 import shutil
 import signal
 import subprocess
@@ -124,7 +126,12 @@ def stopped_by_signal(bedload, workflow, root, stop=signal.SIGTERM):
     if not 0.0 < stopped_at < END_TIME:
         sys.exit(f"FAIL: the {name} checkpoint is at t = {stopped_at}, not inside the run")
     print(f"{name}: exit 0, checkpoint at t = {stopped_at:.4g} s")
-    run(bedload, workflow, "--restart", stopped)
+    continuation = re.search(r"continue with: bedload (.*)", output)
+    if not continuation:
+        sys.exit(f"FAIL: {name} printed no command to continue with:\n{output[-1500:]}")
+    result = subprocess.run(f"{shlex.quote(bedload)} {continuation[1]}", shell=True, capture_output=True, text=True)
+    if result.returncode != 0:
+        sys.exit(f"FAIL: the printed continuation, {continuation[0]}, exited {result.returncode}:\n{result.stderr[-1500:]}")
     return stopped
 
 

@@ -596,7 +596,17 @@ class Runner {
 }  // namespace
 
 std::int64_t stepCount(double end_time, double time_step) {
+  if (const std::string problem = stepCountProblem(end_time, time_step); !problem.empty())
+    throw std::overflow_error(problem);
   return static_cast<std::int64_t>(std::ceil(end_time / time_step - 1e-9));
+}
+
+std::string stepCountProblem(double end_time, double time_step) {
+  if (!(time_step > 0.0) || end_time / time_step <= kMostSteps) return "";
+  return fmt::format("t = {:.4g} s at a step of {:.4g} s is {:.3g} steps, more than the {:.0e} a run may take (about 30 "
+                     "years at a million steps a second); shorten the run (spinup_time, average_time, "
+                     "--until)",
+                     end_time, time_step, end_time / time_step, kMostSteps);
 }
 
 std::string restartProblem(const Workflow& workflow, const CheckpointFile& checkpoint, const RunOptions& options) {

@@ -5,6 +5,7 @@
 #include <functional>
 #include <sstream>
 
+#include "bedload/runtime/simulation.hpp"
 #include "loader_context.hpp"
 
 namespace bedload::detail {
@@ -169,13 +170,16 @@ void resolveTimeStep(LoaderContext& context, const YAML::Node& root) {
     if (schedule[i].period) checkTimedEntry(context, root["schedule"][i], time_step_node, schedule[i], recommended);
     else checkSteppedEntry(context, time_step_node, schedule[i], recommended);
   }
-  if (!run.auto_time_step) return;
-  if (!std::isfinite(recommended)) {
-    context.error(root["run"], "run.time_step",
-                  "`auto` needs a scheduled node with a time-step limit, and none has one; give the step in seconds");
-    return;
+  if (run.auto_time_step) {
+    if (!std::isfinite(recommended)) {
+      context.error(root["run"], "run.time_step",
+                    "`auto` needs a scheduled node with a time-step limit, and none has one; give the step in seconds");
+      return;
+    }
+    run.time_step = recommended;
   }
-  run.time_step = recommended;
+  if (const std::string problem = stepCountProblem(run.end_time, run.time_step); !problem.empty())
+    context.error(root["run"]["end_time"] ? root["run"]["end_time"] : root["run"], "run.end_time", problem);
 }
 
 }  // namespace

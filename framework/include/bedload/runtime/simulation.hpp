@@ -64,7 +64,12 @@ BEDLOAD_API std::string branchProblem(const Workflow& workflow, const Checkpoint
 BEDLOAD_API bool reachesEnd(double time, const Workflow& workflow, const RunOptions& options);
 
 // Number of base steps to reach `end_time` with `time_step`.
+// The most steps a run may take: the step counts stay far inside 64 bits.
+inline constexpr double kMostSteps = 1.0e15;
+// Throws std::overflow_error (stepCountProblem's message) beyond kMostSteps.
 BEDLOAD_API std::int64_t stepCount(double end_time, double time_step);
+// Why a run to `end_time` at `time_step` would take too many steps; "" when it would not.
+BEDLOAD_API std::string stepCountProblem(double end_time, double time_step);
 
 // Writes `value` to `file` through a temporary file and a rename, so a reader never sees half a file.
 BEDLOAD_API void writeJsonAtomically(const std::filesystem::path& file, const nlohmann::json& value);
