@@ -117,6 +117,7 @@ class SpecReader {
 
   void readGrid(const YAML::Node& node, CampaignSpec& spec) {
     if (!node) return;
+    checkGridKeys(node);
     spec.thetas = numbers(node["theta"], "grid.theta");
     spec.layers = numbers(node["n_large_layers"], "grid.n_large_layers");
   }
@@ -128,6 +129,18 @@ class SpecReader {
     spec.size_layers = number(node["n_large_layers"], "size_ratio.n_large_layers", 0.0);
     spec.small_diameters = numbers(node["d_small"], "size_ratio.d_small");
     if (node["box_length"]) spec.size_box_length = positive(node["box_length"], "size_ratio.box_length");
+  }
+
+  // The grid sweeps theta and N_l (its cases pair with references by them); another key would be dropped.
+  void checkGridKeys(const YAML::Node& node) {
+    if (!node.IsMap()) return;  // reported by numbers()
+    for (const auto& item : node) {
+      const std::string key = item.first.Scalar();
+      if (key == "theta" || key == "n_large_layers") continue;
+      error(item.first, "grid." + key,
+            "the grid sweeps theta and n_large_layers only; give a fixed value of " + key + " under `set:`, or run "
+            "one campaign per value");
+    }
   }
 
   // Every key of the mapping `node` (at `path`, "" for the file's top level) is one of `valid`.

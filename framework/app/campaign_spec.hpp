@@ -4,7 +4,7 @@
 //   name: campaign_quick
 //   workflow: quickstart.yaml              # relative to the campaign file
 //   set: {average_time: 2.0}               # overrides of every case (NAME or COMPONENT.PARAM)
-//   grid: {theta: [0.3, 0.45], n_large_layers: [1, 2]}
+//   grid: {theta: [0.3, 0.45], n_large_layers: [1, 2]}  # these two keys only (others refused)
 //   size_ratio: {theta: 0.45, n_large_layers: 2, d_small: [2.4e-3, 4.0e-3]}   # optional, d_large fixed
 //               box_length: 0.09          # optional (m): one box for every size ratio (sets domain_length,
 //                                         # the workflow's box in small diameters, to box_length / d_small)

@@ -15,7 +15,8 @@ size ratios, and their references), shortened to 0.15 s a case with --set:
   for that case; `--collect` rebuilds the same table from the case folders;
 - `size_ratio.box_length` gives every size-ratio case and its reference the same
   box in metres (domain_length = box_length / d_small, the grid's cases keep
-  theirs), and a misspelled key of `size_ratio`, or one given twice, is refused at its line;
+  theirs), and a misspelled key of `size_ratio`, one given twice, or a `grid:` key other than
+  theta and n_large_layers (which would be dropped), is refused at its line;
 - `--estimate` prints a line per run to do and the total, from the built-in
   figures before the campaign, and after it no run to do, its finished runs
   measured; the table records each case's core-hours.
@@ -171,6 +172,12 @@ def check_box_length(bedload, spec, folder, problems):
                              capture_output=True, text=True)
     if refused.returncode != 2 or "size_ratio.box_length: the key is given twice" not in refused.stderr:
         problems.append(f"a size_ratio key given twice: exit {refused.returncode}\n{refused.stderr}")
+    swept = Path(folder) / "grid_other_key.yaml"
+    swept.write_text(fixed.read_text().replace("grid:\n", "grid:\n  drag_constant: [0.4, 0.44]\n", 1))
+    refused = subprocess.run([bedload, "campaign", str(swept), "--emit-slurm", str(Path(folder) / "never")],
+                             capture_output=True, text=True)
+    if refused.returncode != 2 or "grid.drag_constant: the grid sweeps theta and n_large_layers only" not in refused.stderr:
+        problems.append(f"a grid key other than theta and N_l: exit {refused.returncode}\n{refused.stderr}")
 
 
 def estimate(bedload, spec, out, settings):
