@@ -35,6 +35,9 @@ double bedHeightOf(const ParamSet& params) {
   return (layers > 0.0 ? layers : BedloadBed::heightRule(params.getDouble("theta"))) * params.getDouble("d_large");
 }
 
+// The deepest flow, in large diameters, that the scene takes for bedload (theta = 1 is about 16 d_l).
+constexpr double kDeepestFlow = 200.0;
+
 void checkBed(const ParamSet& params, std::vector<ParamIssue>& issues) {
   const double d_s = params.getDouble("d_small"), d_l = params.getDouble("d_large");
   if (d_s > d_l) issues.push_back({"d_small", "d_small must not exceed d_large (the large grains lie over the small ones)"});
@@ -55,6 +58,11 @@ void checkBed(const ParamSet& params, std::vector<ParamIssue>& issues) {
                                            "than one large diameter ({:.3g} m): the free surface would lie in the top "
                                            "layer of grains; raise theta",
                                            water_depth, d_l)});
+  if (!(water_depth <= kDeepestFlow * d_l))
+    issues.push_back({"theta", fmt::format("the water depth this theta gives, h_w = {:.3g} m above the bed top, is more "
+                                           "than {:.0f} large diameters: a flow far above bedload (the paper: theta "
+                                           "0.1 to 1); lower theta",
+                                           water_depth, kDeepestFlow)});
 }
 
 // The checksum a cached bed carries: of its positions and its top.

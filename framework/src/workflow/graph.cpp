@@ -154,11 +154,13 @@ bool readEvery(LoaderContext& context, const YAML::Node& every, const std::strin
     entry.period = *seconds;
     return true;
   }
-  const auto steps = scalarAsInt(context.substitute(every, path).node);
+  const ResolvedNode resolved = context.substitute(every, path);
+  if (!resolved.node.IsDefined()) return false;
+  const auto steps = scalarAsInt(resolved.node);
   if (!steps || *steps < 1) {
     context.error(every, path,
                   "expected a whole number of base steps >= 1, or a simulated time in seconds as `1.0e-2 s`, got " +
-                      describeNode(every));
+                      describeNode(resolved.node) + resolved.origin);
     return false;
   }
   entry.every = *steps;
