@@ -180,6 +180,15 @@ class SpecReader {
 
 CampaignSpec readCampaign(const std::filesystem::path& file) { return SpecReader(file).read(); }
 
+bool isCampaignFile(const std::filesystem::path& file) {
+  try {
+    const YAML::Node root = YAML::LoadFile(file.string());
+    return root.IsMap() && root["format"] && root["format"].IsScalar() && root["format"].Scalar() == kCampaignFormat;
+  } catch (const YAML::Exception&) {
+    return false;  // the workflow loader reports what is wrong with it
+  }
+}
+
 namespace {
 std::string numberText(double value) { return fmt::format("{:g}", value); }
 

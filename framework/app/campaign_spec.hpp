@@ -54,6 +54,8 @@ struct CampaignSpec {
 
 // Reads and checks FILE; throws InputError with every problem at file:line:col.
 CampaignSpec readCampaign(const std::filesystem::path& file);
+// Whether `file` is a campaign (its `format:` is bedload-campaign/1), not a workflow.
+bool isCampaignFile(const std::filesystem::path& file);
 
 // The mixtures of the grid and of the size-ratio list, and one reference per distinct set of overrides.
 std::vector<CaseSpec> casesOf(const CampaignSpec& spec);

@@ -16,6 +16,8 @@
 #include "bedload/runtime/simulation.hpp"
 #include "bedload/version.hpp"
 #include "bedload/workflow/yaml_values.hpp"
+#include "campaign_estimate.hpp"
+#include "campaign_spec.hpp"
 #include "plugin_docs.hpp"
 
 namespace bedload::app {
@@ -336,8 +338,20 @@ void printDataFlow(const Workflow& workflow) {
   }
 }
 
+// `bedload check CAMPAIGN`: the campaign file and every case's workflow checked, and the cost of the runs to do.
+int checkCampaign(const RunArguments& arguments) {
+  CampaignSpec spec = readCampaign(arguments.workflow);
+  spec.common_sets.insert(spec.common_sets.end(), arguments.overrides.begin(), arguments.overrides.end());
+  const auto cases = casesOf(spec);
+  checkCases(spec, cases);
+  fmt::print("{}: valid campaign: {} cases, each workflow valid\n", arguments.workflow.string(), cases.size());
+  const auto out = arguments.out_dir.empty() ? std::filesystem::path("runs") / spec.name : arguments.out_dir;
+  return estimateCampaign(spec, out, arguments.threads);
+}
+
 int checkCommand(const RunArguments& arguments) {
   return guardedCommand([&] {
+    if (isCampaignFile(arguments.workflow)) return checkCampaign(arguments);
     Registry registry = builtinRegistry();
     const Workflow workflow = load(arguments, registry);
     const SceneEstimate estimate = guardSceneSize(workflow, arguments);

@@ -17,6 +17,8 @@ size ratios, and their references), shortened to 0.15 s a case with --set:
   box in metres (domain_length = box_length / d_small, the grid's cases keep
   theirs), and a misspelled key of `size_ratio`, one given twice, or a `grid:` key other than
   theta and n_large_layers (which would be dropped), is refused at its line;
+- `bedload check` on the campaign file checks every case's workflow (a bad
+  value is named with its case);
 - `--estimate` prints a line per run to do and the total, from the built-in
   figures before the campaign, and after it no run to do, its finished runs
   measured; the table records each case's core-hours.
@@ -195,6 +197,16 @@ def check_estimate_before(bedload, spec, out, problems):
         problems.append(f"--estimate before the campaign: exit {code}\n{text}")
 
 
+def check_campaign_check(bedload, spec, problems):
+    """`bedload check` on a campaign file checks every case's workflow: valid as shipped, a bad value named."""
+    good = subprocess.run([bedload, "check", str(spec)], capture_output=True, text=True)
+    if good.returncode != 0 or "valid campaign: 8 cases" not in good.stdout:
+        problems.append(f"bedload check {spec.name}: exit {good.returncode}\n{good.stdout[-800:]}{good.stderr[-800:]}")
+    bad = subprocess.run([bedload, "check", str(spec), "--set", "n_cells=0"], capture_output=True, text=True)
+    if bad.returncode != 2 or "components.fluid.params.n_cells: case " not in bad.stderr:
+        problems.append(f"bedload check {spec.name} --set n_cells=0: exit {bad.returncode}\n{bad.stderr[-800:]}")
+
+
 def check_estimate_after(bedload, spec, out, rows, problems):
     code, text = estimate(bedload, spec, out, SHORT + SHARED_BEDS)
     if code != 0 or "finished, 0 to do" not in text or "finished run(s) of this build" not in text:
@@ -210,6 +222,7 @@ def main():
     problems = []
     with tempfile.TemporaryDirectory() as folder:
         out = Path(folder) / "quick"
+        check_campaign_check(bedload, spec, problems)
         check_estimate_before(bedload, spec, out, problems)
         code, log = campaign(bedload, spec, out, SHORT + SHARED_BEDS)
         table = (out / "campaign.csv").read_text()
