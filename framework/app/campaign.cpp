@@ -198,9 +198,8 @@ int campaignCommand(const CampaignArguments& arguments) {
       mpi.emplace();
       speaks = mpi->rank() == 0;
     }
-    CampaignSpec spec = readCampaign(arguments.file);
-    spec.common_sets.insert(spec.common_sets.end(), arguments.overrides.begin(), arguments.overrides.end());
-    const auto out = arguments.out_dir.empty() ? std::filesystem::path("runs") / spec.name : arguments.out_dir;
+    CampaignSpec spec = readCampaign(arguments.file, arguments.overrides);
+    const auto out = campaignFolder(spec, arguments.out_dir);
     if (!arguments.slurm_dir.empty()) return emitSlurm(spec, arguments, out);
     if (arguments.estimate) return estimateCampaign(spec, out, arguments.threads);
     std::optional<ProcessLock> lock;  // the ranks of one campaign share it: rank 0 holds it

@@ -178,7 +178,15 @@ class SpecReader {
 
 }  // namespace
 
-CampaignSpec readCampaign(const std::filesystem::path& file) { return SpecReader(file).read(); }
+CampaignSpec readCampaign(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  CampaignSpec spec = SpecReader(file).read();
+  spec.common_sets.insert(spec.common_sets.end(), overrides.begin(), overrides.end());
+  return spec;
+}
+
+std::filesystem::path campaignFolder(const CampaignSpec& spec, const std::filesystem::path& out_dir) {
+  return out_dir.empty() ? std::filesystem::path("runs") / spec.name : out_dir;
+}
 
 bool isCampaignFile(const std::filesystem::path& file) {
   try {

@@ -53,7 +53,10 @@ struct CampaignSpec {
 };
 
 // Reads and checks FILE; throws InputError with every problem at file:line:col.
-CampaignSpec readCampaign(const std::filesystem::path& file);
+// The campaign in `file`, with `overrides` (--set NAME=VALUE) after its own `set:`.
+CampaignSpec readCampaign(const std::filesystem::path& file, const std::vector<std::string>& overrides);
+// Where the campaign's folder is: `out_dir`, or runs/<campaign name>/ when it is empty.
+std::filesystem::path campaignFolder(const CampaignSpec& spec, const std::filesystem::path& out_dir);
 // Whether `file` is a campaign (its `format:` is bedload-campaign/1), not a workflow.
 bool isCampaignFile(const std::filesystem::path& file);
 

@@ -340,13 +340,11 @@ void printDataFlow(const Workflow& workflow) {
 
 // `bedload check CAMPAIGN`: the campaign file and every case's workflow checked, and the cost of the runs to do.
 int checkCampaign(const RunArguments& arguments) {
-  CampaignSpec spec = readCampaign(arguments.workflow);
-  spec.common_sets.insert(spec.common_sets.end(), arguments.overrides.begin(), arguments.overrides.end());
+  const CampaignSpec spec = readCampaign(arguments.workflow, arguments.overrides);
   const auto cases = casesOf(spec);
   checkCases(spec, cases);
   fmt::print("{}: valid campaign: {} cases, each workflow valid\n", arguments.workflow.string(), cases.size());
-  const auto out = arguments.out_dir.empty() ? std::filesystem::path("runs") / spec.name : arguments.out_dir;
-  return estimateCampaign(spec, out, arguments.threads);
+  return estimateCampaign(spec, campaignFolder(spec, arguments.out_dir), arguments.threads);
 }
 
 int checkCommand(const RunArguments& arguments) {

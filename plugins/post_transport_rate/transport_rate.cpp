@@ -82,8 +82,6 @@ void TransportRate::execute(RunContext& context) {
     for (const auto& column : dem_series_->columns())
       if (column.name != "t") row.push_back(column.values.empty() ? 0.0 : column.values.back());
   series_->appendRow(row);
-  if (last_sample_time_ >= 0.0) sample_interval_ = context.time() - last_sample_time_;
-  last_sample_time_ = context.time();
   if (context.averagesOpen(context.time(), average_start_)) addToAverage(context, rate);
   addToBatch(context.time(), rate);
   if (start_after_transient_ && !averages_opened_after_) openAveragesAtSteadyState(context);
@@ -184,7 +182,9 @@ void TransportRate::finalize(RunContext& context) {
   summary["qs_star"] = mean * scale_;
   if (const auto error = meanError(averaged_)) {
     summary["qs_star_stderr"] = error->standard_error * scale_;
-    summary["qs_star_correlation_time"] = error->correlation_samples * sample_interval_;
+    const std::vector<double>& times = series_->columns().front().values;  // t, one row per sample
+    const double interval = times.size() >= 2 ? times.back() - times[times.size() - 2] : 0.0;
+    summary["qs_star_correlation_time"] = error->correlation_samples * interval;
     if (!error->reliable)
       summary["qs_star_stderr_note"] = "the average spans fewer than 20 correlation times: its error is underestimated";
   }
@@ -197,8 +197,7 @@ void TransportRate::saveState(const StateWriter& out) const {
   out.put("batch_start_times", batch_start_times_);
   out.put("open_batch", std::vector<double>{batch_sum_, static_cast<double>(batch_count_)});
   out.put("averaging", std::vector<double>{averages_opened_after_.value_or(-1.0),
-                                           target_rule_ ? static_cast<double>(target_rule_->nextTest()) : 0.0,
-                                           sample_interval_, last_sample_time_});
+                                           target_rule_ ? static_cast<double>(target_rule_->nextTest()) : 0.0});
 }
 
 void TransportRate::restoreState(const StateReader& in, RunContext& context) {
@@ -211,14 +210,12 @@ void TransportRate::restoreState(const StateReader& in, RunContext& context) {
   batch_count_ = static_cast<std::int64_t>(open_batch.at(1));
   std::vector<double> averaging;
   in.get("averaging", averaging);
-  if (averaging.size() != 4) throw std::runtime_error("transport_rate: the checkpoint's averaging state is damaged");
+  if (averaging.size() != 2) throw std::runtime_error("transport_rate: the checkpoint's averaging state is damaged");
   if (averaging[0] >= 0.0) {
     averages_opened_after_ = averaging[0];
     context.openAveragesAfter(averaging[0]);
   }
   if (target_rule_) target_rule_->setNextTest(static_cast<std::size_t>(averaging[1]));
-  sample_interval_ = averaging[2];
-  last_sample_time_ = averaging[3];
 }
 
 void registerTransportRate(Registrar& registrar) { registerType<TransportRate>(registrar); }

@@ -61,7 +61,6 @@ class TransportRate : public Node {
   std::int64_t transient_batch_;
   std::optional<TargetErrorRule> target_rule_;
   std::optional<double> averages_opened_after_;  // with start_after_transient, once open
-  double sample_interval_ = 0.0, last_sample_time_ = -1.0;
   std::vector<double> averaged_;  // Q_s of the samples in the average
   std::vector<double> batch_means_, batch_start_times_;  // of the whole series, for the transient
   double batch_sum_ = 0.0;

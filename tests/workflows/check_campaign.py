@@ -162,24 +162,20 @@ def check_box_length(bedload, spec, folder, problems):
     print("domain_length with size_ratio.box_length 0.027 m:", lengths)
     if len(lengths) != 8 or any(abs(lengths[name] - expected[name]) > 1e-12 * expected[name] for name in lengths):
         problems.append(f"size_ratio.box_length: domain_length {lengths}, expected {expected}\n{emitted.stderr}")
-    misspelled = Path(folder) / "box_misspelled.yaml"
-    misspelled.write_text(fixed.read_text().replace("box_length", "box_lenght"))
-    refused = subprocess.run([bedload, "campaign", str(misspelled), "--emit-slurm", str(Path(folder) / "never")],
-                             capture_output=True, text=True)
-    if refused.returncode != 2 or "size_ratio.box_lenght: unknown key (did you mean 'box_length'?)" not in refused.stderr:
-        problems.append(f"a misspelled size_ratio key: exit {refused.returncode}\n{refused.stderr}")
-    twice = Path(folder) / "box_twice.yaml"
-    twice.write_text(fixed.read_text().replace("  box_length:", "  box_length: 0.03\n  box_length:", 1))
-    refused = subprocess.run([bedload, "campaign", str(twice), "--emit-slurm", str(Path(folder) / "never")],
-                             capture_output=True, text=True)
-    if refused.returncode != 2 or "size_ratio.box_length: the key is given twice" not in refused.stderr:
-        problems.append(f"a size_ratio key given twice: exit {refused.returncode}\n{refused.stderr}")
-    swept = Path(folder) / "grid_other_key.yaml"
-    swept.write_text(fixed.read_text().replace("grid:\n", "grid:\n  drag_constant: [0.4, 0.44]\n", 1))
-    refused = subprocess.run([bedload, "campaign", str(swept), "--emit-slurm", str(Path(folder) / "never")],
-                             capture_output=True, text=True)
-    if refused.returncode != 2 or "grid.drag_constant: the grid sweeps theta and n_large_layers only" not in refused.stderr:
-        problems.append(f"a grid key other than theta and N_l: exit {refused.returncode}\n{refused.stderr}")
+    base = fixed.read_text()
+    for name, text, expected, what in (
+            ("box_misspelled", base.replace("box_length", "box_lenght"),
+             "size_ratio.box_lenght: unknown key (did you mean 'box_length'?)", "a misspelled size_ratio key"),
+            ("box_twice", base.replace("  box_length:", "  box_length: 0.03\n  box_length:", 1),
+             "size_ratio.box_length: the key is given twice", "a size_ratio key given twice"),
+            ("grid_other_key", base.replace("grid:\n", "grid:\n  drag_constant: [0.4, 0.44]\n", 1),
+             "grid.drag_constant: the grid sweeps theta and n_large_layers only", "a grid key other than theta and N_l")):
+        refused_file = Path(folder) / f"{name}.yaml"
+        refused_file.write_text(text)
+        refused = subprocess.run([bedload, "campaign", str(refused_file), "--emit-slurm", str(Path(folder) / "never")],
+                                 capture_output=True, text=True)
+        if refused.returncode != 2 or expected not in refused.stderr:
+            problems.append(f"{what}: exit {refused.returncode}\n{refused.stderr}")
 
 
 def estimate(bedload, spec, out, settings):

@@ -136,7 +136,6 @@ void Particles::saveState(const StateWriter& out) const {
 
 namespace {
 
-std::size_t entries(const std::vector<int>& values) { return values.size(); }
 template <class T>
 std::size_t entries(const std::vector<T>& values) { return values.size(); }
 std::size_t entries(const Eigen::Matrix3Xd& values) { return static_cast<std::size_t>(values.cols()); }
